@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+# C is required: Debian's VTK config pulls VTK::mpi -> MPI::MPI_C (docs/qt6-vtk.md).
+project(StewartDesigner VERSION 0.1.0 DESCRIPTION "Design and analysis of Stewart platforms" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(STEWART_BUILD_GUI "Build the Qt6 widgets library and the stewart-designer application" ON)
+option(STEWART_BUILD_TESTS "Build the QtTest suite" ON)
+option(STEWART_BUILD_BENCHMARKS "Build the Google Benchmark target (not run by ctest)" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(StewartWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(NLopt 2.7 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+
+add_subdirectory(core)
+if(STEWART_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Concurrent Svg PrintSupport Charts)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+if(STEWART_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+add_subdirectory(installer)

@@ -1,0 +1,3 @@
+# Packaging: desktop entry, icon and example designs. (The Debian package comes with a later issue.)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/designs/ DESTINATION share/stewart-designer/designs
+        FILES_MATCHING PATTERN "*.stewart.json")

@@ -1,0 +1,11 @@
+# QtTest suites under CTest, one source per module, labelled core / cli / gui / render.
+include(StewartTest)
+add_subdirectory(core)
+add_subdirectory(app)
+if(STEWART_BUILD_GUI)
+  add_subdirectory(gui)
+  add_subdirectory(render)
+endif()
+if(STEWART_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

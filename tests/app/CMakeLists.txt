@@ -1,0 +1,1 @@
+# tests/app: owned by the app work

@@ -1,0 +1,1 @@
+# tests/gui: owned by the gui work

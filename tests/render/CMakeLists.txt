@@ -1,0 +1,1 @@
+# tests/render: owned by the render work

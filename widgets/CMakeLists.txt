@@ -1,0 +1,25 @@
+# stewart_widgets: Qt widgets, VTK scenes and the document/undo model over stewart_core. No computation that
+# belongs in the core. Each folder adds its own sources through its sources.cmake:
+#   render/   — VTK scene of plates and legs, the Qt6 OpenGL bridge widget, the off-screen fallback view
+#   document/ — the design document, undo commands, file handling
+#   panels/   — parameter, pose and readout panels (driven by the core's parameter table)
+#   window/   — the main window
+#   heatmap/  — workspace heat-map view
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingUI InteractionStyle
+  FiltersSources FiltersCore FiltersGeneral RenderingAnnotation RenderingFreeType IOImage)
+find_package(X11 REQUIRED)
+
+add_library(stewart_widgets STATIC)
+add_library(Stewart::widgets ALIAS stewart_widgets)
+set_target_properties(stewart_widgets PROPERTIES AUTOMOC ON AUTORCC ON AUTOUIC OFF)
+target_include_directories(stewart_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(stewart_widgets
+  PUBLIC Stewart::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
+         Qt6::Svg Qt6::PrintSupport Qt6::Charts
+  PRIVATE ${VTK_LIBRARIES} X11::X11)
+stewart_set_warnings(stewart_widgets)
+foreach(part render document panels window heatmap)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${part}/sources.cmake OPTIONAL)
+endforeach()
+vtk_module_autoinit(TARGETS stewart_widgets MODULES ${VTK_LIBRARIES})
