@@ -1,1 +1,1 @@
-# tests/app: owned by the app work
+# CLI tests

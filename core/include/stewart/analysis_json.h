@@ -22,7 +22,8 @@ nlohmann::ordered_json jsonVector(const Eigen::VectorXd& vector);
 //! The `analyze` object: pose, leg_lengths, leg_vectors, unit_vectors, joint angles, jacobian,
 //! weighted_jacobian, det_weighted_jacobian, singular_values, condition_number_2, condition_number_frobenius,
 //! singular, reachable, violations.
-nlohmann::ordered_json analysisToJson(const Design& design, const Pose& pose, const PoseEvaluation& evaluation,
+nlohmann::ordered_json analysisToJson(const Design& design, const Pose& pose,
+                                      const PoseEvaluation& evaluation,
                                       const std::vector<Violation>& violations);
 
 //! The `size` object: net_force_peak, net_torque_peak, torque_to_force_ratio, actuator_force_peak{...},

@@ -17,9 +17,9 @@ namespace stewart {
 //!   a_i = r_a [cos γ_i^a, sin γ_i^a, 0],  γ_i^a = ⌊i/2⌋ 2π/3 − (−1)^i α_a
 //!   b_i = r_b [cos γ_i^b, sin γ_i^b, 0],  γ_i^b = ⌈i/2⌉ 2π/3 + (−1)^i α_b − π/3
 struct SymmetricGeometry {
-    double base_radius = 0.30;       //!< r_b, radius of the base joint circle [m]
-    double platform_radius = 0.15;   //!< r_a, radius of the platform joint circle [m]
-    double base_half_angle = 0.0;    //!< α_b, half-angle between the two joints of a base pair [rad]
+    double base_radius = 0.30;        //!< r_b, radius of the base joint circle [m]
+    double platform_radius = 0.15;    //!< r_a, radius of the platform joint circle [m]
+    double base_half_angle = 0.0;     //!< α_b, half-angle between the two joints of a base pair [rad]
     double platform_half_angle = 0.0; //!< α_a, half-angle between the two joints of a platform pair [rad]
 };
 
@@ -35,8 +35,8 @@ struct Limits {
 
 //! The payload carried by the top plate.
 struct Payload {
-    double mass = 5.0;                          //!< m [kg]
-    Vector3 inertia = Vector3::Constant(0.01);  //!< principal moments of inertia about P's axes [kg m²]
+    double mass = 5.0;                         //!< m [kg]
+    Vector3 inertia = Vector3::Constant(0.01); //!< principal moments of inertia about P's axes [kg m²]
 };
 
 //! The study's Table 1 requirements.
@@ -51,10 +51,11 @@ struct Requirements {
 struct Design {
     std::string name = "Untitled design";
     GeometryKind kind = GeometryKind::Symmetric;
-    SymmetricGeometry symmetric;   //!< used when kind == Symmetric
-    Joints base_joints = Joints::Zero();     //!< b_i in B [m]; derived from `symmetric` when kind == Symmetric
-    Joints platform_joints = Joints::Zero(); //!< a_i in P [m]; derived from `symmetric` when kind == Symmetric
-    double home_height = 0.2598;   //!< h, height of P's origin above B's at the home pose [m]
+    SymmetricGeometry symmetric;         //!< used when kind == Symmetric
+    Joints base_joints = Joints::Zero(); //!< b_i in B [m]; derived from `symmetric` when kind == Symmetric
+    Joints platform_joints =
+        Joints::Zero();             //!< a_i in P [m]; derived from `symmetric` when kind == Symmetric
+    double home_height = 0.2598;    //!< h, height of P's origin above B's at the home pose [m]
     double weighting_length = 0.15; //!< w, length relating torque to force in J' [m]
     Limits limits;
     Payload payload;
@@ -81,10 +82,18 @@ inline constexpr double kCoincidentJointDistance = 1e-9;
 Problems validate(const Design& design);
 
 //! A symmetric design with the other fields at their defaults (Table 1 payload and requirements).
-Result<Design> makeSymmetricDesign(const SymmetricGeometry& geometry, double home_height, double weighting_length);
+Result<Design> makeSymmetricDesign(const SymmetricGeometry& geometry, double home_height,
+                                   double weighting_length);
 //! A general design from six base joints (in B) and six platform joints (in P) [m].
 Result<Design> makeGeneralDesign(const Joints& base_joints, const Joints& platform_joints, double home_height,
                                  double weighting_length);
+
+//! Joint half-angles of the shipped tabletop design [rad]: the smallest that put neighbouring joint centres
+//! 15 mm apart on both plates (2 r sin α = 15 mm). The study's optimum at h = √3 r_a needs α_a + α_b = 0,
+//! i.e. coincident joints or (one angle negative) intersecting legs; these cost 1.2 % of |det J'|
+//! (docs/design-study-notes.md).
+inline constexpr double kTabletopPlatformHalfAngle = 0.05;
+inline constexpr double kTabletopBaseHalfAngle = 0.025;
 
 //! The study's tabletop platform for a small optic suspension (resources/designs/tabletop-sos.stewart.json):
 //! r_a = 0.15 m, r_b = 0.30 m, h = √3 r_a, w = 0.15 m, Table 1 payload and requirements; joint half-angles

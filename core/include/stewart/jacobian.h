@@ -1,8 +1,8 @@
 #pragma once
 //! The Jacobian J, the weighted Jacobian J' and the figures of merit built on them.
 //!
-//! J is defined by ℓ̇ = J [ṫ; ω], with ṫ the velocity of P's origin and ω the angular velocity of the platform,
-//! both in B. Differentiating L_i = R a_i + t − b_i gives L̇_i = ṫ + ω × (R a_i), so
+//! J is defined by ℓ̇ = J [ṫ; ω], with ṫ the velocity of P's origin and ω the angular velocity of the
+//! platform, both in B. Differentiating L_i = R a_i + t − b_i gives L̇_i = ṫ + ω × (R a_i), so
 //!     row i of J = [ n_iᵀ , ((R a_i) × n_i)ᵀ ].
 //! The study writes (n_i × R a_i)ᵀ for the rotational part: the opposite sign (docs/design-study-notes.md).
 //! By virtual work the wrench on the platform is [F; N] = Jᵀ u (u_i = leg force, positive pushing the plates
@@ -19,8 +19,12 @@ void jacobian(const LegState& legs, Matrix6& J);
 //! J' = J diag(1, 1, 1, 1/w, 1/w, 1/w) [unitless].
 void weightedJacobian(const Matrix6& J, double weighting_length, Matrix6& Jw);
 
-//! A pose counts as singular when σ_min/σ_max of J' is below this [unitless]: κ_2 and κ_F do not exist there.
+//! A pose counts as singular when 1/κ_F of J' is below this (or J' has an exactly zero pivot) [unitless]:
+//! κ_2 and κ_F do not exist there. Since κ_2 ≤ κ_F ≤ 6 κ_2, this means σ_min/σ_max below 1e-10 to 6e-10.
 inline constexpr double kSingularReciprocalCondition = 1e-10;
+//! Below this κ_F the singular values come from the eigenvalues of J'ᵀJ' (fast, relative error ~ ε κ²);
+//! above it from a Jacobi SVD of J' (relative error ~ ε κ) [unitless].
+inline constexpr double kEigenSingularValueConditionLimit = 1e3;
 
 //! What `evaluatePose` computes beyond the kinematics and J, J', det J'.
 enum class ConditionMetric {
@@ -34,14 +38,14 @@ struct PoseEvaluation {
     Matrix6 jacobian = Matrix6::Zero();          //!< J
     Matrix6 weighted_jacobian = Matrix6::Zero(); //!< J'
     double det_weighted_jacobian = 0.0;          //!< det J' (signed) [unitless]
-    bool singular = false;                       //!< σ_min/σ_max < kSingularReciprocalCondition
+    bool singular = false;                       //!< 1/κ_F < kSingularReciprocalCondition
     //! 1/κ_F = 1/(‖J'‖_F ‖J'⁻¹‖_F) ∈ [0, 1/6]: 0 at a singularity, finite everywhere [unitless].
     double inverse_condition_number_frobenius = 0.0;
     //! 1/κ_2 = σ_min/σ_max ∈ [0, 1]; valid only with ConditionMetric::Both [unitless].
     double inverse_condition_number_2 = 0.0;
     //! Singular values of J', descending; valid only with ConditionMetric::Both [unitless].
     Vector6 singular_values = Vector6::Zero();
-    int violation_count = 0;                     //!< number of violated limits; 0 = reachable
+    int violation_count = 0; //!< number of violated limits; 0 = reachable
 
     [[nodiscard]] bool reachable() const { return violation_count == 0; }
     //! κ_F = ‖J'‖_F ‖J'⁻¹‖_F ≥ 6, or nullopt at a singular pose.

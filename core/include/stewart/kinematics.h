@@ -21,21 +21,23 @@ std::string_view limitSide(LimitKind kind);
 
 //! One violated limit.
 struct Violation {
-    int leg = 0;          //!< leg number 1..6 (the study's numbering)
-    LimitKind kind{};     //!< which limit
-    double value = 0.0;   //!< the leg length [m] or joint angle [rad]
-    double bound = 0.0;   //!< the limit it crosses [m or rad]
+    int leg = 0;        //!< leg number 1..6 (the study's numbering)
+    LimitKind kind{};   //!< which limit
+    double value = 0.0; //!< the leg length [m] or joint angle [rad]
+    double bound = 0.0; //!< the limit it crosses [m or rad]
 };
 
 //! State of the six legs at one pose.
 struct LegState {
     Joints platform_joints_in_base = Joints::Zero(); //!< R a_i + t: platform joints in B [m]
-    Joints rotated_platform_joints = Joints::Zero(); //!< R a_i: platform joints relative to P's origin, in B axes [m]
-    Joints vectors = Joints::Zero();                 //!< L_i [m]
-    Vector6 lengths = Vector6::Zero();               //!< ℓ_i [m]
-    Joints unit_vectors = Joints::Zero();            //!< n_i [unitless]
-    Vector6 base_joint_angles = Vector6::Zero();     //!< angle between n_i and the base normal z_B [rad]
-    Vector6 platform_joint_angles = Vector6::Zero(); //!< angle between n_i and the platform normal R z_P [rad]
+    Joints rotated_platform_joints =
+        Joints::Zero();                   //!< R a_i: platform joints relative to P's origin, in B axes [m]
+    Joints vectors = Joints::Zero();      //!< L_i [m]
+    Vector6 lengths = Vector6::Zero();    //!< ℓ_i [m]
+    Joints unit_vectors = Joints::Zero(); //!< n_i [unitless]
+    Vector6 base_joint_angles = Vector6::Zero(); //!< angle between n_i and the base normal z_B [rad]
+    Vector6 platform_joint_angles =
+        Vector6::Zero(); //!< angle between n_i and the platform normal R z_P [rad]
 };
 
 //! Fill `legs` for `pose`. No allocation. A leg of zero length gets a zero unit vector.

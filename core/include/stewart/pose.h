@@ -5,6 +5,7 @@
 //! pose is (0, 0, h, 0, 0, 0)); the rotation is R = Rz(rz) · Ry(ry) · Rx(rx) [rad], rotations about the fixed
 //! base axes x, then y, then z.
 
+#include "stewart/diagnostics.h"
 #include "stewart/types.h"
 
 #include <array>

@@ -15,10 +15,11 @@ namespace stewart {
 
 //! Net wrench the payload requires.
 struct WrenchRequirement {
-    double net_force_peak = 0.0;       //!< ½ m Δx_pp (2πf)² [N]
+    double net_force_peak = 0.0;                    //!< ½ m Δx_pp (2πf)² [N]
     Vector3 net_torque_peak_axes = Vector3::Zero(); //!< ½ I_k Δφ_pp (2πf)² about each of P's axes [N m]
-    double net_torque_peak = 0.0;      //!< the largest of net_torque_peak_axes [N m]
-    double torque_to_force_ratio = 0.0; //!< net_torque_peak / net_force_peak, the study's first guess for w [m]
+    double net_torque_peak = 0.0;                   //!< the largest of net_torque_peak_axes [N m]
+    double torque_to_force_ratio =
+        0.0; //!< net_torque_peak / net_force_peak, the study's first guess for w [m]
 };
 
 //! From the payload and the requirements.
@@ -51,16 +52,18 @@ struct SizingReport {
 };
 
 //! Peak actuator forces at `pose` for the wrench requirement; nullopt at a singular pose.
-std::optional<ActuatorForcePeak> actuatorForcePeak(const Matrix6& jacobian, const WrenchRequirement& requirement);
+std::optional<ActuatorForcePeak> actuatorForcePeak(const Matrix6& jacobian,
+                                                   const WrenchRequirement& requirement);
 
 //! Full sizing of `design` at `pose` (usually the home pose).
 SizingReport sizeActuators(const Design& design, const Pose& pose);
 
 //! The study's Table 1 platform derived from the requirements alone.
 struct StudyPlatform {
-    double platform_radius = 0.0; //!< r_a that meets the torque requirement with the force-sized actuators [m]
-    double base_radius = 0.0;     //!< r_b = r_a √(1 + z²) at z = √3 [m]
-    double home_height = 0.0;     //!< z r_a with z = √3, where the optimum has α_a + α_b = 0 [m]
+    double platform_radius =
+        0.0;                  //!< r_a that meets the torque requirement with the force-sized actuators [m]
+    double base_radius = 0.0; //!< r_b = r_a √(1 + z²) at z = √3 [m]
+    double home_height = 0.0; //!< z r_a with z = √3, where the optimum has α_a + α_b = 0 [m]
     double actuator_force_peak = 0.0; //!< (2 + √3)/(3√2) times the net force peak [N]
 };
 //! Table 1's r_a, r_b, height and peak actuator force from the payload and requirements (box model).

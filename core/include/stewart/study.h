@@ -9,7 +9,8 @@
 namespace stewart::study {
 
 //! The study's |det J'| of the symmetric platform at its home pose:
-//!   27 r_a³ r_b³ z³ [3 cos(α_a+α_b+π/6) − sin 3(α_a+α_b)] / (2 w³ [r_a² + r_b² + z² − 2 r_a r_b sin(α_a+α_b+π/6)]³)
+//!   27 r_a³ r_b³ z³ [3 cos(α_a+α_b+π/6) − sin 3(α_a+α_b)] / (2 w³ [r_a² + r_b² + z² − 2 r_a r_b
+//!   sin(α_a+α_b+π/6)]³)
 //! r_a, r_b, z, w [m]; half_angle_sum = α_a + α_b [rad]. Result [unitless].
 double detWeightedJacobian(double platform_radius, double base_radius, double half_angle_sum, double height,
                            double weighting_length);

@@ -1,0 +1,112 @@
+// stewart-cli analyze: one pose of a design.
+#include "commands.h"
+
+#include "stewart/analysis_json.h"
+
+#include <iomanip>
+#include <numbers>
+#include <ostream>
+
+namespace stewart::cli {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+void printTable(std::ostream& out, const Design& design, const Pose& pose, const PoseEvaluation& e,
+                const std::vector<Violation>& violations) {
+    out << "design: " << design.name << "\n";
+    out << "pose: x " << human(pose.x, 1e3, "mm") << ", y " << human(pose.y, 1e3, "mm") << ", z "
+        << human(pose.z, 1e3, "mm") << ", rx " << human(pose.rx, 1e3, "mrad") << ", ry "
+        << human(pose.ry, 1e3, "mrad") << ", rz " << human(pose.rz, 1e3, "mrad") << "\n\n";
+    out << "leg  length         base angle   platform angle\n";
+    for (int i = 0; i < kLegCount; ++i)
+        out << std::left << std::setw(5) << i + 1 << std::setw(15) << human(e.legs.lengths[i], 1e3, "mm", 8)
+            << std::setw(13) << human(e.legs.base_joint_angles[i], kDeg, "deg", 5)
+            << human(e.legs.platform_joint_angles[i], kDeg, "deg", 5) << "\n";
+    out << "\nJacobian J (rows: legs 1-6; columns: x y z [1], rx ry rz [m]):\n";
+    out << std::right;
+    for (int r = 0; r < 6; ++r) {
+        for (int c = 0; c < 6; ++c)
+            out << std::setw(13) << std::setprecision(6) << e.jacobian(r, c);
+        out << "\n";
+    }
+    out << "\nweighting length w:          " << human(design.weighting_length, 1e3, "mm") << "\n";
+    out << "|det J'|:                     " << human(std::abs(e.det_weighted_jacobian), 1.0, "") << "\n";
+    out << "condition number (2-norm):    "
+        << (e.singular ? std::string("none (singular pose)") : human(e.conditionNumber2(), 1.0, "")) << "\n";
+    out << "condition number (Frobenius): "
+        << (e.singular ? std::string("none (singular pose)") : human(e.conditionNumberFrobenius(), 1.0, ""))
+        << "\n";
+    out << "singular values of J':       ";
+    for (int k = 0; k < 6; ++k)
+        out << " " << std::setprecision(6) << e.singular_values[k];
+    out << "\nreachable:                    " << (violations.empty() ? "yes" : "no") << "\n";
+    for (const auto& v : violations) {
+        const bool angle = v.kind == LimitKind::BaseJointAngle || v.kind == LimitKind::PlatformJointAngle;
+        out << "  leg " << v.leg << ": " << limitName(v.kind);
+        if (!limitSide(v.kind).empty())
+            out << " (" << limitSide(v.kind) << " joint)";
+        out << " " << (angle ? human(v.value, kDeg, "deg") : human(v.value, 1e3, "mm")) << " vs "
+            << (angle ? human(v.bound, kDeg, "deg") : human(v.bound, 1e3, "mm")) << "\n";
+    }
+}
+
+int run(const Arguments& args, std::ostream& out, std::ostream& err) {
+    if (args.positional.size() > 1) {
+        err << "stewart-cli analyze: one DESIGN expected, got " << args.positional.size() << " arguments\n";
+        return kExitUsage;
+    }
+    auto file = loadDesign(args, err);
+    if (!file)
+        return kExitInvalid;
+    const Design& design = file->design;
+    auto pose = poseArgument(args, design, err);
+    if (!pose)
+        return kExitInvalid;
+
+    PoseEvaluation e;
+    evaluatePose(design, *pose, e, ConditionMetric::Both);
+    std::vector<Violation> violations;
+    collectViolations(design, e.legs, violations);
+
+    if (args.flag("json"))
+        out << analysisToJson(design, *pose, e, violations).dump(2) << "\n";
+    else
+        printTable(out, design, *pose, e, violations);
+
+    int status = kExitSuccess;
+    for (const auto& v : violations) {
+        err << args.positional.front() << ": --pose: not reachable: leg " << v.leg << " " << limitName(v.kind)
+            << (limitSide(v.kind).empty() ? "" : " (" + std::string(limitSide(v.kind)) + " joint)") << ": "
+            << std::setprecision(10) << v.value << " beyond the bound " << v.bound << "\n";
+        status = kExitInvalid;
+    }
+    if (e.singular) {
+        err << args.positional.front()
+            << ": --pose: singular pose: J' is not invertible (1/κ_F below 1e-10); condition numbers do not "
+               "exist\n";
+        status = kExitInvalid;
+    }
+    return status;
+}
+
+const CommandRegistration registration{Command{
+    "analyze",
+    "DESIGN [--pose x,y,z,rx,ry,rz] [--json]",
+    "Analyse one pose (default: home): leg lengths, J, J', |det J'|, both condition numbers, limit "
+    "violations.",
+    "output (--json keys): pose, leg_lengths [m], leg_vectors [m], unit_vectors, base_joint_angles and\n"
+    "platform_joint_angles [rad], jacobian, weighted_jacobian (arrays of rows), weighting_length [m],\n"
+    "det_weighted_jacobian (|det J'|), singular_values (of J'), condition_number_2 (σmax/σmin of J'),\n"
+    "condition_number_frobenius (‖J'‖F ‖J'⁻¹‖F), singular, reachable, violations [{leg, limit, joint, "
+    "value,\n"
+    "bound, excess}]. A value that does not exist (κ at a singular pose) is null.\n\n"
+    "exit status: 0 reachable, non-singular pose; 2 bad usage; 3 invalid design file or --pose, or a pose "
+    "that\n"
+    "is not reachable or singular (the analysis is still printed; stderr names each violated limit).\n",
+    {poseOption(), jsonOption()},
+    run,
+}};
+
+} // namespace
+} // namespace stewart::cli

@@ -1,0 +1,19 @@
+#include "stewart/diagnostics.h"
+
+namespace stewart {
+
+std::string formatProblem(const Problem& problem) {
+    std::string out = problem.file;
+    if (problem.line > 0) {
+        out += (out.empty() ? "" : ":") + std::string("line ") + std::to_string(problem.line);
+        if (problem.column > 0)
+            out += ", column " + std::to_string(problem.column);
+    }
+    if (!problem.path.empty())
+        out += (out.empty() ? "" : ": ") + problem.path;
+    if (!out.empty())
+        out += ": ";
+    return out + problem.message;
+}
+
+} // namespace stewart
