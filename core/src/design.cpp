@@ -174,8 +174,8 @@ Design tabletopDesign() {
     d.symmetric.base_half_angle = kTabletopBaseHalfAngle;
     d.home_height = std::sqrt(3.0) * 0.15;
     d.weighting_length = 0.15;
-    // Legs are 359.6 mm long and stand 43.7° off both plates' normals at home; allow ±40 mm and 0.9 rad.
-    d.limits = Limits{0.32, 0.40, 0.9};
+    // Legs are 362.2 mm long and stand 44.2° off both plates' normals at home; Limits' defaults allow
+    // 320..400 mm and 0.9 rad (51.6°).
     d.updateJoints();
     return d;
 }

@@ -9,18 +9,27 @@
 #include "stewart/pose.h"
 #include "stewart/types.h"
 
+#include <cmath>
 #include <string>
 
 namespace stewart {
+
+//! Joint half-angles of the shipped tabletop design [rad]: the smallest that put neighbouring joint centres
+//! 10 mm apart on both plates (2 r sin α = 10 mm, so α_a = asin(1/30), α_b = asin(1/60)). The study's optimum
+//! at h = √3 r_a needs α_a + α_b = 0, i.e. coincident joints or (one angle negative) intersecting legs; these
+//! cost 0.51 % of |det J'| and keep Table 1's 0.88 kN peak actuator force (docs/design-study-notes.md).
+inline const double kTabletopPlatformHalfAngle = std::asin(1.0 / 30.0);
+inline const double kTabletopBaseHalfAngle = std::asin(1.0 / 60.0);
 
 //! The study's symmetric joint layout (section 1.1, Figure 1).
 //!   a_i = r_a [cos γ_i^a, sin γ_i^a, 0],  γ_i^a = ⌊i/2⌋ 2π/3 − (−1)^i α_a
 //!   b_i = r_b [cos γ_i^b, sin γ_i^b, 0],  γ_i^b = ⌈i/2⌉ 2π/3 + (−1)^i α_b − π/3
 struct SymmetricGeometry {
-    double base_radius = 0.30;        //!< r_b, radius of the base joint circle [m]
-    double platform_radius = 0.15;    //!< r_a, radius of the platform joint circle [m]
-    double base_half_angle = 0.0;     //!< α_b, half-angle between the two joints of a base pair [rad]
-    double platform_half_angle = 0.0; //!< α_a, half-angle between the two joints of a platform pair [rad]
+    double base_radius = 0.30;     //!< r_b, radius of the base joint circle [m]
+    double platform_radius = 0.15; //!< r_a, radius of the platform joint circle [m]
+    double base_half_angle = 0.0;  //!< α_b, half-angle between the two joints of a base pair [rad]
+    double platform_half_angle =
+        kTabletopPlatformHalfAngle; //!< α_a, half-angle between the two joints of a platform pair [rad]
 };
 
 //! Which way the joints were given.
@@ -28,9 +37,9 @@ enum class GeometryKind { Symmetric, General };
 
 //! Limits of the mechanism; a pose that violates one is not reachable.
 struct Limits {
-    double leg_length_min = 0.0;  //!< shortest allowed leg length [m]
-    double leg_length_max = 1.0;  //!< longest allowed leg length [m]
-    double joint_angle_max = 0.7; //!< largest angle between a leg and a plate's normal at its joint [rad]
+    double leg_length_min = 0.32; //!< shortest allowed leg length [m]
+    double leg_length_max = 0.40; //!< longest allowed leg length [m]
+    double joint_angle_max = 0.9; //!< largest angle between a leg and a plate's normal at its joint [rad]
 };
 
 //! The payload carried by the top plate.
@@ -46,17 +55,18 @@ struct Requirements {
     double bandwidth = 500.0;        //!< f, bandwidth at which the travel must be reached [Hz]
 };
 
-//! A complete design. Plain data: construct it with `makeSymmetricDesign` / `makeGeneralDesign` or set the
-//! fields and call `updateJoints` (symmetric) and `validate`.
+//! A complete design; the defaults are the study's tabletop design. Plain data: construct it with
+//! `makeSymmetricDesign` / `makeGeneralDesign` or set the fields and call `updateJoints` (symmetric) and
+//! `validate`.
 struct Design {
     std::string name = "Untitled design";
     GeometryKind kind = GeometryKind::Symmetric;
     SymmetricGeometry symmetric;         //!< used when kind == Symmetric
     Joints base_joints = Joints::Zero(); //!< b_i in B [m]; derived from `symmetric` when kind == Symmetric
     Joints platform_joints =
-        Joints::Zero();             //!< a_i in P [m]; derived from `symmetric` when kind == Symmetric
-    double home_height = 0.2598;    //!< h, height of P's origin above B's at the home pose [m]
-    double weighting_length = 0.15; //!< w, length relating torque to force in J' [m]
+        Joints::Zero(); //!< a_i in P [m]; derived from `symmetric` when kind == Symmetric
+    double home_height = 0.25980762113533157; //!< h, height of P's origin above B's at the home pose [m]
+    double weighting_length = 0.15;           //!< w, length relating torque to force in J' [m]
     Limits limits;
     Payload payload;
     Requirements requirements;
@@ -87,13 +97,6 @@ Result<Design> makeSymmetricDesign(const SymmetricGeometry& geometry, double hom
 //! A general design from six base joints (in B) and six platform joints (in P) [m].
 Result<Design> makeGeneralDesign(const Joints& base_joints, const Joints& platform_joints, double home_height,
                                  double weighting_length);
-
-//! Joint half-angles of the shipped tabletop design [rad]: the smallest that put neighbouring joint centres
-//! 15 mm apart on both plates (2 r sin α = 15 mm). The study's optimum at h = √3 r_a needs α_a + α_b = 0,
-//! i.e. coincident joints or (one angle negative) intersecting legs; these cost 1.2 % of |det J'|
-//! (docs/design-study-notes.md).
-inline constexpr double kTabletopPlatformHalfAngle = 0.05;
-inline constexpr double kTabletopBaseHalfAngle = 0.025;
 
 //! The study's tabletop platform for a small optic suspension (resources/designs/tabletop-sos.stewart.json):
 //! r_a = 0.15 m, r_b = 0.30 m, h = √3 r_a, w = 0.15 m, Table 1 payload and requirements; joint half-angles
