@@ -1,15 +1,103 @@
 #include "stewart/widgets/platform_view.h"
 
+#include "interactive_view.h"
+#include "offscreen_view.h"
 #include "unavailable_view.h"
+#include "x_display.h"
 
+#include <QGuiApplication>
+#include <QOpenGLContext>
 #include <QSurfaceFormat>
+#include <QtGlobal>
 
 namespace stewart::widgets {
 
-RenderMode detectRenderMode() { return RenderMode::Unavailable; }
+namespace {
 
-PlatformView* createPlatformView(QWidget* parent, RenderMode) {
-    return new UnavailableView(QStringLiteral("not implemented yet"), parent);
+// Qt platforms that cannot host a QOpenGLWidget (Qt 6.4's offscreen crashes inside Qt, see docs/qt6-vtk.md).
+bool platformLacksGLWidgets(const QString& platform) {
+    return platform == QLatin1String("offscreen") || platform == QLatin1String("minimal") ||
+           platform == QLatin1String("vnc") || platform == QLatin1String("linuxfb");
+}
+
+// The mode `requested` lowered to what this process can do.
+RenderSupport support(std::optional<RenderMode> requested) {
+    if (requested == RenderMode::Unavailable) {
+        return {RenderMode::Unavailable, QStringLiteral("3D turned off (STEWART_RENDER_MODE=unavailable)")};
+    }
+    // Never let VTK touch X without a display: it aborts on a bad X connection.
+    std::string why;
+    if (!canOpenXDisplay(why)) {
+        return {RenderMode::Unavailable, QStringLiteral("no X display (%1)").arg(QString::fromStdString(why))};
+    }
+    if (requested == RenderMode::Offscreen) {
+        return {RenderMode::Offscreen, QStringLiteral("off-screen rendering requested")};
+    }
+    if (qGuiApp == nullptr) {
+        return {RenderMode::Offscreen, QStringLiteral("no QGuiApplication")};
+    }
+    const QString platform = QGuiApplication::platformName();
+    if (platformLacksGLWidgets(platform)) {
+        return {RenderMode::Offscreen,
+                QStringLiteral("Qt platform \"%1\" cannot show OpenGL widgets; rendering off screen").arg(platform)};
+    }
+    QOpenGLContext probe;
+    if (!probe.create()) {
+        return {RenderMode::Offscreen,
+                QStringLiteral("Qt platform \"%1\" could not create an OpenGL context; rendering off screen")
+                    .arg(platform)};
+    }
+    return {RenderMode::Interactive, QStringLiteral("OpenGL on Qt platform \"%1\"").arg(platform)};
+}
+
+std::optional<RenderMode> requestedByEnvironment() {
+    const QByteArray value = qgetenv("STEWART_RENDER_MODE").trimmed().toLower();
+    if (value.isEmpty() || value == "auto") {
+        return std::nullopt;
+    }
+    if (value == "interactive") {
+        return RenderMode::Interactive;
+    }
+    if (value == "offscreen") {
+        return RenderMode::Offscreen;
+    }
+    if (value == "unavailable") {
+        return RenderMode::Unavailable;
+    }
+    qWarning("STEWART_RENDER_MODE=%s is not one of interactive, offscreen, unavailable, auto; ignored",
+             value.constData());
+    return std::nullopt;
+}
+
+} // namespace
+
+QString renderModeName(RenderMode mode) {
+    switch (mode) {
+    case RenderMode::Interactive:
+        return QStringLiteral("interactive");
+    case RenderMode::Offscreen:
+        return QStringLiteral("offscreen");
+    case RenderMode::Unavailable:
+        break;
+    }
+    return QStringLiteral("unavailable");
+}
+
+RenderSupport detectRenderSupport() { return support(requestedByEnvironment()); }
+
+RenderMode detectRenderMode() { return detectRenderSupport().mode; }
+
+PlatformView* createPlatformView(QWidget* parent, RenderMode mode) {
+    const RenderSupport s = support(mode);
+    switch (s.mode) {
+    case RenderMode::Interactive:
+        return new InteractivePlatformView(parent);
+    case RenderMode::Offscreen:
+        return new OffscreenPlatformView(parent);
+    case RenderMode::Unavailable:
+        break;
+    }
+    return new UnavailableView(s.reason, parent);
 }
 
 PlatformView* createPlatformView(QWidget* parent) { return createPlatformView(parent, detectRenderMode()); }

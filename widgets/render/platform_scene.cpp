@@ -1,0 +1,608 @@
+#include "platform_scene.h"
+
+#include <Eigen/SVD>
+#include <vtkActor.h>
+#include <vtkAxesActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCoordinate.h>
+#include <vtkCylinderSource.h>
+#include <vtkLightKit.h>
+#include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRegularPolygonSource.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace stewart::widgets {
+
+namespace {
+
+using RowMatrix4 = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
+
+// Viridis (matplotlib, CC0) sampled at 9 points; linear interpolation between them is within 1% of the map.
+constexpr std::array<std::array<double, 3>, 9> kViridis{{
+    {0.267004, 0.004874, 0.329415},
+    {0.277018, 0.185228, 0.489898},
+    {0.229739, 0.322361, 0.545706},
+    {0.172719, 0.448791, 0.557885},
+    {0.127568, 0.566949, 0.550556},
+    {0.157851, 0.683765, 0.501686},
+    {0.369214, 0.788888, 0.382914},
+    {0.678489, 0.863742, 0.189503},
+    {0.993248, 0.906157, 0.143936},
+}};
+
+constexpr std::array<double, 3> kBasePlateColour{0.36, 0.40, 0.47};
+constexpr std::array<double, 3> kTopPlateColour{0.64, 0.69, 0.76};
+constexpr std::array<double, 3> kJointColour{0.22, 0.22, 0.25};
+constexpr std::array<double, 3> kCircleColour{0.95, 0.95, 0.97};
+constexpr std::array<double, 3> kRodColour{0.82, 0.84, 0.87};
+constexpr std::array<double, 3> kGridColour{0.52, 0.56, 0.62};
+constexpr std::array<double, 3> kTextColour{0.08, 0.09, 0.12};
+
+// Fractions of the design size s (see the header).
+constexpr double kBasePlateThickness = 0.05;
+constexpr double kTopPlateThickness = 0.04;
+constexpr double kPlateMargin = 0.10;  // plate radius = joint circle radius + this · s
+constexpr double kJointRadius = 0.032;
+constexpr double kBodyRadius = 0.030;
+constexpr double kRodRadius = 0.015;
+constexpr double kLabelOffset = 0.09;
+constexpr double kGridHalfExtent = 2.2;
+// Actuator body length as a fraction of the mean leg length at the home pose.
+constexpr double kBodyFraction = 0.55;
+constexpr double kViewAngle = 30.0; // [deg]
+
+// A matrix mapping the unit cylinder of vtkCylinderSource (axis y, height 1, radius 1, centred at the origin)
+// onto the segment from `a` to `b` with radius `r`.
+RowMatrix4 segmentMatrix(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) {
+    Eigen::Vector3d axis = b - a;
+    const double length = axis.norm();
+    const Eigen::Vector3d n = length > 0.0 ? Eigen::Vector3d(axis / length) : Eigen::Vector3d::UnitZ();
+    Eigen::Vector3d u = n.cross(Eigen::Vector3d::UnitZ());
+    if (u.norm() < 1e-9) {
+        u = n.cross(Eigen::Vector3d::UnitX());
+    }
+    u.normalize();
+    const Eigen::Vector3d w = u.cross(n);
+    RowMatrix4 m = RowMatrix4::Identity();
+    m.block<3, 1>(0, 0) = u * r;
+    m.block<3, 1>(0, 1) = n * length;
+    m.block<3, 1>(0, 2) = w * r;
+    m.block<3, 1>(0, 3) = 0.5 * (a + b);
+    return m;
+}
+
+// The unit cylinder turned to stand on z, scaled to a plate of `radius` and `thickness`, centred at z = `centre_z`.
+RowMatrix4 plateMatrix(double radius, double thickness, double centre_z) {
+    RowMatrix4 m = RowMatrix4::Zero();
+    m(0, 0) = radius;     // x -> x
+    m(2, 1) = thickness;  // y (cylinder axis) -> z
+    m(1, 2) = -radius;    // z -> -y (right-handed)
+    m(2, 3) = centre_z;
+    m(3, 3) = 1.0;
+    return m;
+}
+
+RowMatrix4 circleMatrix(double radius, double z) {
+    RowMatrix4 m = RowMatrix4::Identity();
+    m(0, 0) = radius;
+    m(1, 1) = radius;
+    m(2, 3) = z;
+    return m;
+}
+
+void assign(vtkMatrix4x4* target, const RowMatrix4& m) { target->DeepCopy(m.data()); }
+
+void setColour(vtkActor* actor, const std::array<double, 3>& c) {
+    double current[3];
+    actor->GetProperty()->GetColor(current);
+    if (current[0] != c[0] || current[1] != c[1] || current[2] != c[2]) {
+        actor->GetProperty()->SetColor(c[0], c[1], c[2]);
+    }
+}
+
+vtkSmartPointer<vtkActor> makeActor(vtkPolyDataMapper* mapper, const std::array<double, 3>& colour,
+                                    double specular) {
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+    actor->GetProperty()->SetSpecular(specular);
+    actor->GetProperty()->SetSpecularPower(30.0);
+    return actor;
+}
+
+// Mean distance of the joints from the plate's z axis [m].
+double jointCircleRadius(const Joints& joints) {
+    double sum = 0.0;
+    for (int i = 0; i < kLegCount; ++i) {
+        sum += joints.col(i).head<2>().norm();
+    }
+    return sum / kLegCount;
+}
+
+// The rotation R with R a_i = (R a_i) for the design's platform joints (Kabsch): LegState carries R a_i but
+// not R itself. Exact for any three non-collinear joints.
+Eigen::Matrix3d platformRotation(const Joints& a, const Joints& rotated) {
+    const Eigen::Matrix3d h = a * rotated.transpose();
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    if (!(svd.singularValues()(1) > 1e-12 * std::max(1.0, svd.singularValues()(0)))) {
+        return Eigen::Matrix3d::Identity();
+    }
+    Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+    d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+    return svd.matrixV() * d * svd.matrixU().transpose();
+}
+
+struct ViewDirection {
+    Eigen::Vector3d from_focal; // unit vector from the focal point towards the camera
+    Eigen::Vector3d up;
+};
+
+ViewDirection viewDirection(SceneView view) {
+    switch (view) {
+    case SceneView::Top:
+        return {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()};
+    case SceneView::Front:
+        return {-Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+    case SceneView::Side:
+        return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()};
+    case SceneView::Isometric:
+        break;
+    }
+    // 35° above the base plane, from azimuth −55° (front right): every leg and its number is visible.
+    const double elevation = 35.0 * std::numbers::pi / 180.0;
+    const double azimuth = -55.0 * std::numbers::pi / 180.0;
+    return {Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                            std::sin(elevation)),
+            Eigen::Vector3d::UnitZ()};
+}
+
+} // namespace
+
+std::array<double, 3> strokeColour(double stroke_fraction) {
+    if (!std::isfinite(stroke_fraction)) {
+        stroke_fraction = 0.0;
+    }
+    const double t = std::clamp(stroke_fraction, 0.0, 1.0) * static_cast<double>(kViridis.size() - 1);
+    const auto i = std::min(static_cast<std::size_t>(t), kViridis.size() - 2);
+    const double f = t - static_cast<double>(i);
+    std::array<double, 3> c{};
+    for (std::size_t k = 0; k < 3; ++k) {
+        c[k] = (1.0 - f) * kViridis[i][k] + f * kViridis[i + 1][k];
+    }
+    return c;
+}
+
+std::array<double, 3> violationColour() { return {0.86, 0.06, 0.06}; }
+
+double gridSpacing(double size) {
+    if (!(size > 0.0) || !std::isfinite(size)) {
+        return 1.0;
+    }
+    const double target = size / 3.0;
+    const double decade = std::pow(10.0, std::floor(std::log10(target)));
+    const double mantissa = target / decade;
+    const double nice = mantissa < 1.5 ? 1.0 : mantissa < 3.5 ? 2.0 : mantissa < 7.5 ? 5.0 : 10.0;
+    return nice * decade;
+}
+
+std::string formatLength(double length) {
+    char text[64];
+    const double a = std::abs(length);
+    if (a >= 1.0) {
+        std::snprintf(text, sizeof text, "%g m", length);
+    } else if (a >= 1e-3) {
+        std::snprintf(text, sizeof text, "%g mm", std::round(length * 1e6) / 1e3);
+    } else {
+        std::snprintf(text, sizeof text, "%g \xC2\xB5m", std::round(length * 1e9) / 1e3);
+    }
+    return text;
+}
+
+struct PlatformScene::Impl {
+    vtkNew<vtkRenderer> renderer;
+
+    vtkNew<vtkCylinderSource> leg_cylinder;
+    vtkNew<vtkPolyDataMapper> leg_mapper;
+    vtkNew<vtkCylinderSource> plate_cylinder;
+    vtkNew<vtkPolyDataMapper> plate_mapper;
+    vtkNew<vtkSphereSource> sphere;
+    vtkNew<vtkPolyDataMapper> sphere_mapper;
+    vtkNew<vtkRegularPolygonSource> circle;
+    vtkNew<vtkPolyDataMapper> circle_mapper;
+    vtkNew<vtkPolyData> grid;
+    vtkNew<vtkPolyDataMapper> grid_mapper;
+
+    vtkSmartPointer<vtkActor> base_plate, top_plate, base_circle, top_circle, grid_actor;
+    std::array<vtkSmartPointer<vtkActor>, 6> base_joint, top_joint, body, rod;
+    std::array<vtkSmartPointer<vtkTextActor>, 6> label;
+    std::array<vtkSmartPointer<vtkTextActor>, 3> base_axis_label;
+    vtkNew<vtkAxesActor> base_axes;
+    vtkNew<vtkAxesActor> top_axes;
+    vtkNew<vtkTextActor> grid_label;
+    vtkNew<vtkScalarBarActor> stroke_bar;
+    vtkNew<vtkLookupTable> stroke_table;
+
+    vtkNew<vtkMatrix4x4> top_plate_matrix, top_circle_matrix, top_axes_matrix, base_plate_matrix,
+        base_circle_matrix;
+    std::array<vtkNew<vtkMatrix4x4>, 6> body_matrix, rod_matrix;
+
+    // Geometry the sizes were computed for.
+    bool has_state = false;
+    Joints base_joints = Joints::Constant(std::nan(""));
+    Joints platform_joints = Joints::Constant(std::nan(""));
+    double home_height = std::nan("");
+
+    double s = 1.0;            // design size [m]
+    double base_plate_r = 1.0; // [m]
+    double top_plate_r = 1.0;  // [m]
+    double body_length = 0.5;  // [m]
+    double frame_radius = 1.0; // radius of the sphere the camera frames [m]
+    Eigen::Vector3d frame_centre = Eigen::Vector3d::Zero();
+
+    SceneView view = SceneView::Isometric;
+
+    Impl();
+    void rebuildGeometry(const Design& design);
+    void updatePose(const LegState& legs, const Vector6& stroke, const std::array<bool, 6>& violated);
+    void frame(const ViewDirection& direction);
+};
+
+PlatformScene::Impl::Impl() {
+    renderer->SetBackground(0.78, 0.81, 0.86);
+    renderer->SetBackground2(0.97, 0.98, 0.99);
+    renderer->GradientBackgroundOn();
+    renderer->AutomaticLightCreationOff();
+    vtkNew<vtkLightKit> lights;
+    lights->AddLightsToRenderer(renderer);
+
+    leg_cylinder->SetResolution(32);
+    leg_cylinder->SetRadius(1.0);
+    leg_cylinder->SetHeight(1.0);
+    leg_cylinder->CappingOn();
+    leg_mapper->SetInputConnection(leg_cylinder->GetOutputPort());
+    plate_cylinder->SetResolution(120);
+    plate_cylinder->SetRadius(1.0);
+    plate_cylinder->SetHeight(1.0);
+    plate_mapper->SetInputConnection(plate_cylinder->GetOutputPort());
+    sphere->SetRadius(1.0);
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(16);
+    sphere_mapper->SetInputConnection(sphere->GetOutputPort());
+    circle->SetNumberOfSides(120);
+    circle->SetRadius(1.0);
+    circle->GeneratePolygonOff();
+    circle->GeneratePolylineOn();
+    circle_mapper->SetInputConnection(circle->GetOutputPort());
+    grid_mapper->SetInputData(grid);
+
+    base_plate = makeActor(plate_mapper, kBasePlateColour, 0.1);
+    base_plate->SetUserMatrix(base_plate_matrix);
+    top_plate = makeActor(plate_mapper, kTopPlateColour, 0.2);
+    top_plate->SetUserMatrix(top_plate_matrix);
+    for (auto* circle_actor : {&base_circle, &top_circle}) {
+        *circle_actor = makeActor(circle_mapper, kCircleColour, 0.0);
+        (*circle_actor)->GetProperty()->SetLineWidth(2.0f);
+        (*circle_actor)->GetProperty()->LightingOff();
+    }
+    base_circle->SetUserMatrix(base_circle_matrix);
+    top_circle->SetUserMatrix(top_circle_matrix);
+    grid_actor = makeActor(grid_mapper, kGridColour, 0.0);
+    grid_actor->GetProperty()->LightingOff();
+
+    for (auto* actor : {base_plate.Get(), top_plate.Get(), base_circle.Get(), top_circle.Get(), grid_actor.Get()}) {
+        renderer->AddActor(actor);
+    }
+
+    for (int i = 0; i < kLegCount; ++i) {
+        base_joint[i] = makeActor(sphere_mapper, kJointColour, 0.3);
+        top_joint[i] = makeActor(sphere_mapper, kJointColour, 0.3);
+        body[i] = makeActor(leg_mapper, strokeColour(0.5), 0.25);
+        body[i]->SetUserMatrix(body_matrix[i]);
+        rod[i] = makeActor(leg_mapper, kRodColour, 0.6);
+        rod[i]->SetUserMatrix(rod_matrix[i]);
+        for (auto* actor : {base_joint[i].Get(), top_joint[i].Get(), body[i].Get(), rod[i].Get()}) {
+            renderer->AddActor(actor);
+        }
+
+        label[i] = vtkSmartPointer<vtkTextActor>::New();
+        label[i]->SetInput(std::to_string(i + 1).c_str());
+        label[i]->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+        auto* text = label[i]->GetTextProperty();
+        text->SetFontSize(15);
+        text->BoldOn();
+        text->SetColor(kTextColour[0], kTextColour[1], kTextColour[2]);
+        text->SetJustificationToCentered();
+        text->SetVerticalJustificationToCentered();
+        text->SetBackgroundColor(1.0, 1.0, 1.0);
+        text->SetBackgroundOpacity(0.75);
+        text->ShadowOff();
+        renderer->AddActor2D(label[i]);
+    }
+
+    for (auto* axes : {base_axes.Get(), top_axes.Get()}) {
+        axes->AxisLabelsOff();
+        axes->SetShaftTypeToCylinder();
+        axes->SetCylinderRadius(0.025);
+        axes->SetConeRadius(0.35);
+        axes->SetNormalizedTipLength(0.22, 0.22, 0.22);
+        axes->SetNormalizedShaftLength(0.78, 0.78, 0.78);
+        renderer->AddActor(axes);
+    }
+    top_axes->SetUserMatrix(top_axes_matrix);
+    const char* axis_names[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+        base_axis_label[k] = vtkSmartPointer<vtkTextActor>::New();
+        base_axis_label[k]->SetInput(axis_names[k]);
+        base_axis_label[k]->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+        auto* text = base_axis_label[k]->GetTextProperty();
+        text->SetFontSize(13);
+        text->ItalicOn();
+        text->SetColor(kTextColour[0], kTextColour[1], kTextColour[2]);
+        text->SetJustificationToCentered();
+        text->SetVerticalJustificationToCentered();
+        text->ShadowOff();
+        renderer->AddActor2D(base_axis_label[k]);
+    }
+
+    grid_label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    grid_label->SetPosition(0.015, 0.02);
+    grid_label->GetTextProperty()->SetFontSize(13);
+    grid_label->GetTextProperty()->SetColor(kTextColour[0], kTextColour[1], kTextColour[2]);
+    grid_label->GetTextProperty()->ShadowOff();
+    renderer->AddActor2D(grid_label);
+
+    stroke_table->SetNumberOfTableValues(64);
+    stroke_table->SetRange(0.0, 100.0);
+    for (int k = 0; k < 64; ++k) {
+        const auto c = strokeColour(k / 63.0);
+        stroke_table->SetTableValue(k, c[0], c[1], c[2], 1.0);
+    }
+    stroke_bar->SetLookupTable(stroke_table);
+    stroke_bar->SetTitle("stroke [%]");
+    stroke_bar->SetOrientationToHorizontal();
+    stroke_bar->SetNumberOfLabels(3);
+    stroke_bar->SetLabelFormat("%.0f");
+    stroke_bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    stroke_bar->SetPosition(0.70, 0.015);
+    stroke_bar->SetWidth(0.28);
+    stroke_bar->SetHeight(0.11);
+    stroke_bar->UnconstrainedFontSizeOn();
+    for (auto* text : {stroke_bar->GetTitleTextProperty(), stroke_bar->GetLabelTextProperty()}) {
+        text->SetFontSize(12);
+        text->SetColor(kTextColour[0], kTextColour[1], kTextColour[2]);
+        text->ShadowOff();
+        text->BoldOff();
+        text->ItalicOff();
+    }
+    renderer->AddActor2D(stroke_bar);
+
+    auto* camera = renderer->GetActiveCamera();
+    camera->SetViewAngle(kViewAngle);
+}
+
+void PlatformScene::Impl::rebuildGeometry(const Design& design) {
+    base_joints = design.base_joints;
+    platform_joints = design.platform_joints;
+    home_height = design.home_height;
+
+    const double rb = jointCircleRadius(base_joints);
+    const double ra = jointCircleRadius(platform_joints);
+    s = std::max({rb, ra, 1e-9});
+    base_plate_r = rb + kPlateMargin * s;
+    top_plate_r = ra + kPlateMargin * s;
+    const double base_t = kBasePlateThickness * s;
+    const double top_t = kTopPlateThickness * s;
+    const double lift = 0.002 * s; // keeps circles and grid off the faces they lie on
+
+    // The joints lie on the base plate's top face and on the top plate's bottom face.
+    assign(base_plate_matrix, plateMatrix(base_plate_r, base_t, -0.5 * base_t));
+    assign(base_circle_matrix, circleMatrix(rb, lift));
+    const double joint_r = kJointRadius * s;
+    for (int i = 0; i < kLegCount; ++i) {
+        base_joint[i]->SetScale(joint_r);
+        top_joint[i]->SetScale(joint_r);
+        base_joint[i]->SetPosition(base_joints(0, i), base_joints(1, i), base_joints(2, i));
+    }
+
+    LegState home;
+    inverseKinematics(design, design.homePose(), home);
+    const double mean_home = home.lengths.allFinite() ? home.lengths.mean() : design.home_height;
+    body_length = kBodyFraction * mean_home;
+
+    const double axes_length = 1.25 * std::max(base_plate_r, top_plate_r);
+    base_axes->SetTotalLength(axes_length, axes_length, axes_length);
+    top_axes->SetTotalLength(0.9 * axes_length, 0.9 * axes_length, 0.9 * axes_length);
+    const double label_at = axes_length * 1.08;
+    base_axis_label[0]->GetPositionCoordinate()->SetValue(label_at, 0.0, 0.0);
+    base_axis_label[1]->GetPositionCoordinate()->SetValue(0.0, label_at, 0.0);
+    base_axis_label[2]->GetPositionCoordinate()->SetValue(0.0, 0.0, label_at);
+
+    // Ground grid below the base plate, with its spacing printed.
+    const double spacing = gridSpacing(s);
+    const int n = std::max(2, static_cast<int>(std::ceil(kGridHalfExtent * s / spacing)));
+    const double half = n * spacing;
+    const double z = -base_t - lift;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    for (int k = -n; k <= n; ++k) {
+        const double c = k * spacing;
+        const vtkIdType p0 = points->InsertNextPoint(c, -half, z);
+        const vtkIdType p1 = points->InsertNextPoint(c, half, z);
+        const vtkIdType q0 = points->InsertNextPoint(-half, c, z);
+        const vtkIdType q1 = points->InsertNextPoint(half, c, z);
+        const vtkIdType a[2] = {p0, p1};
+        const vtkIdType b[2] = {q0, q1};
+        lines->InsertNextCell(2, a);
+        lines->InsertNextCell(2, b);
+    }
+    grid->SetPoints(points);
+    grid->SetLines(lines);
+    grid->Modified();
+    grid_label->SetInput(("grid " + formatLength(spacing)).c_str());
+
+    // The camera frames a sphere around the mechanism at its home pose.
+    const double top_z = design.home_height + top_t;
+    frame_centre = Eigen::Vector3d(0.0, 0.0, 0.5 * (top_z - base_t));
+    const double half_height = 0.5 * (top_z + base_t);
+    frame_radius = 1.08 * std::sqrt(std::pow(std::max(base_plate_r, top_plate_r), 2) + half_height * half_height);
+}
+
+void PlatformScene::Impl::updatePose(const LegState& legs, const Vector6& stroke,
+                                     const std::array<bool, 6>& violated) {
+    const Eigen::Matrix3d r = platformRotation(platform_joints, legs.rotated_platform_joints);
+    const Eigen::Vector3d t =
+        (legs.platform_joints_in_base - legs.rotated_platform_joints).rowwise().mean();
+    RowMatrix4 pose = RowMatrix4::Identity();
+    pose.block<3, 3>(0, 0) = r;
+    pose.block<3, 1>(0, 3) = t;
+
+    const double top_t = kTopPlateThickness * s;
+    const double lift = 0.002 * s;
+    assign(top_plate_matrix, pose * plateMatrix(top_plate_r, top_t, 0.5 * top_t));
+    assign(top_circle_matrix, pose * circleMatrix(jointCircleRadius(platform_joints), top_t + lift));
+    assign(top_axes_matrix, pose);
+
+    const double body_r = kBodyRadius * s;
+    const double rod_r = kRodRadius * s;
+    for (int i = 0; i < kLegCount; ++i) {
+        const Eigen::Vector3d b = base_joints.col(i);
+        const Eigen::Vector3d p = legs.platform_joints_in_base.col(i);
+        top_joint[i]->SetPosition(p.x(), p.y(), p.z());
+
+        const Eigen::Vector3d l = p - b;
+        const double length = l.norm();
+        const Eigen::Vector3d n = length > 0.0 ? Eigen::Vector3d(l / length) : Eigen::Vector3d::UnitZ();
+        // The body is fixed to the base joint; the rod slides out of it to the platform joint, so the split
+        // between them moves along the leg as its length changes.
+        const double body_len = std::min(body_length, 0.92 * length);
+        assign(body_matrix[i], segmentMatrix(b, b + body_len * n, body_r));
+        assign(rod_matrix[i], segmentMatrix(b + 0.8 * body_len * n, p, rod_r));
+
+        if (violated[i]) {
+            setColour(body[i], violationColour());
+            setColour(rod[i], violationColour());
+        } else {
+            setColour(body[i], strokeColour(stroke[i]));
+            setColour(rod[i], kRodColour);
+        }
+
+        // Leg number beside the rod, pushed away from the platform's axis so that it does not sit on the leg.
+        const Eigen::Vector3d at = b + 0.68 * l;
+        Eigen::Vector3d out(at.x() - t.x(), at.y() - t.y(), 0.0);
+        if (out.norm() < 1e-9 * s) {
+            out = Eigen::Vector3d(n.x(), n.y(), 0.0);
+        }
+        if (out.norm() > 0.0) {
+            out.normalize();
+        }
+        const Eigen::Vector3d where = at + kLabelOffset * s * out;
+        label[i]->GetPositionCoordinate()->SetValue(where.x(), where.y(), where.z());
+    }
+}
+
+void PlatformScene::Impl::frame(const ViewDirection& direction) {
+    auto* camera = renderer->GetActiveCamera();
+    double distance = frame_radius / std::sin(0.5 * kViewAngle * std::numbers::pi / 180.0);
+    if (auto* window = renderer->GetRenderWindow()) {
+        const int* size = window->GetSize();
+        if (size[0] > 0 && size[1] > 0 && size[0] < size[1]) {
+            distance *= static_cast<double>(size[1]) / size[0]; // narrow window: fit the width
+        }
+    }
+    const Eigen::Vector3d position = frame_centre + distance * direction.from_focal.normalized();
+    camera->SetFocalPoint(frame_centre.x(), frame_centre.y(), frame_centre.z());
+    camera->SetPosition(position.x(), position.y(), position.z());
+    camera->SetViewUp(direction.up.x(), direction.up.y(), direction.up.z());
+    camera->OrthogonalizeViewUp();
+    renderer->ResetCameraClippingRange();
+}
+
+PlatformScene::PlatformScene() : impl_(std::make_unique<Impl>()) {}
+PlatformScene::~PlatformScene() = default;
+
+vtkRenderer* PlatformScene::renderer() const { return impl_->renderer; }
+
+void PlatformScene::showState(const Design& design, const LegState& legs, const std::array<bool, 6>& violated) {
+    if (!design.base_joints.allFinite() || !design.platform_joints.allFinite() ||
+        !legs.platform_joints_in_base.allFinite() || !legs.rotated_platform_joints.allFinite()) {
+        return; // keep the last valid picture rather than draw NaNs
+    }
+    const bool geometry_changed = !impl_->has_state || design.base_joints != impl_->base_joints ||
+                                  design.platform_joints != impl_->platform_joints ||
+                                  design.home_height != impl_->home_height;
+    if (geometry_changed) {
+        impl_->rebuildGeometry(design);
+    }
+    impl_->updatePose(legs, strokeFraction(design, legs), violated);
+    if (geometry_changed) {
+        if (!impl_->has_state) {
+            impl_->frame(viewDirection(impl_->view));
+        } else {
+            // Keep the user's direction, refit the distance to the new size.
+            auto* camera = impl_->renderer->GetActiveCamera();
+            double p[3];
+            double f[3];
+            double up[3];
+            camera->GetPosition(p);
+            camera->GetFocalPoint(f);
+            camera->GetViewUp(up);
+            impl_->frame({Eigen::Vector3d(p[0] - f[0], p[1] - f[1], p[2] - f[2]), Eigen::Vector3d(up[0], up[1], up[2])});
+        }
+    }
+    impl_->has_state = true;
+    impl_->renderer->ResetCameraClippingRange();
+}
+
+bool PlatformScene::hasState() const { return impl_->has_state; }
+
+void PlatformScene::setView(SceneView view) {
+    impl_->view = view;
+    impl_->frame(viewDirection(view));
+}
+
+SceneView PlatformScene::view() const { return impl_->view; }
+
+void PlatformScene::resetCamera() { setView(SceneView::Isometric); }
+
+std::optional<Eigen::Vector2d> PlatformScene::worldToDisplay(const Eigen::Vector3d& point) const {
+    auto* renderer = impl_->renderer.Get();
+    auto* window = renderer->GetRenderWindow();
+    if (window == nullptr || window->GetSize()[0] <= 0 || window->GetSize()[1] <= 0) {
+        return std::nullopt;
+    }
+    auto* camera = renderer->GetActiveCamera();
+    double p[3];
+    double d[3];
+    camera->GetPosition(p);
+    camera->GetDirectionOfProjection(d);
+    if ((point.x() - p[0]) * d[0] + (point.y() - p[1]) * d[1] + (point.z() - p[2]) * d[2] <= 0.0) {
+        return std::nullopt;
+    }
+    renderer->SetWorldPoint(point.x(), point.y(), point.z(), 1.0);
+    renderer->WorldToDisplay();
+    const double* display = renderer->GetDisplayPoint();
+    return Eigen::Vector2d(display[0], display[1]);
+}
+
+double PlatformScene::bodyLength() const { return impl_->body_length; }
+double PlatformScene::size() const { return impl_->s; }
+
+} // namespace stewart::widgets

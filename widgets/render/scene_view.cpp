@@ -1,0 +1,45 @@
+#include "scene_view.h"
+
+namespace stewart::widgets {
+
+ScenePlatformView::ScenePlatformView(QWidget* parent) : PlatformView(parent) {
+    setMinimumSize(160, 120);
+}
+
+void ScenePlatformView::showState(const Design& design, const LegState& legs, const std::array<bool, 6>& violated) {
+    scene_.showState(design, legs, violated);
+    scheduleRender();
+}
+
+void ScenePlatformView::setCameraPreset(CameraPreset preset) {
+    switch (preset) {
+    case CameraPreset::Isometric:
+        scene_.setView(SceneView::Isometric);
+        break;
+    case CameraPreset::Top:
+        scene_.setView(SceneView::Top);
+        break;
+    case CameraPreset::Front:
+        scene_.setView(SceneView::Front);
+        break;
+    case CameraPreset::Side:
+        scene_.setView(SceneView::Side);
+        break;
+    }
+    scheduleRender();
+}
+
+void ScenePlatformView::resetCamera() {
+    scene_.resetCamera();
+    scheduleRender();
+}
+
+std::optional<QPointF> ScenePlatformView::projectToImage(const Vector3& point_in_base) const {
+    const auto display = scene_.worldToDisplay(point_in_base);
+    if (!display) {
+        return std::nullopt;
+    }
+    return QPointF(display->x(), static_cast<double>(renderHeight()) - display->y());
+}
+
+} // namespace stewart::widgets
