@@ -124,6 +124,7 @@ Problems validate(const Design& d) {
     if (std::isfinite(d.limits.joint_angle_max) && d.limits.joint_angle_max > std::numbers::pi)
         out.push_back(
             {"", "limits.joint_angle_max", "must be <= π rad, got " + str(d.limits.joint_angle_max)});
+    requireNonNegative(out, "limits.leg_diameter", d.limits.leg_diameter);
     requirePositive(out, "payload.mass", d.payload.mass);
     for (int k = 0; k < 3; ++k)
         requirePositive(out, "payload.inertia[" + std::to_string(k) + "]", d.payload.inertia[k]);

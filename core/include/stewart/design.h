@@ -40,6 +40,9 @@ struct Limits {
     double leg_length_min = 0.32; //!< shortest allowed leg length [m]
     double leg_length_max = 0.40; //!< longest allowed leg length [m]
     double joint_angle_max = 0.9; //!< largest angle between a leg and a plate's normal at its joint [rad]
+    //! Diameter of a leg [m]: two legs interfere when their segments (joint centre to joint centre) come
+    //! closer than this. 0 = not checked. Used by the workspace module (stewart/workspace/interference.h).
+    double leg_diameter = 0.0;
 };
 
 //! The payload carried by the top plate.
