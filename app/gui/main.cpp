@@ -1,0 +1,6 @@
+// stewart-designer: the GUI. Everything is in the widgets library (stewart/widgets/application.h).
+#include "stewart/widgets/application.h"
+
+int main(int argc, char** argv) {
+    return stewart::widgets::runStewartDesigner(argc, argv);
+}

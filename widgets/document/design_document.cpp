@@ -1,0 +1,273 @@
+#include "stewart/widgets/design_document.h"
+
+#include "undo_commands.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+
+namespace stewart::widgets {
+
+namespace {
+
+std::filesystem::path toPath(const QString& path) {
+    return {QFile::encodeName(path).toStdString()};
+}
+
+QString qstr(std::string_view text) {
+    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
+//! Pose coordinate names for undo texts, in the order of Pose::operator[].
+const char* const kOffsetNames[6] = {"x", "y", "z", "rx", "ry", "rz"};
+
+} // namespace
+
+DesignDocument::DesignDocument(QObject* parent) : QObject(parent) {
+    m_file.design = tabletopDesign();
+    connect(&m_undo, &QUndoStack::indexChanged, this, &DesignDocument::updateModified);
+    connect(&m_undo, &QUndoStack::cleanChanged, this, &DesignDocument::updateModified);
+    evaluate();
+}
+
+DesignDocument::~DesignDocument() {
+    // The commands point at this document: drop them before the members they use go away.
+    m_undo.clear();
+}
+
+Pose DesignDocument::pose() const {
+    Pose q = m_offset;
+    q.z += m_file.design.home_height;
+    return q;
+}
+
+std::array<bool, 6> DesignDocument::violatedLegs() const {
+    std::array<bool, 6> violated{};
+    for (const Violation& v : m_violations)
+        if (v.leg >= 1 && v.leg <= kLegCount)
+            violated[static_cast<std::size_t>(v.leg - 1)] = true;
+    return violated;
+}
+
+QString DesignDocument::displayName() const {
+    return m_path.isEmpty() ? tr("Untitled") : QFileInfo(m_path).fileName();
+}
+
+std::optional<Problem> DesignDocument::setParameter(const ParameterSpec& spec, double value,
+                                                    quint64 gesture) {
+    Design after = m_file.design;
+    if (auto problem = stewart::setParameter(after, spec, value))
+        return problem;
+    m_undo.push(new DesignEditCommand(this, m_file.design, after, qstr(spec.name), gesture,
+                                      tr("Set %1").arg(qstr(spec.label))));
+    return std::nullopt;
+}
+
+Problems DesignDocument::setJointCoordinate(JointSide side, int leg, int axis, double value) {
+    const QString which = side == JointSide::Base ? QStringLiteral("b%1") : QStringLiteral("a%1");
+    const std::string path =
+        (side == JointSide::Base ? "geometry.base_joints[" : "geometry.platform_joints[") +
+        std::to_string(leg) + "][" + std::to_string(axis) + "]";
+    if (leg < 0 || leg >= kLegCount || axis < 0 || axis > 2)
+        return {Problem{"", path, "no such joint coordinate"}};
+    if (m_file.design.kind != GeometryKind::General)
+        return {Problem{"", path,
+                        "joints of a symmetric geometry follow from its parameters; make it general first"}};
+    if (!std::isfinite(value))
+        return {Problem{"", path, "must be a finite number"}};
+    Design after = m_file.design;
+    Joints& joints = side == JointSide::Base ? after.base_joints : after.platform_joints;
+    joints(axis, leg) = value;
+    Problems problems = validate(after);
+    if (!problems.empty())
+        return problems;
+    const QString target = which.arg(leg + 1) + QLatin1Char('.') + QLatin1Char("xyz"[axis]);
+    m_undo.push(
+        new DesignEditCommand(this, m_file.design, after, target, 0, tr("Move joint %1").arg(target)));
+    return {};
+}
+
+void DesignDocument::setGeometryKind(GeometryKind kind) {
+    if (kind == m_file.design.kind)
+        return;
+    Design after = m_file.design;
+    after.kind = kind;
+    after.updateJoints();
+    m_undo.push(new DesignEditCommand(this, m_file.design, after, QStringLiteral("kind"), 0,
+                                      kind == GeometryKind::General ? tr("Make geometry general")
+                                                                    : tr("Make geometry symmetric")));
+}
+
+void DesignDocument::setName(const QString& name) {
+    if (name.toStdString() == m_file.design.name)
+        return;
+    Design after = m_file.design;
+    after.name = name.toStdString();
+    m_undo.push(
+        new DesignEditCommand(this, m_file.design, after, QStringLiteral("name"), 0, tr("Rename design")));
+}
+
+void DesignDocument::setPoseCoordinate(int index, double value, quint64 gesture) {
+    if (index < 0 || index > 5 || !std::isfinite(value))
+        return;
+    Pose after = m_offset;
+    after[index] = value;
+    if (after == m_offset)
+        return;
+    m_undo.push(new PoseEditCommand(this, m_offset, after, index, gesture,
+                                    tr("Move platform %1").arg(QLatin1String(kOffsetNames[index]))));
+}
+
+void DesignDocument::setPoseOffset(const Pose& offset, const QString& text) {
+    if (offset == m_offset || !isFinite(offset))
+        return;
+    m_undo.push(new PoseEditCommand(this, m_offset, offset, -1, 0, text));
+}
+
+void DesignDocument::goHome() {
+    setPoseOffset(Pose{}, tr("Go to home pose"));
+}
+
+void DesignDocument::reset(const DesignFile& file) {
+    replace(file, QString());
+}
+
+Problems DesignDocument::open(const QString& path) {
+    Result<DesignFile> result = readDesignFile(toPath(path));
+    if (!result.ok()) {
+        if (result.problems.empty())
+            result.problems.push_back(Problem{path.toStdString(), "", "could not be read"});
+        return result.problems;
+    }
+    replace(std::move(*result.value), QFileInfo(path).absoluteFilePath());
+    return {};
+}
+
+Problems DesignDocument::save() {
+    if (m_path.isEmpty())
+        return {Problem{"", "", "the document has no file name yet; use Save As"}};
+    return saveAs(m_path);
+}
+
+Problems DesignDocument::saveAs(const QString& path) {
+    Problems problems = writeDesignFile(toPath(path), m_file, true);
+    if (!problems.empty())
+        return problems;
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (absolute != m_path) {
+        m_path = absolute;
+        emit filePathChanged(m_path);
+    }
+    m_undo.setClean();
+    updateModified();
+    return {};
+}
+
+Problems DesignDocument::revert() {
+    if (m_path.isEmpty())
+        return {Problem{"", "", "the document has never been saved; there is nothing to revert to"}};
+    return open(m_path);
+}
+
+void DesignDocument::applyDesign(const Design& design) {
+    m_file.design = design;
+    emit designChanged();
+    evaluate();
+    emit evaluationChanged();
+}
+
+void DesignDocument::applyPoseOffset(const Pose& offset) {
+    m_offset = offset;
+    emit poseChanged();
+    evaluate();
+    emit evaluationChanged();
+}
+
+void DesignDocument::evaluate() {
+    m_violations.clear();
+    evaluatePose(m_file.design, pose(), m_evaluation, ConditionMetric::Both);
+    collectViolations(m_file.design, m_evaluation.legs, m_violations);
+    m_strokeFractions = strokeFraction(m_file.design, m_evaluation.legs);
+}
+
+void DesignDocument::updateModified() {
+    // Modified when a design-changing command lies between the saved state and the current one. Pose steps
+    // are undoable but are not saved, so they alone do not make the document modified.
+    bool modified = false;
+    const int clean = m_undo.cleanIndex();
+    const int index = m_undo.index();
+    if (clean < 0) {
+        modified = true;
+    } else {
+        for (int i = std::min(clean, index); i < std::max(clean, index); ++i) {
+            const auto* command = dynamic_cast<const DocumentCommand*>(m_undo.command(i));
+            if (command == nullptr || command->changesDesign()) {
+                modified = true;
+                break;
+            }
+        }
+    }
+    if (modified != m_modified) {
+        m_modified = modified;
+        emit modifiedChanged(m_modified);
+    }
+}
+
+void DesignDocument::replace(DesignFile file, const QString& path) {
+    m_undo.clear();
+    m_file = std::move(file);
+    m_offset = Pose{};
+    const bool pathChanged = path != m_path;
+    m_path = path;
+    evaluate();
+    emit documentReplaced();
+    emit designChanged();
+    emit poseChanged();
+    emit evaluationChanged();
+    if (pathChanged)
+        emit filePathChanged(m_path);
+    updateModified();
+}
+
+QString formatProblems(const Problems& problems) {
+    QStringList lines;
+    for (const Problem& p : problems)
+        lines << QString::fromStdString(formatProblem(p));
+    return lines.join(QLatin1Char('\n'));
+}
+
+QString findShippedDesign(const QString& fileName) {
+    QStringList folders;
+    const QString appDir = QCoreApplication::applicationDirPath();
+    if (!appDir.isEmpty())
+        folders << appDir + QStringLiteral("/../share/stewart-designer/designs");
+#ifdef STEWART_SHIPPED_DESIGNS_DIR
+    folders << QStringLiteral(STEWART_SHIPPED_DESIGNS_DIR);
+#endif
+    for (const QString& folder : folders) {
+        const QFileInfo info(QDir(folder).filePath(fileName));
+        if (info.isFile())
+            return info.canonicalFilePath();
+    }
+    return {};
+}
+
+DesignFile tabletopDesignFile() {
+    const QString path = findShippedDesign(QStringLiteral("tabletop-sos.stewart.json"));
+    if (!path.isEmpty()) {
+        Result<DesignFile> result = readDesignFile(toPath(path));
+        if (result.ok())
+            return std::move(*result.value);
+    }
+    DesignFile file;
+    file.design = tabletopDesign();
+    return file;
+}
+
+} // namespace stewart::widgets

@@ -1,0 +1,12 @@
+#pragma once
+//! The stewart-designer program, so that its main() is a few lines:
+//!   stewart-designer [FILE]                      open FILE (or the study's tabletop design)
+//!   stewart-designer --screenshot PNG [FILE]     render the main window off screen to PNG and exit
+//!   stewart-designer --measure [FILE]            print start-up and slider-to-readout times and exit
+//! Exit status: 0 success, 1 failure (image not written), 2 bad usage, 3 invalid design file.
+
+namespace stewart::widgets {
+
+int runStewartDesigner(int argc, char** argv);
+
+} // namespace stewart::widgets

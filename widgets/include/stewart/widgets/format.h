@@ -1,0 +1,47 @@
+#pragma once
+//! How numbers reach the screen: engineering units with the unit always printed, and never "nan" or "inf"
+//! (a value that does not exist is shown as such). Units of design parameters come from the core's parameter
+//! table (display_unit, display_scale, display_decimals).
+
+#include "stewart/kinematics.h"
+#include "stewart/parameters.h"
+
+#include <QString>
+
+#include <optional>
+#include <string_view>
+
+namespace stewart::widgets {
+
+//! A unit shown to people: display value = SI value × scale.
+struct DisplayUnit {
+    QString symbol;   //!< "mm", "µm", "deg", "mrad", ...
+    double scale = 1; //!< display value per SI unit
+    int decimals = 3; //!< decimals shown
+};
+
+//! Lengths in millimetres, angles in degrees (the defaults for readouts).
+DisplayUnit millimetres(int decimals = 3);
+DisplayUnit micrometres(int decimals = 2);
+DisplayUnit degrees(int decimals = 3);
+DisplayUnit milliradians(int decimals = 3);
+
+//! The display unit of a parameter-table row.
+DisplayUnit displayUnit(const ParameterSpec& spec);
+
+//! UTF-8 string_view to QString.
+QString toQString(std::string_view text);
+
+//! "12.345 mm"; "—" when `si_value` is not finite (never "nan"/"inf").
+QString formatQuantity(double si_value, const DisplayUnit& unit);
+//! A unitless number with `significant` significant digits ("1.234e-05" style when small or large); "—" when
+//! not finite.
+QString formatNumber(double value, int significant = 5);
+//! `value` formatted, or `missing` when it does not exist.
+QString formatOptional(const std::optional<double>& value, const QString& missing, int significant = 5);
+
+//! "Leg 3: longer than Longest leg (leg_length_max = 1000.0 mm) by 12.3 mm": the leg, the limit and by how
+//! much, in the parameter table's display units.
+QString describeViolation(const Violation& violation);
+
+} // namespace stewart::widgets

@@ -1,0 +1,102 @@
+#pragma once
+//! The main window: the 3D view in the centre (a tab widget, so further views such as the heat map can sit
+//! beside it), the design, joints, history, pose and readout panels in docks, and the document actions.
+//! Each action is wired to one handler below; the handlers are public so tests can call them.
+
+#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/platform_view.h"
+#include "stewart/widgets/prompter.h"
+
+#include <QMainWindow>
+
+#include <memory>
+#include <optional>
+
+class QLabel;
+class QMenu;
+class QTabWidget;
+
+namespace stewart::widgets {
+
+class DesignPanel;
+class JointsPanel;
+class PosePanel;
+class ReadoutsPanel;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    struct Options {
+        //! Restore and remember the window layout, the pose range and the recent files (QSettings).
+        bool use_settings = true;
+        //! How to show 3D; default: detectRenderMode().
+        std::optional<RenderMode> render_mode;
+    };
+    //! Most recent files remembered.
+    static constexpr int kMaxRecentFiles = 8;
+
+    MainWindow();
+    explicit MainWindow(Options options, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    [[nodiscard]] DesignDocument* document() const { return m_document; }
+    [[nodiscard]] DesignPanel* designPanel() const { return m_designPanel; }
+    [[nodiscard]] JointsPanel* jointsPanel() const { return m_jointsPanel; }
+    [[nodiscard]] PosePanel* posePanel() const { return m_posePanel; }
+    [[nodiscard]] ReadoutsPanel* readoutsPanel() const { return m_readoutsPanel; }
+    [[nodiscard]] PlatformView* platformView() const { return m_view; }
+    [[nodiscard]] QStringList recentFiles() const { return m_recentFiles; }
+
+    //! Replace how the window asks questions (tests install one that answers without dialogs).
+    void setPrompter(std::unique_ptr<Prompter> prompter);
+    [[nodiscard]] Prompter* prompter() const { return m_prompter.get(); }
+
+    //! The window as an image, with the 3D view's own rendering drawn in (QWidget::grab may miss GL content).
+    QImage grabWindowImage();
+
+public slots:
+    // One handler per action.
+    void newDocument();
+    void open();
+    //! Open `path` (after asking about unsaved changes when `ask`); on problems the current document is left
+    //! as it was and the problems are shown. True when the file was opened.
+    bool openFile(const QString& path, bool ask = true);
+    bool save();
+    bool saveAs();
+    void revert();
+    void clearRecentFiles();
+    //! Unsaved changes: ask whether to save them. True when it is fine to go on.
+    bool maybeSave();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createViews();
+    void createDocks();
+    void createActions();
+    void updateTitle();
+    void updateView();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    void reportProblems(const QString& summary, const Problems& problems);
+    void readSettings();
+    void writeSettings() const;
+    [[nodiscard]] QString startFolder() const;
+
+    Options m_options;
+    DesignDocument* m_document = nullptr;
+    std::unique_ptr<Prompter> m_prompter;
+    QTabWidget* m_views = nullptr;
+    PlatformView* m_view = nullptr;
+    DesignPanel* m_designPanel = nullptr;
+    JointsPanel* m_jointsPanel = nullptr;
+    PosePanel* m_posePanel = nullptr;
+    ReadoutsPanel* m_readoutsPanel = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QMenu* m_viewMenu = nullptr;
+    QLabel* m_renderModeLabel = nullptr;
+    QStringList m_recentFiles;
+};
+
+} // namespace stewart::widgets

@@ -1,0 +1,83 @@
+#pragma once
+//! The pose panel: six sliders with spin boxes for the displacement of the platform from its home pose
+//! (x, y, z − h in µm or mm; rx, ry, rz in mrad or deg), a range control that sets what a slider spans (from
+//! the study's ±20 µm / ±1.5 mrad travel up to ±100 mm / ±30 deg), and Home and Centre buttons.
+//!
+//! Each slider spans centre ± range. "Centre" moves the slider centres to the current pose, so the range can
+//! be narrowed around any pose; "Home" returns to the home pose and centres the sliders on it.
+
+#include "stewart/widgets/design_document.h"
+
+#include <QWidget>
+
+#include <array>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+
+namespace stewart::widgets {
+
+class PosePanel : public QWidget {
+    Q_OBJECT
+public:
+    //! One choice of the range control.
+    struct RangePreset {
+        const char* label;    //!< as shown
+        double linear_range;  //!< half-span of the x, y, z sliders [m]
+        bool micrometres;     //!< show x, y, z in µm (else mm)
+        double angular_range; //!< half-span of the rx, ry, rz sliders [rad]
+        bool milliradians;    //!< show rx, ry, rz in mrad (else deg)
+    };
+    static const std::array<RangePreset, 5>& rangePresets();
+    //! Index of the preset used by default (±50 mm / ±10 deg).
+    static constexpr int kDefaultRangePreset = 3;
+    //! Slider positions on each side of the centre.
+    static constexpr int kHalfPositions = 1000;
+
+    explicit PosePanel(DesignDocument* document, QWidget* parent = nullptr);
+
+    [[nodiscard]] QSlider* slider(int coordinate) const {
+        return m_rows[static_cast<std::size_t>(coordinate)].slider;
+    }
+    [[nodiscard]] QDoubleSpinBox* spinBox(int coordinate) const {
+        return m_rows[static_cast<std::size_t>(coordinate)].spin;
+    }
+    [[nodiscard]] QComboBox* rangeBox() const { return m_range; }
+    [[nodiscard]] int rangePreset() const;
+    void setRangePreset(int index);
+    //! Offset [m or rad] that slider position `position` of `coordinate` stands for.
+    [[nodiscard]] double sliderValue(int coordinate, int position) const;
+
+public slots:
+    //! Centre the slider ranges on the current pose.
+    void centreRanges();
+    //! Go to the home pose and centre the sliders on it.
+    void goHome();
+
+signals:
+    void rangePresetChanged(int index);
+
+private:
+    struct Row {
+        QLabel* label = nullptr;
+        QSlider* slider = nullptr;
+        QDoubleSpinBox* spin = nullptr;
+        double centre = 0.0; //!< offset at the slider's middle [m or rad]
+        quint64 gesture = 0;
+    };
+    [[nodiscard]] double range(int coordinate) const;
+    [[nodiscard]] double scale(int coordinate) const;
+    void applyUnits();
+    void refresh();
+
+    DesignDocument* m_document;
+    std::array<Row, 6> m_rows;
+    QComboBox* m_range = nullptr;
+    QPushButton* m_home = nullptr;
+    QPushButton* m_centre = nullptr;
+};
+
+} // namespace stewart::widgets

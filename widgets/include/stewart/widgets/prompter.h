@@ -1,0 +1,36 @@
+#pragma once
+//! Every question the main window asks the user goes through a Prompter, so tests can answer without a modal
+//! dialog: the application uses `DialogPrompter`, tests install their own.
+
+#include <QString>
+
+#include <memory>
+
+class QWidget;
+
+namespace stewart::widgets {
+
+class Prompter {
+public:
+    enum class SaveChoice { Save, Discard, Cancel };
+
+    virtual ~Prompter() = default;
+    //! Unsaved changes to `documentName` would be lost: save them, discard them, or cancel?
+    virtual SaveChoice askToSaveChanges(QWidget* parent, const QString& documentName) = 0;
+    //! Discard the changes and re-read the file?
+    virtual bool confirmRevert(QWidget* parent, const QString& documentName) = 0;
+    //! A design file to open, or empty to cancel. `folder` is where to start.
+    virtual QString fileToOpen(QWidget* parent, const QString& folder) = 0;
+    //! Where to save, or empty to cancel. `suggestion` is a path to start from.
+    virtual QString fileToSave(QWidget* parent, const QString& suggestion) = 0;
+    //! Tell the user that something failed: `summary` one sentence, `details` one problem per line.
+    virtual void showProblems(QWidget* parent, const QString& summary, const QString& details) = 0;
+};
+
+//! The prompter of the application: message boxes and file dialogs.
+std::unique_ptr<Prompter> makeDialogPrompter();
+
+//! File dialog filter for design files.
+QString designFileFilter();
+
+} // namespace stewart::widgets

@@ -1,0 +1,210 @@
+#include "stewart/widgets/pose_panel.h"
+
+#include "stewart/widgets/format.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace stewart::widgets {
+
+namespace {
+
+bool isLinear(int coordinate) {
+    return coordinate < 3;
+}
+
+//! Spin boxes accept any displacement up to these, whatever the slider range [m, rad].
+constexpr double kLinearLimit = 2.0;
+constexpr double kAngularLimit = std::numbers::pi;
+
+} // namespace
+
+const std::array<PosePanel::RangePreset, 5>& PosePanel::rangePresets() {
+    static const std::array<RangePreset, 5> presets{{
+        {QT_TRANSLATE_NOOP("PosePanel", "±20 µm, ±1.5 mrad (study travel)"), 20e-6, true, 1.5e-3, true},
+        {QT_TRANSLATE_NOOP("PosePanel", "±200 µm, ±15 mrad"), 200e-6, true, 15e-3, true},
+        {QT_TRANSLATE_NOOP("PosePanel", "±5 mm, ±1 deg"), 5e-3, false, std::numbers::pi / 180.0, false},
+        {QT_TRANSLATE_NOOP("PosePanel", "±50 mm, ±10 deg"), 50e-3, false, 10.0 * std::numbers::pi / 180.0,
+         false},
+        {QT_TRANSLATE_NOOP("PosePanel", "±100 mm, ±30 deg"), 100e-3, false, 30.0 * std::numbers::pi / 180.0,
+         false},
+    }};
+    return presets;
+}
+
+PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
+    auto* layout = new QVBoxLayout(this);
+
+    auto* top = new QHBoxLayout;
+    top->addWidget(new QLabel(tr("Range"), this));
+    m_range = new QComboBox(this);
+    m_range->setObjectName(QStringLiteral("poseRange"));
+    m_range->setToolTip(tr("What each slider spans around its centre. The spin boxes accept any value."));
+    for (const RangePreset& preset : rangePresets())
+        m_range->addItem(tr(preset.label));
+    m_range->setCurrentIndex(kDefaultRangePreset);
+    top->addWidget(m_range, 1);
+    layout->addLayout(top);
+
+    static const char* const names[6] = {"x", "y", "z − h", "rx", "ry", "rz"};
+    static const char* const tips[6] = {
+        QT_TRANSLATE_NOOP("PosePanel", "Position of the platform frame's origin along the base x axis."),
+        QT_TRANSLATE_NOOP("PosePanel", "Position of the platform frame's origin along the base y axis."),
+        QT_TRANSLATE_NOOP(
+            "PosePanel",
+            "Height of the platform frame above the home height h (z is absolute: z = h + this)."),
+        QT_TRANSLATE_NOOP("PosePanel", "Rotation about the base x axis (applied first: R = Rz·Ry·Rx)."),
+        QT_TRANSLATE_NOOP("PosePanel", "Rotation about the base y axis (applied second)."),
+        QT_TRANSLATE_NOOP("PosePanel", "Rotation about the base z axis (applied last)."),
+    };
+    auto* grid = new QGridLayout;
+    grid->setColumnStretch(1, 1);
+    for (int k = 0; k < 6; ++k) {
+        Row& row = m_rows[static_cast<std::size_t>(k)];
+        row.label = new QLabel(QString::fromUtf8(names[k]), this);
+        row.label->setToolTip(tr(tips[k]));
+        row.slider = new QSlider(Qt::Horizontal, this);
+        row.slider->setObjectName(QStringLiteral("poseSlider_%1")
+                                      .arg(toQString(kPoseCoordinateNames[static_cast<std::size_t>(k)])));
+        row.slider->setRange(-kHalfPositions, kHalfPositions);
+        row.slider->setPageStep(kHalfPositions / 10);
+        row.slider->setToolTip(tr(tips[k]));
+        row.slider->setMinimumWidth(90);
+        row.spin = new QDoubleSpinBox(this);
+        row.spin->setObjectName(
+            QStringLiteral("poseSpin_%1").arg(toQString(kPoseCoordinateNames[static_cast<std::size_t>(k)])));
+        row.spin->setKeyboardTracking(false);
+        row.spin->setAccelerated(true);
+        row.spin->setToolTip(tr(tips[k]));
+        row.spin->setAlignment(Qt::AlignRight);
+        grid->addWidget(row.label, k, 0);
+        grid->addWidget(row.slider, k, 1);
+        grid->addWidget(row.spin, k, 2);
+
+        Row* r = &row;
+        connect(row.slider, &QSlider::sliderPressed, this,
+                [this, r] { r->gesture = m_document->newGesture(); });
+        connect(row.slider, &QSlider::sliderReleased, this, [r] { r->gesture = 0; });
+        connect(row.slider, &QSlider::valueChanged, this, [this, r, k](int position) {
+            m_document->setPoseCoordinate(k, sliderValue(k, position),
+                                          r->slider->isSliderDown() ? r->gesture : 0);
+        });
+        connect(row.spin, &QDoubleSpinBox::valueChanged, this,
+                [this, k](double shown) { m_document->setPoseCoordinate(k, shown / scale(k)); });
+    }
+    layout->addLayout(grid);
+
+    auto* buttons = new QHBoxLayout;
+    m_home = new QPushButton(tr("Home"), this);
+    m_home->setObjectName(QStringLiteral("poseHome"));
+    m_home->setToolTip(tr("Return to the home pose (0, 0, h, 0, 0, 0) and centre the sliders on it."));
+    m_centre = new QPushButton(tr("Centre"), this);
+    m_centre->setObjectName(QStringLiteral("poseCentre"));
+    m_centre->setToolTip(
+        tr("Centre the slider ranges on the current pose, to explore a small range around it."));
+    buttons->addWidget(m_home);
+    buttons->addWidget(m_centre);
+    buttons->addStretch(1);
+    layout->addLayout(buttons);
+    layout->addStretch(1);
+
+    connect(m_home, &QPushButton::clicked, this, &PosePanel::goHome);
+    connect(m_centre, &QPushButton::clicked, this, &PosePanel::centreRanges);
+    connect(m_range, &QComboBox::currentIndexChanged, this, [this](int index) {
+        applyUnits();
+        refresh();
+        emit rangePresetChanged(index);
+    });
+    connect(m_document, &DesignDocument::poseChanged, this, &PosePanel::refresh);
+    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
+        for (Row& row : m_rows)
+            row.centre = 0.0;
+        refresh();
+    });
+    applyUnits();
+    refresh();
+}
+
+int PosePanel::rangePreset() const {
+    return m_range->currentIndex();
+}
+
+void PosePanel::setRangePreset(int index) {
+    if (index >= 0 && index < m_range->count())
+        m_range->setCurrentIndex(index);
+}
+
+double PosePanel::range(int coordinate) const {
+    const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, rangePreset()))];
+    return isLinear(coordinate) ? preset.linear_range : preset.angular_range;
+}
+
+double PosePanel::scale(int coordinate) const {
+    const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, rangePreset()))];
+    if (isLinear(coordinate))
+        return preset.micrometres ? micrometres().scale : millimetres().scale;
+    return preset.milliradians ? milliradians().scale : degrees().scale;
+}
+
+double PosePanel::sliderValue(int coordinate, int position) const {
+    return m_rows[static_cast<std::size_t>(coordinate)].centre +
+           range(coordinate) * static_cast<double>(position) / kHalfPositions;
+}
+
+void PosePanel::applyUnits() {
+    const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, rangePreset()))];
+    for (int k = 0; k < 6; ++k) {
+        Row& row = m_rows[static_cast<std::size_t>(k)];
+        const bool linear = isLinear(k);
+        const DisplayUnit unit = linear ? (preset.micrometres ? micrometres(2) : millimetres(3))
+                                        : (preset.milliradians ? milliradians(4) : degrees(3));
+        const double limit = (linear ? kLinearLimit : kAngularLimit) * unit.scale;
+        const QSignalBlocker block(row.spin);
+        row.spin->setDecimals(unit.decimals);
+        row.spin->setRange(-limit, limit);
+        row.spin->setSuffix(QStringLiteral(" ") + unit.symbol);
+        row.spin->setSingleStep(range(k) * unit.scale / 100.0);
+    }
+}
+
+void PosePanel::refresh() {
+    const Pose& offset = m_document->poseOffset();
+    for (int k = 0; k < 6; ++k) {
+        Row& row = m_rows[static_cast<std::size_t>(k)];
+        const double position = std::round((offset[k] - row.centre) / range(k) * kHalfPositions);
+        const QSignalBlocker blockSlider(row.slider);
+        const QSignalBlocker blockSpin(row.spin);
+        // Keep the slider where the user holds it: the position maps to this very value.
+        if (!row.slider->isSliderDown())
+            row.slider->setValue(
+                static_cast<int>(std::clamp(position, -1.0 * kHalfPositions, 1.0 * kHalfPositions)));
+        row.spin->setValue(offset[k] * scale(k));
+    }
+}
+
+void PosePanel::centreRanges() {
+    const Pose& offset = m_document->poseOffset();
+    for (int k = 0; k < 6; ++k)
+        m_rows[static_cast<std::size_t>(k)].centre = offset[k];
+    refresh();
+}
+
+void PosePanel::goHome() {
+    for (Row& row : m_rows)
+        row.centre = 0.0;
+    m_document->goHome();
+    refresh();
+}
+
+} // namespace stewart::widgets

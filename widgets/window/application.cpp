@@ -1,0 +1,161 @@
+#include "stewart/widgets/application.h"
+
+#include "measurement.h"
+
+#include "stewart/widgets/main_window.h"
+#include "stewart/widgets/platform_view.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QIcon>
+#include <QImage>
+#include <QTimer>
+
+#include <cstdio>
+#include <cstring>
+
+static void initStewartResources() {
+    Q_INIT_RESOURCE(stewart_icons);
+}
+
+namespace stewart::widgets {
+
+namespace {
+
+bool hasOption(int argc, char** argv, const char* name) {
+    const std::size_t n = std::strlen(name);
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--") == 0)
+            return false;
+        if (std::strncmp(argv[i], name, n) == 0 && (argv[i][n] == '\0' || argv[i][n] == '='))
+            return true;
+    }
+    return false;
+}
+
+bool parseSize(const QString& text, QSize& size) {
+    const QStringList parts = text.split(QLatin1Char('x'));
+    bool okW = false;
+    bool okH = false;
+    if (parts.size() == 2)
+        size = QSize(parts[0].toInt(&okW), parts[1].toInt(&okH));
+    return okW && okH && size.width() >= 200 && size.height() >= 150 && size.width() <= 8192 &&
+           size.height() <= 8192;
+}
+
+void printProblems(const QString& summary, const Problems& problems) {
+    std::fprintf(stderr, "stewart-designer: %s\n", qPrintable(summary));
+    for (const Problem& p : problems)
+        std::fprintf(stderr, "%s\n", formatProblem(p).c_str());
+}
+
+} // namespace
+
+int runStewartDesigner(int argc, char** argv) {
+    QElapsedTimer sinceStart;
+    sinceStart.start();
+
+    // --screenshot renders off screen: the platform must be chosen before QApplication exists.
+    const bool screenshot = hasOption(argc, argv, "--screenshot");
+    if (screenshot && !qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    prepareOpenGLDefaults();
+
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("StewartDesigner"));
+    QApplication::setApplicationName(QStringLiteral("stewart-designer"));
+    QApplication::setApplicationDisplayName(QStringLiteral("Stewart Designer"));
+    QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+    initStewartResources();
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/stewart-designer.svg")));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Design and analysis of Stewart platforms."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption screenshotOption(
+        QStringLiteral("screenshot"), QStringLiteral("Render the main window off screen to PNG and exit."),
+        QStringLiteral("PNG"));
+    const QCommandLineOption sizeOption(
+        QStringLiteral("size"),
+        QStringLiteral("Window size for --screenshot and --measure (default 1500x950)."),
+        QStringLiteral("WxH"), QStringLiteral("1500x950"));
+    const QCommandLineOption measureOption(
+        QStringLiteral("measure"),
+        QStringLiteral(
+            "Print the start-up time to the first 3D frame and slider-to-readout times, then exit."));
+    parser.addOption(screenshotOption);
+    parser.addOption(sizeOption);
+    parser.addOption(measureOption);
+    parser.addPositionalArgument(QStringLiteral("FILE"),
+                                 QStringLiteral("Design file (*.stewart.json) to open."),
+                                 QStringLiteral("[FILE]"));
+    if (!parser.parse(QApplication::arguments())) {
+        std::fprintf(stderr, "stewart-designer: %s\n", qPrintable(parser.errorText()));
+        return 2;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        std::printf("%s", qPrintable(parser.helpText()));
+        return 0;
+    }
+    if (parser.isSet(QStringLiteral("version"))) {
+        std::printf("stewart-designer %s\n", qPrintable(QApplication::applicationVersion()));
+        return 0;
+    }
+    const QStringList files = parser.positionalArguments();
+    if (files.size() > 1) {
+        std::fprintf(stderr, "stewart-designer: at most one FILE, got %lld\n",
+                     static_cast<long long>(files.size()));
+        return 2;
+    }
+    QSize size;
+    if (!parseSize(parser.value(sizeOption), size)) {
+        std::fprintf(stderr, "stewart-designer: --size must be WIDTHxHEIGHT (200x150 to 8192x8192), got %s\n",
+                     qPrintable(parser.value(sizeOption)));
+        return 2;
+    }
+    const bool measure = parser.isSet(measureOption);
+    const bool scripted = screenshot || measure;
+
+    MainWindow::Options options;
+    options.use_settings = !scripted; // scripted runs are reproducible and leave the user's settings alone
+    MainWindow window(options);
+    window.document()->reset(tabletopDesignFile());
+
+    if (scripted && !files.isEmpty()) {
+        const Problems problems = window.document()->open(files.front());
+        if (!problems.empty()) {
+            printProblems(QStringLiteral("“%1” could not be opened.").arg(files.front()), problems);
+            return 3;
+        }
+    }
+
+    if (scripted) {
+        window.resize(size);
+        window.show();
+        if (measure)
+            return runMeasurements(window, sinceStart);
+        waitForFrame(window, 20000);
+        QCoreApplication::processEvents();
+        const QImage image = window.grabWindowImage();
+        const QString path = parser.value(screenshotOption);
+        if (image.isNull() || !image.save(path, "PNG")) {
+            std::fprintf(stderr, "stewart-designer: could not write the screenshot to %s\n",
+                         qPrintable(path));
+            return 1;
+        }
+        return 0;
+    }
+
+    window.show();
+    if (!files.isEmpty()) {
+        // After the window is up, so that a bad file is reported over it (the tabletop design stays open).
+        const QString file = files.front();
+        QTimer::singleShot(0, &window, [&window, file] { window.openFile(file, false); });
+    }
+    return QApplication::exec();
+}
+
+} // namespace stewart::widgets

@@ -1,0 +1,460 @@
+#include "stewart/widgets/main_window.h"
+
+#include "stewart/widgets/design_panel.h"
+#include "stewart/widgets/joints_panel.h"
+#include "stewart/widgets/pose_panel.h"
+#include "stewart/widgets/readouts_panel.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPainter>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTabWidget>
+#include <QToolBar>
+#include <QUndoView>
+
+namespace stewart::widgets {
+
+namespace {
+
+QDockWidget* makeDock(const QString& title, const QString& objectName, QWidget* content, QMainWindow* window,
+                      bool scroll) {
+    auto* dock = new QDockWidget(title, window);
+    dock->setObjectName(objectName);
+    if (scroll) {
+        auto* area = new QScrollArea(dock);
+        area->setWidget(content);
+        area->setWidgetResizable(true);
+        area->setFrameShape(QFrame::NoFrame);
+        area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+        dock->setWidget(area);
+    } else {
+        dock->setWidget(content);
+    }
+    return dock;
+}
+
+QString renderModeText(RenderMode mode) {
+    switch (mode) {
+    case RenderMode::Interactive:
+        return MainWindow::tr("3D: interactive (OpenGL)");
+    case RenderMode::Offscreen:
+        return MainWindow::tr("3D: off-screen rendering");
+    case RenderMode::Unavailable:
+        return MainWindow::tr("3D: unavailable (no OpenGL display)");
+    }
+    return {};
+}
+
+} // namespace
+
+MainWindow::MainWindow() : MainWindow(Options{}) {}
+
+MainWindow::MainWindow(Options options, QWidget* parent)
+    : QMainWindow(parent), m_options(options), m_document(new DesignDocument(this)),
+      m_prompter(makeDialogPrompter()) {
+    setObjectName(QStringLiteral("stewartMainWindow"));
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks |
+                   QMainWindow::AllowNestedDocks);
+    createViews();
+    createDocks();
+    createActions();
+
+    connect(m_document, &DesignDocument::evaluationChanged, this, &MainWindow::updateView);
+    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
+        if (m_view != nullptr)
+            m_view->resetCamera();
+    });
+    connect(m_document, &DesignDocument::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &DesignDocument::modifiedChanged, this, &MainWindow::updateTitle);
+
+    if (m_options.use_settings)
+        readSettings();
+    else
+        resize(1500, 950);
+    updateTitle();
+    updateView();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::setPrompter(std::unique_ptr<Prompter> prompter) {
+    if (prompter)
+        m_prompter = std::move(prompter);
+}
+
+void MainWindow::createViews() {
+    m_views = new QTabWidget(this);
+    m_views->setObjectName(QStringLiteral("views"));
+    m_views->setDocumentMode(true);
+    m_views->setTabBarAutoHide(true); // one view today; the heat map joins it as a second tab
+    m_view = m_options.render_mode ? createPlatformView(m_views, *m_options.render_mode)
+                                   : createPlatformView(m_views);
+    m_view->setObjectName(QStringLiteral("platformView"));
+    m_views->addTab(m_view, tr("3D view"));
+    setCentralWidget(m_views);
+
+    m_renderModeLabel = new QLabel(renderModeText(m_view->renderMode()), this);
+    statusBar()->addPermanentWidget(m_renderModeLabel);
+}
+
+void MainWindow::createDocks() {
+    m_designPanel = new DesignPanel(m_document);
+    m_jointsPanel = new JointsPanel(m_document);
+    m_posePanel = new PosePanel(m_document);
+    m_readoutsPanel = new ReadoutsPanel(m_document);
+    auto* history = new QUndoView(m_document->undoStack());
+    history->setEmptyLabel(tr("<opened>"));
+    history->setObjectName(QStringLiteral("history"));
+
+    auto* designDock = makeDock(tr("Design"), QStringLiteral("designDock"), m_designPanel, this, true);
+    auto* jointsDock = makeDock(tr("Joints"), QStringLiteral("jointsDock"), m_jointsPanel, this, false);
+    auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, this, false);
+    auto* poseDock = makeDock(tr("Pose"), QStringLiteral("poseDock"), m_posePanel, this, false);
+    auto* readoutsDock =
+        makeDock(tr("Readouts"), QStringLiteral("readoutsDock"), m_readoutsPanel, this, true);
+
+    addDockWidget(Qt::LeftDockWidgetArea, designDock);
+    tabifyDockWidget(designDock, jointsDock);
+    tabifyDockWidget(jointsDock, historyDock);
+    designDock->raise();
+    addDockWidget(Qt::RightDockWidgetArea, poseDock);
+    addDockWidget(Qt::RightDockWidgetArea, readoutsDock);
+    splitDockWidget(poseDock, readoutsDock, Qt::Vertical);
+    resizeDocks({designDock, poseDock}, {400, 430}, Qt::Horizontal);
+    resizeDocks({poseDock, readoutsDock}, {260, 640}, Qt::Vertical);
+
+    connect(m_designPanel, &DesignPanel::problemReported, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+    connect(m_jointsPanel, &JointsPanel::problemReported, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+    connect(m_posePanel, &PosePanel::rangePresetChanged, this, [this](int index) {
+        if (m_options.use_settings)
+            QSettings().setValue(QStringLiteral("pose/rangePreset"), index);
+    });
+}
+
+void MainWindow::createActions() {
+    auto icon = [this](const char* theme, QStyle::StandardPixmap fallback) {
+        return QIcon::fromTheme(QLatin1String(theme), style()->standardIcon(fallback));
+    };
+    auto add = [this](QMenu* menu, const QString& text, const QString& name, const QKeySequence& keys,
+                      const QString& tip) {
+        auto* action = new QAction(text, this);
+        action->setObjectName(name);
+        action->setShortcut(keys);
+        action->setStatusTip(tip);
+        menu->addAction(action);
+        return action;
+    };
+
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* newAction = add(file, tr("&New"), QStringLiteral("actionNew"), QKeySequence::New,
+                             tr("Start a new design from the study's tabletop platform"));
+    newAction->setIcon(icon("document-new", QStyle::SP_FileIcon));
+    connect(newAction, &QAction::triggered, this, &MainWindow::newDocument);
+    QAction* openAction =
+        add(file, tr("&Open…"), QStringLiteral("actionOpen"), QKeySequence::Open, tr("Open a design file"));
+    openAction->setIcon(icon("document-open", QStyle::SP_DialogOpenButton));
+    connect(openAction, &QAction::triggered, this, &MainWindow::open);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
+    QAction* saveAction = add(file, tr("&Save"), QStringLiteral("actionSave"), QKeySequence::Save,
+                              tr("Save the design to its file"));
+    saveAction->setIcon(icon("document-save", QStyle::SP_DialogSaveButton));
+    connect(saveAction, &QAction::triggered, this, &MainWindow::save);
+    QAction* saveAsAction = add(file, tr("Save &As…"), QStringLiteral("actionSaveAs"), QKeySequence::SaveAs,
+                                tr("Save the design to a new file"));
+    connect(saveAsAction, &QAction::triggered, this, &MainWindow::saveAs);
+    QAction* revertAction = add(file, tr("Re&vert"), QStringLiteral("actionRevert"), QKeySequence(),
+                                tr("Discard the changes and read the file again"));
+    connect(revertAction, &QAction::triggered, this, &MainWindow::revert);
+    auto updateRevert = [this, revertAction] {
+        revertAction->setEnabled(!m_document->filePath().isEmpty() && m_document->isModified());
+    };
+    connect(m_document, &DesignDocument::modifiedChanged, this, updateRevert);
+    connect(m_document, &DesignDocument::filePathChanged, this, updateRevert);
+    updateRevert();
+    file->addSeparator();
+    QAction* quitAction =
+        add(file, tr("&Quit"), QStringLiteral("actionQuit"), QKeySequence::Quit, tr("Close the window"));
+    connect(quitAction, &QAction::triggered, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undoAction = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    undoAction->setObjectName(QStringLiteral("actionUndo"));
+    undoAction->setShortcut(QKeySequence::Undo);
+    undoAction->setIcon(icon("edit-undo", QStyle::SP_ArrowBack));
+    QAction* redoAction = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    redoAction->setObjectName(QStringLiteral("actionRedo"));
+    redoAction->setShortcut(QKeySequence::Redo);
+    redoAction->setIcon(icon("edit-redo", QStyle::SP_ArrowForward));
+    edit->addAction(undoAction);
+    edit->addAction(redoAction);
+    edit->addSeparator();
+    QAction* homeAction = add(edit, tr("&Home pose"), QStringLiteral("actionHome"),
+                              QKeySequence(tr("Ctrl+H")), tr("Return the platform to its home pose"));
+    connect(homeAction, &QAction::triggered, m_posePanel, &PosePanel::goHome);
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    QToolBar* fileBar = addToolBar(tr("File"));
+    fileBar->setObjectName(QStringLiteral("fileToolBar"));
+    fileBar->addAction(newAction);
+    fileBar->addAction(openAction);
+    fileBar->addAction(saveAction);
+    fileBar->addSeparator();
+    fileBar->addAction(undoAction);
+    fileBar->addAction(redoAction);
+    QToolBar* cameraBar = addToolBar(tr("Camera"));
+    cameraBar->setObjectName(QStringLiteral("cameraToolBar"));
+    cameraBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    struct Preset {
+        QString text;
+        const char* name;
+        CameraPreset preset;
+        QKeySequence keys;
+    };
+    const Preset presets[] = {
+        {tr("Isometric"), "actionCameraIsometric", CameraPreset::Isometric, QKeySequence(tr("Ctrl+1"))},
+        {tr("Top"), "actionCameraTop", CameraPreset::Top, QKeySequence(tr("Ctrl+2"))},
+        {tr("Front"), "actionCameraFront", CameraPreset::Front, QKeySequence(tr("Ctrl+3"))},
+        {tr("Side"), "actionCameraSide", CameraPreset::Side, QKeySequence(tr("Ctrl+4"))},
+    };
+    for (const Preset& p : presets) {
+        QAction* a = add(m_viewMenu, p.text, QLatin1String(p.name), p.keys,
+                         tr("Look at the platform: %1").arg(p.text));
+        const CameraPreset preset = p.preset;
+        connect(a, &QAction::triggered, this, [this, preset] { m_view->setCameraPreset(preset); });
+        cameraBar->addAction(a);
+    }
+    QAction* resetAction = add(m_viewMenu, tr("&Reset camera"), QStringLiteral("actionResetCamera"),
+                               QKeySequence(tr("Ctrl+0")), tr("Fit the platform in the view"));
+    connect(resetAction, &QAction::triggered, this, [this] { m_view->resetCamera(); });
+    cameraBar->addAction(resetAction);
+    m_viewMenu->addSeparator();
+    QMenu* panels = m_viewMenu->addMenu(tr("&Panels"));
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        panels->addAction(dock->toggleViewAction());
+    panels->addSeparator();
+    panels->addAction(fileBar->toggleViewAction());
+    panels->addAction(cameraBar->toggleViewAction());
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* about = add(help, tr("&About Stewart Designer"), QStringLiteral("actionAbout"), QKeySequence(),
+                         tr("About this application"));
+    connect(about, &QAction::triggered, this, [this] {
+        QMessageBox::about(
+            this, tr("About Stewart Designer"),
+            tr("<b>Stewart Designer %1</b><p>Design and analysis of Stewart platforms, after "
+               "L. Singer's design study of a tabletop platform for a small optic suspension.</p>")
+                .arg(QApplication::applicationVersion()));
+    });
+    updateRecentMenu();
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(tr("%1[*] — %2 — Stewart Designer")
+                       .arg(m_document->displayName(), QString::fromStdString(m_document->design().name)));
+    setWindowModified(m_document->isModified());
+    setWindowFilePath(m_document->filePath());
+}
+
+void MainWindow::updateView() {
+    if (m_view == nullptr)
+        return;
+    m_view->showState(m_document->design(), m_document->evaluation().legs, m_document->violatedLegs());
+    // The name is part of the title.
+    updateTitle();
+}
+
+bool MainWindow::maybeSave() {
+    if (!m_document->isModified())
+        return true;
+    switch (m_prompter->askToSaveChanges(this, m_document->displayName())) {
+    case Prompter::SaveChoice::Save:
+        return save();
+    case Prompter::SaveChoice::Discard:
+        return true;
+    case Prompter::SaveChoice::Cancel:
+        return false;
+    }
+    return false;
+}
+
+void MainWindow::newDocument() {
+    if (!maybeSave())
+        return;
+    m_document->reset(tabletopDesignFile());
+    statusBar()->showMessage(tr("New design from the study's tabletop platform"), 5000);
+}
+
+void MainWindow::open() {
+    if (!maybeSave())
+        return;
+    const QString path = m_prompter->fileToOpen(this, startFolder());
+    if (!path.isEmpty())
+        openFile(path, false);
+}
+
+bool MainWindow::openFile(const QString& path, bool ask) {
+    if (ask && !maybeSave())
+        return false;
+    const Problems problems = m_document->open(path);
+    if (!problems.empty()) {
+        reportProblems(tr("“%1” could not be opened; the current design is unchanged.").arg(path), problems);
+        return false;
+    }
+    addRecentFile(m_document->filePath());
+    statusBar()->showMessage(tr("Opened %1").arg(m_document->filePath()), 5000);
+    return true;
+}
+
+bool MainWindow::save() {
+    if (m_document->filePath().isEmpty())
+        return saveAs();
+    const Problems problems = m_document->save();
+    if (!problems.empty()) {
+        reportProblems(tr("The design could not be saved."), problems);
+        return false;
+    }
+    addRecentFile(m_document->filePath());
+    statusBar()->showMessage(tr("Saved %1").arg(m_document->filePath()), 5000);
+    return true;
+}
+
+bool MainWindow::saveAs() {
+    QString suggestion = m_document->filePath();
+    if (suggestion.isEmpty())
+        suggestion = QDir(startFolder()).filePath(QStringLiteral("design.stewart.json"));
+    const QString path = m_prompter->fileToSave(this, suggestion);
+    if (path.isEmpty())
+        return false;
+    const Problems problems = m_document->saveAs(path);
+    if (!problems.empty()) {
+        reportProblems(tr("The design could not be saved to “%1”.").arg(path), problems);
+        return false;
+    }
+    addRecentFile(m_document->filePath());
+    statusBar()->showMessage(tr("Saved %1").arg(m_document->filePath()), 5000);
+    return true;
+}
+
+void MainWindow::revert() {
+    if (m_document->filePath().isEmpty())
+        return;
+    if (m_document->isModified() && !m_prompter->confirmRevert(this, m_document->displayName()))
+        return;
+    const Problems problems = m_document->revert();
+    if (!problems.empty())
+        reportProblems(tr("The file could not be read again; the current design is unchanged."), problems);
+}
+
+void MainWindow::clearRecentFiles() {
+    m_recentFiles.clear();
+    if (m_options.use_settings)
+        QSettings().setValue(QStringLiteral("recentFiles"), m_recentFiles);
+    updateRecentMenu();
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    if (path.isEmpty())
+        return;
+    m_recentFiles.removeAll(path);
+    m_recentFiles.prepend(path);
+    while (m_recentFiles.size() > kMaxRecentFiles)
+        m_recentFiles.removeLast();
+    if (m_options.use_settings) {
+        QSettings settings;
+        settings.setValue(QStringLiteral("recentFiles"), m_recentFiles);
+        settings.setValue(QStringLiteral("files/lastFolder"), QFileInfo(path).absolutePath());
+    }
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+    m_recentMenu->clear();
+    int number = 1;
+    for (const QString& path : m_recentFiles) {
+        QAction* a =
+            m_recentMenu->addAction(QStringLiteral("&%1 %2").arg(number++).arg(QFileInfo(path).fileName()));
+        a->setToolTip(path);
+        a->setStatusTip(path);
+        connect(a, &QAction::triggered, this, [this, path] { openFile(path); });
+    }
+    if (!m_recentFiles.isEmpty())
+        m_recentMenu->addSeparator();
+    QAction* clear = m_recentMenu->addAction(tr("&Clear list"));
+    clear->setObjectName(QStringLiteral("actionClearRecent"));
+    clear->setEnabled(!m_recentFiles.isEmpty());
+    connect(clear, &QAction::triggered, this, &MainWindow::clearRecentFiles);
+    m_recentMenu->setEnabled(true);
+}
+
+void MainWindow::reportProblems(const QString& summary, const Problems& problems) {
+    statusBar()->showMessage(summary, 10000);
+    m_prompter->showProblems(this, summary, formatProblems(problems));
+}
+
+QString MainWindow::startFolder() const {
+    if (!m_document->filePath().isEmpty())
+        return QFileInfo(m_document->filePath()).absolutePath();
+    if (m_options.use_settings) {
+        const QString last = QSettings().value(QStringLiteral("files/lastFolder")).toString();
+        if (!last.isEmpty())
+            return last;
+    }
+    return QDir::homePath();
+}
+
+void MainWindow::readSettings() {
+    QSettings settings;
+    m_recentFiles = settings.value(QStringLiteral("recentFiles")).toStringList();
+    updateRecentMenu();
+    m_posePanel->setRangePreset(
+        settings.value(QStringLiteral("pose/rangePreset"), PosePanel::kDefaultRangePreset).toInt());
+    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
+        resize(1500, 950);
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+}
+
+void MainWindow::writeSettings() const {
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("recentFiles"), m_recentFiles);
+    settings.setValue(QStringLiteral("pose/rangePreset"), m_posePanel->rangePreset());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    if (m_options.use_settings)
+        writeSettings();
+    event->accept();
+}
+
+QImage MainWindow::grabWindowImage() {
+    QImage image = grab().toImage();
+    if (m_view != nullptr && m_view->isVisible() && m_view->renderMode() != RenderMode::Unavailable) {
+        const QImage view = m_view->renderImage();
+        if (!view.isNull()) {
+            QPainter painter(&image);
+            painter.drawImage(QRect(m_view->mapTo(this, QPoint(0, 0)), m_view->size()), view);
+        }
+    }
+    return image;
+}
+
+} // namespace stewart::widgets

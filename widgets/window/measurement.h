@@ -1,0 +1,18 @@
+#pragma once
+//! `stewart-designer --measure`: times the path from a slider change to updated readouts and to the next
+//! rendered 3D frame over a scripted drag, and the start-up time to the first frame. Printed, never asserted.
+
+#include <QElapsedTimer>
+
+namespace stewart::widgets {
+
+class MainWindow;
+
+//! Wait until the 3D view has rendered a frame (or `timeout_ms` passed). True when one was rendered.
+bool waitForFrame(MainWindow& window, int timeout_ms);
+
+//! Run the measurements on a shown window and print them on stdout; `since_start` started in main(). Returns
+//! 0.
+int runMeasurements(MainWindow& window, const QElapsedTimer& since_start);
+
+} // namespace stewart::widgets
