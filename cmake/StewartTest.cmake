@@ -4,6 +4,8 @@
 function(stewart_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
+  # QtTest classes are QObjects: moc must run on the test sources.
+  set_target_properties(${T_NAME} PROPERTIES AUTOMOC ON)
   target_link_libraries(${T_NAME} PRIVATE Qt6::Test ${T_LIBS})
   target_compile_definitions(${T_NAME} PRIVATE
     STEWART_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -176,6 +176,21 @@ Result<DesignFile> parseDesign(std::string_view text, const std::string& source)
         p.message = "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
         result.problems.push_back(p);
         return result;
+    } catch (const Json::exception& e) {
+        // A number too large for a double ("1e999") is reported without a position: find its token.
+        Problem p{source, "", "", 0, 0};
+        std::string what = e.what();
+        const auto open = what.find('\''), close = what.rfind('\'');
+        if (open != std::string::npos && close > open) {
+            const auto at = text.find(what.substr(open + 1, close - open - 1));
+            if (at != std::string_view::npos)
+                locate(text, at, p.line, p.column);
+        }
+        const auto bracket = what.find("] ");
+        p.message = "invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)) +
+                    " (a number must be finite and within ±1.8e308)";
+        result.problems.push_back(p);
+        return result;
     }
 
     Reader r(root, source);
