@@ -1,0 +1,35 @@
+#pragma once
+//! Fast condition numbers of J' for workspace maps and integrals: the same definitions as the core's
+//! evaluatePose (stewart/jacobian.h), specialised for 6×6 matrices and written without heap allocation.
+//!
+//! - 1/κ_F = 1/(‖A‖_F ‖A⁻¹‖_F) from a Gauss–Jordan inverse with partial pivoting. Its pivots are those of
+//!   the core's PartialPivLU, so the singular test (an exactly zero pivot, or 1/κ_F below
+//!   kSingularReciprocalCondition) decides the same way.
+//! - 1/κ_2 = σ_min/σ_max from the extreme eigenvalues of AᵀA: Householder tridiagonalisation, then Newton's
+//!   method on the characteristic polynomial from outside the spectrum (monotone for a polynomial with real
+//!   roots), with a Sturm-guarded double step for clustered eigenvalues. As in the core, this is used only
+//!   below κ_F = kEigenSingularValueConditionLimit (relative error ~ ε κ²); above it the core's Jacobi SVD.
+
+#include "stewart/types.h"
+
+namespace stewart::workspace {
+
+//! What `frobeniusCondition` finds.
+struct FrobeniusCondition {
+    double inverse_condition_number = 0.0; //!< 1/κ_F ∈ [0, 1/6]; 0 when singular [unitless]
+    double determinant = 0.0;              //!< det A (signed) [unit of A⁶]
+    bool singular = true;                  //!< as PoseEvaluation::singular
+};
+
+//! 1/κ_F and det of a 6×6 matrix. No allocation.
+FrobeniusCondition frobeniusCondition(const Matrix6& A);
+
+//! 1/κ_2 = σ_min/σ_max ∈ [0, 1] of a 6×6 matrix whose 1/κ_F is `inverse_condition_frobenius` (from
+//! frobeniusCondition; 0 means singular and gives 0). No allocation.
+double inverseConditionNumber2(const Matrix6& A, double inverse_condition_frobenius);
+
+//! Smallest and largest eigenvalue of a symmetric positive semi-definite 6×6 matrix (only its lower
+//! triangle is read), relative error ~ ε λ_max/λ_min. first = λ_min, second = λ_max.
+std::pair<double, double> extremeEigenvalues(const Matrix6& symmetric);
+
+} // namespace stewart::workspace

@@ -1,0 +1,196 @@
+#include "stewart/workspace/cell.h"
+
+#include "stewart/workspace/conditioning.h"
+#include "stewart/workspace/interference.h"
+
+#include <cmath>
+#include <limits>
+
+namespace stewart::workspace {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+} // namespace
+
+std::string_view metricName(MapMetric metric) {
+    switch (metric) {
+    case MapMetric::InverseConditionNumber2:
+        return "inverse_condition_number_2";
+    case MapMetric::InverseConditionNumberFrobenius:
+        return "inverse_condition_number_frobenius";
+    case MapMetric::DetWeightedJacobian:
+        return "det_weighted_jacobian";
+    case MapMetric::ActuatorForceBox:
+        return "actuator_force_box";
+    case MapMetric::ActuatorForceBall:
+        return "actuator_force_ball";
+    case MapMetric::StrokeUsed:
+        return "stroke_used";
+    case MapMetric::LegClearance:
+        return "leg_clearance";
+    }
+    return "";
+}
+
+std::string_view metricUnit(MapMetric metric) {
+    switch (metric) {
+    case MapMetric::ActuatorForceBox:
+    case MapMetric::ActuatorForceBall:
+        return "N";
+    case MapMetric::LegClearance:
+        return "m";
+    default:
+        return "";
+    }
+}
+
+std::optional<MapMetric> metricFromName(std::string_view name) {
+    for (MapMetric m : kMapMetrics)
+        if (metricName(m) == name)
+            return m;
+    return std::nullopt;
+}
+
+std::string_view reasonName(Reason reason) {
+    switch (reason) {
+    case kInvalidDesign:
+        return "invalid_design";
+    case kLegTooShort:
+        return "leg_too_short";
+    case kLegTooLong:
+        return "leg_too_long";
+    case kJointAngle:
+        return "joint_angle";
+    case kLegInterference:
+        return "leg_interference";
+    case kSingular:
+        return "singular";
+    case kReachable:
+        return "";
+    }
+    return "";
+}
+
+Reason primaryReason(ReasonMask mask) {
+    for (Reason r : kReasons)
+        if (mask & r)
+            return r;
+    return kReachable;
+}
+
+CellWorkspace::CellWorkspace() {
+    violations.reserve(4 * kLegCount); // at most four limits per leg: no allocation per cell
+}
+
+void prepareDesign(const Design& design, CellWorkspace& ws) {
+    ws.requirement = wrenchRequirement(design.payload, design.requirements);
+}
+
+namespace {
+
+ReasonMask limitReasons(const Design& design, CellWorkspace& ws) {
+    PoseEvaluation& e = ws.evaluation;
+    ws.violations.clear();
+    collectViolations(design, e.legs, ws.violations);
+    e.violation_count = static_cast<int>(ws.violations.size());
+    ReasonMask mask = kReachable;
+    for (const Violation& v : ws.violations) {
+        switch (v.kind) {
+        case LimitKind::LegLengthMin:
+            mask |= kLegTooShort;
+            break;
+        case LimitKind::LegLengthMax:
+            mask |= kLegTooLong;
+            break;
+        case LimitKind::BaseJointAngle:
+        case LimitKind::PlatformJointAngle:
+            mask |= kJointAngle;
+            break;
+        }
+    }
+    return mask;
+}
+
+//! Kinematics, limits, J, J' and 1/κ_F: everything but the metric. Leaves ws.evaluation filled as
+//! evaluatePose(..., Frobenius) would, with the fast 6×6 condition number.
+ReasonMask evaluateCommon(const Design& design, const Pose& pose, CellWorkspace& ws, bool need_clearance) {
+    PoseEvaluation& e = ws.evaluation;
+    inverseKinematics(design, pose, e.legs);
+    ReasonMask mask = limitReasons(design, ws);
+    jacobian(e.legs, e.jacobian);
+    weightedJacobian(e.jacobian, design.weighting_length, e.weighted_jacobian);
+    const FrobeniusCondition c = frobeniusCondition(e.weighted_jacobian);
+    e.det_weighted_jacobian = c.determinant;
+    e.singular = c.singular;
+    e.inverse_condition_number_frobenius = c.inverse_condition_number;
+    e.inverse_condition_number_2 = 0.0;
+    if (c.singular)
+        mask |= kSingular;
+    if (need_clearance || design.limits.leg_diameter > 0.0) {
+        ws.leg_clearance = legClearance(design, e.legs).distance;
+        if (ws.leg_clearance < design.limits.leg_diameter)
+            mask |= kLegInterference;
+    }
+    return mask;
+}
+
+} // namespace
+
+CellValue evaluateCell(const Design& design, const Pose& pose, MapMetric metric, CellWorkspace& ws) {
+    CellValue out;
+    out.reasons = evaluateCommon(design, pose, ws, metric == MapMetric::LegClearance);
+    PoseEvaluation& e = ws.evaluation;
+    switch (metric) {
+    case MapMetric::InverseConditionNumber2:
+        e.inverse_condition_number_2 =
+            inverseConditionNumber2(e.weighted_jacobian, e.inverse_condition_number_frobenius);
+        out.value = e.inverse_condition_number_2;
+        break;
+    case MapMetric::InverseConditionNumberFrobenius:
+        out.value = e.inverse_condition_number_frobenius;
+        break;
+    case MapMetric::DetWeightedJacobian:
+        out.value = std::abs(e.det_weighted_jacobian);
+        break;
+    case MapMetric::ActuatorForceBox:
+    case MapMetric::ActuatorForceBall: {
+        const auto peak = e.singular ? std::nullopt : actuatorForcePeak(e.jacobian, ws.requirement);
+        out.value =
+            !peak ? kNaN : (metric == MapMetric::ActuatorForceBox ? peak->combined_box : peak->combined_ball);
+        break;
+    }
+    case MapMetric::StrokeUsed:
+        out.value = strokeFraction(design, e.legs).maxCoeff();
+        break;
+    case MapMetric::LegClearance:
+        out.value = ws.leg_clearance;
+        break;
+    }
+    return out;
+}
+
+ReasonMask evaluateReachability(const Design& design, const Pose& pose, CellWorkspace& ws,
+                                bool with_condition_2) {
+    const ReasonMask mask = evaluateCommon(design, pose, ws, false);
+    if (with_condition_2)
+        ws.evaluation.inverse_condition_number_2 = inverseConditionNumber2(
+            ws.evaluation.weighted_jacobian, ws.evaluation.inverse_condition_number_frobenius);
+    return mask;
+}
+
+bool crossFieldValid(const Design& design) {
+    // The cross-field checks of validate() (design.cpp); per-field ranges are checked once per map axis.
+    if (!(design.limits.leg_length_min < design.limits.leg_length_max))
+        return false;
+    for (const Joints* joints : {&design.base_joints, &design.platform_joints}) {
+        if (!joints->allFinite())
+            return false;
+        for (int i = 0; i < kLegCount; ++i)
+            for (int j = i + 1; j < kLegCount; ++j)
+                if ((joints->col(i) - joints->col(j)).norm() < kCoincidentJointDistance)
+                    return false;
+    }
+    return true;
+}
+
+} // namespace stewart::workspace

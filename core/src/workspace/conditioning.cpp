@@ -1,0 +1,238 @@
+#include "stewart/workspace/conditioning.h"
+
+#include "stewart/jacobian.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace stewart::workspace {
+
+namespace {
+constexpr int n = 6;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+} // namespace
+
+FrobeniusCondition frobeniusCondition(const Matrix6& A) {
+    // Gauss–Jordan on [A | I] with row pivoting: the pivots are those of partial-pivoting LU, and the right
+    // half ends as A⁻¹ (row swaps included), whose Frobenius norm is all that is needed.
+    double m[n][n];
+    double x[n][n];
+    double norm2 = 0.0;
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) {
+            m[r][c] = A(r, c);
+            x[r][c] = r == c ? 1.0 : 0.0;
+            norm2 += m[r][c] * m[r][c];
+        }
+    FrobeniusCondition out;
+    double det = 1.0;
+    for (int k = 0; k < n; ++k) {
+        int p = k;
+        double best = std::abs(m[k][k]);
+        for (int i = k + 1; i < n; ++i)
+            if (std::abs(m[i][k]) > best)
+                best = std::abs(m[i][k]), p = i;
+        if (!(best > 0.0)) { // an exactly zero pivot (or NaN): singular, as in evaluatePose
+            out.determinant = 0.0;
+            return out;
+        }
+        if (p != k) {
+            for (int c = 0; c < n; ++c) {
+                std::swap(m[p][c], m[k][c]);
+                std::swap(x[p][c], x[k][c]);
+            }
+            det = -det;
+        }
+        const double pivot = m[k][k];
+        det *= pivot;
+        const double inv = 1.0 / pivot;
+        for (int c = k + 1; c < n; ++c)
+            m[k][c] *= inv;
+        for (int c = 0; c < n; ++c)
+            x[k][c] *= inv;
+        for (int i = 0; i < n; ++i) {
+            if (i == k)
+                continue;
+            const double f = m[i][k];
+            for (int c = k + 1; c < n; ++c)
+                m[i][c] -= f * m[k][c];
+            for (int c = 0; c < n; ++c)
+                x[i][c] -= f * x[k][c];
+        }
+    }
+    out.determinant = det;
+    if (!std::isfinite(det))
+        return out;
+    double inverse2 = 0.0;
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c)
+            inverse2 += x[r][c] * x[r][c];
+    const double inverse_norm = std::sqrt(inverse2);
+    const double rcond =
+        (inverse_norm > 0.0 && std::isfinite(inverse_norm)) ? 1.0 / (std::sqrt(norm2) * inverse_norm) : 0.0;
+    out.singular = !(rcond >= kSingularReciprocalCondition);
+    out.inverse_condition_number = out.singular ? 0.0 : rcond;
+    return out;
+}
+
+namespace {
+
+//! Symmetric tridiagonal matrix: diagonal d[0..5], off-diagonal e[0..4].
+struct Tridiagonal {
+    double d[n];
+    double e[n - 1];
+};
+
+//! Householder reduction of a symmetric 6×6 matrix (lower triangle read) to tridiagonal form.
+Tridiagonal tridiagonalize(const Matrix6& S) {
+    double a[n][n];
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c <= r; ++c)
+            a[r][c] = a[c][r] = S(r, c);
+    Tridiagonal t{};
+    for (int k = 0; k < n - 2; ++k) {
+        const int m = n - k - 1; // length of the column below the diagonal
+        double v[n] = {};
+        double tail = 0.0;
+        for (int i = 0; i < m; ++i)
+            v[i] = a[k + 1 + i][k];
+        for (int i = 1; i < m; ++i)
+            tail += v[i] * v[i];
+        t.d[k] = a[k][k];
+        if (tail == 0.0) {
+            t.e[k] = v[0];
+            continue;
+        }
+        const double alpha = -std::copysign(std::sqrt(v[0] * v[0] + tail), v[0]);
+        v[0] -= alpha;
+        const double vv = v[0] * v[0] + tail;
+        const double beta = 2.0 / vv;
+        t.e[k] = alpha;
+        // B ← H B H on the trailing block, with H = I − β v vᵀ: p = β B v, w = p − (β/2)(pᵀv) v.
+        double p[n] = {};
+        for (int i = 0; i < m; ++i) {
+            double s = 0.0;
+            for (int j = 0; j < m; ++j)
+                s += a[k + 1 + i][k + 1 + j] * v[j];
+            p[i] = beta * s;
+        }
+        double pv = 0.0;
+        for (int i = 0; i < m; ++i)
+            pv += p[i] * v[i];
+        const double K = 0.5 * beta * pv;
+        for (int i = 0; i < m; ++i)
+            p[i] -= K * v[i];
+        for (int i = 0; i < m; ++i)
+            for (int j = 0; j <= i; ++j) {
+                const double value = a[k + 1 + i][k + 1 + j] - v[i] * p[j] - p[i] * v[j];
+                a[k + 1 + i][k + 1 + j] = a[k + 1 + j][k + 1 + i] = value;
+            }
+    }
+    t.d[n - 2] = a[n - 2][n - 2];
+    t.d[n - 1] = a[n - 1][n - 1];
+    t.e[n - 2] = a[n - 1][n - 2];
+    return t;
+}
+
+//! Extreme eigenvalue of the unreduced block d[0..m-1], e2[0..m-2] (squared off-diagonals) by Laguerre's
+//! method from `start`, outside the spectrum on the side of the wanted eigenvalue. For a polynomial with
+//! real roots the iterates approach the nearest root monotonically (cubically for a simple root).
+double laguerreExtreme(const double* d, const double* e2, int m, double start) {
+    double x = start;
+    double last_step = std::numeric_limits<double>::infinity();
+    for (int iteration = 0; iteration < 80; ++iteration) {
+        double p0 = 1.0, p1 = x - d[0];
+        double q0 = 0.0, q1 = 1.0; // p'
+        double r0 = 0.0, r1 = 0.0; // p''
+        for (int k = 1; k < m; ++k) {
+            const double a = x - d[k];
+            const double p2 = a * p1 - e2[k - 1] * p0;
+            const double q2 = p1 + a * q1 - e2[k - 1] * q0;
+            const double r2 = 2.0 * q1 + a * r1 - e2[k - 1] * r0;
+            p0 = p1, p1 = p2, q0 = q1, q1 = q2, r0 = r1, r1 = r2;
+        }
+        if (p1 == 0.0 || !std::isfinite(p1))
+            break;
+        const double G = q1 / p1;
+        const double H = G * G - r1 / p1;
+        const double disc = std::max(0.0, (m - 1) * (m * H - G * G));
+        const double denominator = G + std::copysign(std::sqrt(disc), G);
+        if (denominator == 0.0 || !std::isfinite(denominator))
+            break;
+        const double step = m / denominator;
+        // Monotone in exact arithmetic: a step that stops shrinking is rounding noise.
+        if (!(std::abs(step) < last_step))
+            break;
+        x -= step;
+        last_step = std::abs(step);
+        if (last_step <= 2.0 * kEps * std::max(1.0, std::abs(x)))
+            break;
+    }
+    return x;
+}
+
+} // namespace
+
+std::pair<double, double> extremeEigenvalues(const Matrix6& symmetric) {
+    Tridiagonal t = tridiagonalize(symmetric);
+    // Scale so the spectrum lies in [−1, 1] (Gershgorin): no overflow in the recurrences, absolute
+    // tolerances in units of ‖T‖.
+    double scale = 0.0;
+    for (int k = 0; k < n; ++k)
+        scale = std::max(scale, std::abs(t.d[k]) + (k > 0 ? std::abs(t.e[k - 1]) : 0.0) +
+                                    (k < n - 1 ? std::abs(t.e[k]) : 0.0));
+    if (!(scale > 0.0) || !std::isfinite(scale))
+        return {0.0, 0.0};
+    double d[n], e2[n - 1];
+    for (int k = 0; k < n; ++k)
+        d[k] = t.d[k] / scale;
+    for (int k = 0; k < n - 1; ++k)
+        e2[k] = (t.e[k] / scale) * (t.e[k] / scale);
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    // Split where an off-diagonal is negligible: each block is unreduced, so its eigenvalues are simple.
+    int begin = 0;
+    for (int k = 0; k < n; ++k) {
+        const bool split =
+            k == n - 1 || std::abs(t.e[k]) / scale <= kEps * (std::abs(d[k]) + std::abs(d[k + 1]));
+        if (!split)
+            continue;
+        const int m = k - begin + 1;
+        if (m == 1) {
+            lo = std::min(lo, d[begin]);
+            hi = std::max(hi, d[begin]);
+        } else {
+            double g_lo = std::numeric_limits<double>::infinity(), g_hi = -g_lo;
+            for (int i = begin; i <= k; ++i) {
+                const double radius =
+                    (i > begin ? std::sqrt(e2[i - 1]) : 0.0) + (i < k ? std::sqrt(e2[i]) : 0.0);
+                g_lo = std::min(g_lo, d[i] - radius);
+                g_hi = std::max(g_hi, d[i] + radius);
+            }
+            const double margin = 4.0 * kEps;
+            hi = std::max(hi, laguerreExtreme(d + begin, e2 + begin, m, g_hi + margin));
+            lo = std::min(lo, laguerreExtreme(d + begin, e2 + begin, m, g_lo - margin));
+        }
+        begin = k + 1;
+    }
+    return {lo * scale, hi * scale};
+}
+
+double inverseConditionNumber2(const Matrix6& A, double inverse_condition_frobenius) {
+    if (!(inverse_condition_frobenius > 0.0))
+        return 0.0;
+    if (inverse_condition_frobenius > 1.0 / kEigenSingularValueConditionLimit) {
+        Matrix6 gram;
+        gram.noalias() = A.transpose() * A;
+        const auto [lo, hi] = extremeEigenvalues(gram);
+        if (!(hi > 0.0))
+            return 0.0;
+        return std::sqrt(std::max(lo, 0.0) / hi);
+    }
+    const Vector6 sv = singularValues(A); // the core's Jacobi SVD: relative error ~ ε κ near singularity
+    return sv[0] > 0.0 ? sv[5] / sv[0] : 0.0;
+}
+
+} // namespace stewart::workspace

@@ -1,0 +1,60 @@
+#pragma once
+// Private to the workspace module: randomised-QMC sampling of a box on a WorkerPool, reproducible whatever
+// the number of workers (fixed chunks, reduced in order).
+
+#include "stewart/workspace/parallel.h"
+#include "stewart/workspace/sampling.h"
+
+#include <atomic>
+#include <cstdint>
+#include <stop_token>
+#include <vector>
+
+namespace stewart::workspace::detail {
+
+inline constexpr std::int64_t kChunk = 256;
+
+//! For each replica r, points index first .. first+count-1 of its shifted Halton sequence in [0,1)^dim:
+//! visit(worker, u, acc) accumulates into an Acc (which has `void add(const Acc&)`). Returns one Acc per
+//! replica; `stopped` is set (and the result incomplete) when the stop token fires.
+template <class Acc, class Visit>
+std::vector<Acc> sampleReplicas(WorkerPool& pool, int dim,
+                                const std::vector<std::array<double, kMaxSamplingDimension>>& shifts,
+                                std::uint64_t first, std::int64_t count, const std::stop_token& stop,
+                                bool& stopped, Visit&& visit) {
+    const std::int64_t chunks = (count + kChunk - 1) / kChunk;
+    const std::int64_t replicas = static_cast<std::int64_t>(shifts.size());
+    const std::int64_t tasks = chunks * replicas;
+    std::vector<Acc> partial(static_cast<size_t>(tasks));
+    std::atomic<std::int64_t> next{0};
+    std::atomic<bool> halt{false};
+    pool.run([&](int worker) {
+        double u[kMaxSamplingDimension];
+        while (true) {
+            const std::int64_t task = next.fetch_add(1, std::memory_order_relaxed);
+            if (task >= tasks)
+                return;
+            if (stop.stop_requested()) {
+                halt.store(true);
+                return;
+            }
+            const std::int64_t replica = task / chunks;
+            const std::int64_t chunk = task % chunks;
+            const std::int64_t begin = chunk * kChunk;
+            const std::int64_t end = std::min(count, begin + kChunk);
+            Acc& acc = partial[static_cast<size_t>(task)];
+            for (std::int64_t i = begin; i < end; ++i) {
+                shiftedHaltonPoint(first + static_cast<std::uint64_t>(i), dim,
+                                   shifts[static_cast<size_t>(replica)], u);
+                visit(worker, u, acc);
+            }
+        }
+    });
+    stopped = halt.load();
+    std::vector<Acc> out(static_cast<size_t>(replicas));
+    for (std::int64_t t = 0; t < tasks; ++t)
+        out[static_cast<size_t>(t / chunks)].add(partial[static_cast<size_t>(t)]);
+    return out;
+}
+
+} // namespace stewart::workspace::detail
