@@ -1,7 +1,8 @@
 #include "stewart/jacobian.h"
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
+#include "dense6.h"
+
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <cmath>
@@ -44,17 +45,15 @@ void evaluatePose(const Design& design, const Pose& pose, PoseEvaluation& out, C
     jacobian(out.legs, out.jacobian);
     weightedJacobian(out.jacobian, design.weighting_length, out.weighted_jacobian);
 
-    const Eigen::PartialPivLU<Matrix6> lu(out.weighted_jacobian);
-    out.det_weighted_jacobian = lu.determinant();
     out.inverse_condition_number_2 = 0.0;
     out.singular_values.setZero();
 
-    // An exactly zero pivot (a zero-length leg, coincident legs) makes the inverse meaningless.
-    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+    // A zero pivot (a zero-length leg, coincident legs) makes J' exactly singular.
+    detail::Lu6 lu;
+    const bool invertible = lu.factor(out.weighted_jacobian);
+    out.det_weighted_jacobian = invertible ? lu.determinant() : 0.0;
+    const double inverse_norm = invertible ? lu.inverseFrobeniusNorm() : 0.0;
     const double norm = out.weighted_jacobian.norm();
-    double inverse_norm = 0.0;
-    if (pivots.minCoeff() > 0.0 && std::isfinite(out.det_weighted_jacobian))
-        inverse_norm = lu.inverse().norm();
     const double rcond =
         (inverse_norm > 0.0 && std::isfinite(inverse_norm)) ? 1.0 / (norm * inverse_norm) : 0.0;
     out.singular = !(rcond >= kSingularReciprocalCondition);
@@ -62,11 +61,12 @@ void evaluatePose(const Design& design, const Pose& pose, PoseEvaluation& out, C
 
     if (metric == ConditionMetric::Frobenius)
         return;
-    if (!out.singular && rcond > 1.0 / kEigenSingularValueConditionLimit) {
-        const Matrix6 gram = out.weighted_jacobian.transpose() * out.weighted_jacobian;
-        const Eigen::SelfAdjointEigenSolver<Matrix6> eig(gram, Eigen::EigenvaluesOnly);
-        // Eigenvalues ascend; singular values are reported descending.
-        out.singular_values = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().reverse();
+    Vector6 eigenvalues;
+    if (!out.singular && rcond > 1.0 / kEigenSingularValueConditionLimit &&
+        detail::symmetricEigenvalues(out.weighted_jacobian.transpose() * out.weighted_jacobian,
+                                     eigenvalues)) {
+        // Eigenvalues of J'ᵀJ' ascend; singular values are reported descending.
+        out.singular_values = eigenvalues.cwiseMax(0.0).cwiseSqrt().reverse();
     } else {
         out.singular_values = singularValues(out.weighted_jacobian);
     }

@@ -27,7 +27,8 @@ inline const double kTabletopBaseHalfAngle = std::asin(1.0 / 60.0);
 struct SymmetricGeometry {
     double base_radius = 0.30;     //!< r_b, radius of the base joint circle [m]
     double platform_radius = 0.15; //!< r_a, radius of the platform joint circle [m]
-    double base_half_angle = 0.0;  //!< α_b, half-angle between the two joints of a base pair [rad]
+    double base_half_angle =
+        kTabletopBaseHalfAngle; //!< α_b, half-angle between the two joints of a base pair [rad]
     double platform_half_angle =
         kTabletopPlatformHalfAngle; //!< α_a, half-angle between the two joints of a platform pair [rad]
 };
