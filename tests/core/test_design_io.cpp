@@ -1,0 +1,482 @@
+//! Design files (design_io.h): round trips, unknown keys kept, every problem of bad input reported with its
+//! position or JSON path, and atomic writes that never damage the file being replaced.
+//! Test files: tests/data/designs/ (valid) and tests/data/designs/bad/ (one problem class each).
+
+#include "stewart/design_io.h"
+#include "stewart/parameters.h"
+
+#include <QtTest/QtTest>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+using namespace stewart;
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+fs::path dataDir() {
+    return fs::path(STEWART_SOURCE_DIR) / "tests" / "data" / "designs";
+}
+
+std::string readText(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+}
+
+QString describe(const Problems& problems) {
+    QStringList lines;
+    for (const Problem& p : problems)
+        lines << QString::fromStdString(formatProblem(p));
+    return lines.join("\n");
+}
+
+const Problem* problemAt(const Problems& problems, const std::string& path) {
+    for (const Problem& p : problems)
+        if (p.path == path)
+            return &p;
+    return nullptr;
+}
+
+//! Every parameter, the joints, the inertia, the name and the kind are identical (bitwise).
+bool sameDesign(const Design& a, const Design& b) {
+    for (const ParameterSpec& spec : designParameters())
+        if (!(spec.symmetric_only && a.kind == GeometryKind::General) && spec.get(a) != spec.get(b))
+            return false;
+    return a.name == b.name && a.kind == b.kind && a.base_joints == b.base_joints &&
+           a.platform_joints == b.platform_joints && a.payload.inertia == b.payload.inertia;
+}
+
+//! 1-based line and column of the first occurrence of `token` in `text`.
+std::pair<int, int> positionOf(const std::string& text, const std::string& token) {
+    const size_t at = text.find(token);
+    int line = 1, column = 1;
+    for (size_t i = 0; i < at; ++i)
+        text[i] == '\n' ? (++line, column = 1) : ++column;
+    return {line, column};
+}
+
+Design randomGeneralDesign(std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(-0.3, 0.3);
+    Joints b, a;
+    for (int i = 0; i < 6; ++i) {
+        b.col(i) << u(rng), u(rng), 0.1 * u(rng);
+        a.col(i) << 0.5 * u(rng), 0.5 * u(rng), 0.1 * u(rng);
+    }
+    Design d = *makeGeneralDesign(b, a, 0.3 + std::abs(u(rng)), 0.1 + std::abs(u(rng))).value;
+    d.name = "random general ✓ µ"; // UTF-8 survives
+    d.payload.inertia = Vector3(0.01 + std::abs(u(rng)), 0.02, 0.03);
+    d.limits.leg_length_min = std::abs(u(rng));
+    d.limits.leg_length_max = 1.0 + std::abs(u(rng));
+    return d;
+}
+
+} // namespace
+
+class TestDesignIo : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init();
+    void readsValidFiles();
+    void roundTripIsIdentical();
+    void unknownKeysSurviveRoundTrip();
+    void missingOptionalKeysTakeDefaults();
+    void shippedTabletopFileIsTheTabletopDesign();
+    void badInputIsReported_data();
+    void badInputIsReported();
+    void severalProblemsAreAllListed();
+    void unreadableFiles();
+    void overwriteFalseRefusesExistingFile();
+    void writeIntoDirectoryPathFails();
+    void failedWriteLeavesOldFileIntact();
+    void readOnlyDirectoryLeavesOldFileIntact();
+    void writeKeepsPermissionsAndLeavesNoTemporaryFiles();
+    void invalidDesignIsNotWritten();
+
+private:
+    std::unique_ptr<QTemporaryDir> dir_;
+    fs::path tmp(const std::string& name) const { return fs::path(dir_->path().toStdString()) / name; }
+};
+
+void TestDesignIo::init() {
+    dir_ = std::make_unique<QTemporaryDir>();
+    QVERIFY(dir_->isValid());
+}
+
+void TestDesignIo::readsValidFiles() {
+    const auto r = readDesignFile(dataDir() / "symmetric-extras.stewart.json");
+    QVERIFY2(r.ok(), qPrintable(describe(r.problems)));
+    const Design& d = r.value->design;
+    QCOMPARE(d.kind, GeometryKind::Symmetric);
+    QCOMPARE(d.name, std::string("Symmetric test design with keys from the future"));
+    QCOMPARE(d.symmetric.base_radius, 0.31);
+    QCOMPARE(d.symmetric.platform_radius, 0.16);
+    QCOMPARE(d.symmetric.base_half_angle, 0.02);
+    QCOMPARE(d.symmetric.platform_half_angle, 0.04);
+    QCOMPARE(d.home_height, 0.27);
+    QCOMPARE(d.weighting_length, 0.14);
+    QCOMPARE(d.limits.leg_length_min, 0.3);
+    QCOMPARE(d.limits.leg_length_max, 0.42);
+    QCOMPARE(d.limits.joint_angle_max, 0.8);
+    QCOMPARE(d.payload.mass, 4.5);
+    QVERIFY(d.payload.inertia == Vector3(0.011, 0.012, 0.013));
+    QCOMPARE(d.requirements.linear_travel_pp, 5e-5);
+    QCOMPARE(d.requirements.angular_travel_pp, 2e-3);
+    QCOMPARE(d.requirements.bandwidth, 400.0);
+    const auto [b, a] = symmetricJoints(d.symmetric); // derived joints filled in
+    QVERIFY(d.base_joints == b && d.platform_joints == a);
+
+    const auto g = readDesignFile(dataDir() / "general.stewart.json");
+    QVERIFY2(g.ok(), qPrintable(describe(g.problems)));
+    QCOMPARE(g.value->design.kind, GeometryKind::General);
+    QVERIFY(g.value->design.base_joints.col(3) == Vector3(-0.29, 0.03, 0.03));
+    QVERIFY(g.value->design.platform_joints.col(4) == Vector3(-0.03, -0.15, -0.02));
+    QCOMPARE(g.value->design.home_height, 0.35);
+
+    // A UTF-8 byte-order mark is accepted.
+    const auto bom = parseDesign("\xEF\xBB\xBF" + readText(dataDir() / "general.stewart.json"), "<bom>");
+    QVERIFY(bom.ok());
+}
+
+void TestDesignIo::roundTripIsIdentical() {
+    std::vector<DesignFile> files;
+    files.push_back(DesignFile{tabletopDesign(), Json::object()});
+    std::mt19937_64 rng(2718);
+    for (int k = 0; k < 20; ++k)
+        files.push_back(DesignFile{randomGeneralDesign(rng), Json::object()});
+    for (const char* name : {"symmetric-extras.stewart.json", "general.stewart.json"})
+        files.push_back(*readDesignFile(dataDir() / name).value);
+    // Doubles that need all 17 digits.
+    Design awkward = tabletopDesign();
+    awkward.home_height = 0.1 + 0.2;
+    awkward.symmetric.base_radius = std::nextafter(0.3, 1.0);
+    awkward.weighting_length = 1.0 / 3.0;
+    awkward.updateJoints();
+    files.push_back(DesignFile{awkward, Json::object()});
+
+    int index = 0;
+    for (const DesignFile& file : files) {
+        const fs::path path = tmp("round-trip-" + std::to_string(index++) + ".stewart.json");
+        const Problems written = writeDesignFile(path, file);
+        QVERIFY2(written.empty(), qPrintable(describe(written)));
+        const std::string text = readText(path);
+        QCOMPARE(text, serializeDesign(file));
+        QVERIFY(!text.empty() && text.back() == '\n');
+        const auto back = readDesignFile(path);
+        QVERIFY2(back.ok(), qPrintable(describe(back.problems)));
+        QVERIFY2(sameDesign(back.value->design, file.design), path.c_str());
+        // Second generation: byte-identical text.
+        QCOMPARE(serializeDesign(*back.value), text);
+    }
+}
+
+void TestDesignIo::unknownKeysSurviveRoundTrip() {
+    const fs::path source = dataDir() / "symmetric-extras.stewart.json";
+    const Json original = Json::parse(readText(source));
+    auto r = readDesignFile(source);
+    QVERIFY(r.ok());
+    // Change a known value; the unknown keys must still be written back unchanged.
+    r.value->design.symmetric.base_radius = 0.33;
+    r.value->design.updateJoints();
+    const fs::path path = tmp("extras.stewart.json");
+    QVERIFY(writeDesignFile(path, *r.value).empty());
+    const Json written = Json::parse(readText(path));
+    QCOMPARE(written["x_top_level_note"], original["x_top_level_note"]);
+    QCOMPARE(written["geometry"]["x_joint_type"], original["geometry"]["x_joint_type"]);
+    QCOMPARE(written["limits"]["x_vendor_limit"], original["limits"]["x_vendor_limit"]);
+    QVERIFY(written["payload"].contains("x_material") && written["payload"]["x_material"].is_null());
+    QCOMPARE(written["actuator"], original["actuator"]);
+    QCOMPARE(written["geometry"]["base_radius"].get<double>(), 0.33);
+    // Everything else is exactly as it was: every value of the original, known or not, is in the written
+    // file unchanged (known keys the original lacked, such as defaults, may be added).
+    Json expected = original;
+    expected["geometry"]["base_radius"] = 0.33;
+    const Json flat_expected = expected.flatten(), flat_written = written.flatten();
+    for (auto it = flat_expected.begin(); it != flat_expected.end(); ++it) {
+        QVERIFY2(flat_written.contains(it.key()), it.key().c_str());
+        QVERIFY2(flat_written[it.key()] == it.value(), it.key().c_str());
+    }
+    // Top-level key order kept (people diff these files); added keys come after.
+    std::vector<std::string> keys_written, keys_original;
+    for (auto it = written.begin(); it != written.end(); ++it)
+        keys_written.push_back(it.key());
+    for (auto it = original.begin(); it != original.end(); ++it)
+        keys_original.push_back(it.key());
+    keys_written.resize(std::min(keys_written.size(), keys_original.size()));
+    QVERIFY(keys_written == keys_original);
+}
+
+void TestDesignIo::missingOptionalKeysTakeDefaults() {
+    const auto r = readDesignFile(dataDir() / "general.stewart.json"); // no limits, payload, requirements
+    QVERIFY(r.ok());
+    const Design& d = r.value->design;
+    const Design defaults;
+    QCOMPARE(d.limits.leg_length_min, defaults.limits.leg_length_min);
+    QCOMPARE(d.limits.leg_length_max, defaults.limits.leg_length_max);
+    QCOMPARE(d.limits.joint_angle_max, defaults.limits.joint_angle_max);
+    QCOMPARE(d.payload.mass, defaults.payload.mass);
+    QVERIFY(d.payload.inertia == defaults.payload.inertia);
+    QCOMPARE(d.requirements.bandwidth, defaults.requirements.bandwidth);
+    QCOMPARE(d.name, std::string("General non-planar test design"));
+}
+
+void TestDesignIo::shippedTabletopFileIsTheTabletopDesign() {
+    const fs::path shipped =
+        fs::path(STEWART_SOURCE_DIR) / "resources" / "designs" / "tabletop-sos.stewart.json";
+    const auto r = readDesignFile(shipped);
+    QVERIFY2(r.ok(), qPrintable(describe(r.problems)));
+    const Design expected = tabletopDesign();
+    for (const ParameterSpec& spec : designParameters())
+        QVERIFY2(spec.get(r.value->design) == spec.get(expected),
+                 qPrintable(QString("%1: file %2, tabletopDesign() %3")
+                                .arg(spec.name.data())
+                                .arg(spec.get(r.value->design), 0, 'g', 17)
+                                .arg(spec.get(expected), 0, 'g', 17)));
+    QVERIFY(r.value->design.base_joints == expected.base_joints);
+    QCOMPARE(r.value->design.name, expected.name);
+}
+
+void TestDesignIo::badInputIsReported_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("path");     // expected JSON path, or empty for a position
+    QTest::addColumn<QString>("token");    // for positions: the text the position must point at ("" = EOF)
+    QTest::addColumn<QString>("fragment"); // a piece of the message
+    QTest::newRow("truncated") << "truncated"
+                               << ""
+                               << ""
+                               << "invalid JSON";
+    QTest::newRow("NaN literal") << "nan"
+                                 << ""
+                                 << "NaN"
+                                 << "invalid JSON";
+    QTest::newRow("1e999") << "huge-number"
+                           << ""
+                           << "1e999"
+                           << "invalid JSON";
+    QTest::newRow("wrong type") << "wrong-type"
+                                << "geometry.base_radius"
+                                << ""
+                                << "expected a number";
+    QTest::newRow("wrong type, nested") << "wrong-type-nested"
+                                        << "payload.inertia[1]"
+                                        << ""
+                                        << "expected a number";
+    QTest::newRow("missing joint") << "missing-joint"
+                                   << "geometry.platform_joints"
+                                   << ""
+                                   << "6";
+    QTest::newRow("negative radius") << "negative-radius"
+                                     << "geometry.base_radius"
+                                     << ""
+                                     << "-0.31";
+    QTest::newRow("coincident general joints") << "coincident-joints"
+                                               << "geometry.base_joints"
+                                               << ""
+                                               << "coincide";
+    QTest::newRow("coincident symmetric joints") << "coincident-symmetric"
+                                                 << "geometry.base_half_angle"
+                                                 << ""
+                                                 << "coincide";
+    QTest::newRow("missing height") << "missing-height"
+                                    << "geometry.home_height"
+                                    << ""
+                                    << "missing";
+    QTest::newRow("version 2") << "version-2"
+                               << "version"
+                               << ""
+                               << "2";
+}
+
+void TestDesignIo::badInputIsReported() {
+    QFETCH(QString, file);
+    QFETCH(QString, path);
+    QFETCH(QString, token);
+    QFETCH(QString, fragment);
+    const fs::path source = dataDir() / "bad" / (file.toStdString() + ".stewart.json");
+    const std::string text = readText(source);
+    QVERIFY(!text.empty());
+    const auto r = readDesignFile(source);
+    QVERIFY2(!r.ok(), "bad input accepted");
+    QVERIFY(!r.problems.empty());
+    const QString all = describe(r.problems);
+    for (const Problem& p : r.problems) {
+        QCOMPARE(p.file, source.string()); // every problem names the file
+        QVERIFY(!p.message.empty());
+        QVERIFY(QString::fromStdString(formatProblem(p)).startsWith(QString::fromStdString(source.string())));
+    }
+    if (path.isEmpty()) {
+        // A syntax problem: line and column of where parsing stopped.
+        QCOMPARE(static_cast<int>(r.problems.size()), 1);
+        const Problem& p = r.problems.front();
+        QVERIFY2(p.line > 0 && p.column > 0, qPrintable(all));
+        if (token.isEmpty()) { // end of input: the last line
+            const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+            QVERIFY2(p.line == lines || p.line == lines - 1, qPrintable(all));
+        } else {
+            const auto [line, column] = positionOf(text, token.toStdString());
+            QVERIFY2(p.line == line, qPrintable(QString("%1 (expected line %2)").arg(all).arg(line)));
+            QVERIFY2(std::abs(p.column - column) <= static_cast<int>(token.size()), qPrintable(all));
+        }
+        QVERIFY(QString::fromStdString(formatProblem(p)).contains(QString("line %1").arg(p.line)));
+    } else {
+        const Problem* p = problemAt(r.problems, path.toStdString());
+        QVERIFY2(p, qPrintable(QString("no problem at %1 in:\n%2").arg(path, all)));
+        QVERIFY2(QString::fromStdString(p->message).contains(fragment), qPrintable(all));
+        QVERIFY(QString::fromStdString(formatProblem(*p)).contains(path));
+    }
+    QVERIFY2(all.contains(fragment), qPrintable(all));
+}
+
+void TestDesignIo::severalProblemsAreAllListed() {
+    // Five independent problems in one file: all five reported, each at its path.
+    {
+        const auto r = readDesignFile(dataDir() / "bad" / "several-problems.stewart.json");
+        QVERIFY(!r.ok());
+        for (const char* path : {"geometry.base_radius", "weighting_length", "payload.inertia",
+                                 "payload.mass", "requirements.bandwidth"})
+            QVERIFY2(problemAt(r.problems, path),
+                     qPrintable(QString("%1 missing in:\n%2").arg(path, describe(r.problems))));
+    }
+    // A range problem and a cross-field problem (limits in the wrong order) together.
+    {
+        const auto r = readDesignFile(dataDir() / "bad" / "limits-order-and-mass.stewart.json");
+        QVERIFY(!r.ok());
+        QVERIFY2(problemAt(r.problems, "payload.mass"), qPrintable(describe(r.problems)));
+        QVERIFY2(problemAt(r.problems, "limits.leg_length_max") ||
+                     problemAt(r.problems, "limits.leg_length_min"),
+                 qPrintable("limits order not reported alongside the mass:\n" + describe(r.problems)));
+    }
+}
+
+void TestDesignIo::unreadableFiles() {
+    const auto missing = readDesignFile(tmp("nope.stewart.json"));
+    QVERIFY(!missing.ok());
+    QCOMPARE(static_cast<int>(missing.problems.size()), 1);
+    QCOMPARE(missing.problems.front().file, tmp("nope.stewart.json").string());
+    const auto directory = readDesignFile(dir_->path().toStdString());
+    QVERIFY(!directory.ok());
+    QCOMPARE(static_cast<int>(directory.problems.size()), 1);
+    const auto not_object = parseDesign("[1, 2, 3]", "<array>");
+    QVERIFY(!not_object.ok() && !not_object.problems.empty());
+    const auto empty = parseDesign("", "<empty>");
+    QVERIFY(!empty.ok());
+    QVERIFY(empty.problems.front().line >= 1);
+}
+
+void TestDesignIo::overwriteFalseRefusesExistingFile() {
+    const fs::path path = tmp("existing.stewart.json");
+    writeText(path, "old content\n");
+    const DesignFile file{tabletopDesign(), Json::object()};
+    const Problems p = writeDesignFile(path, file, /*overwrite=*/false);
+    QVERIFY(!p.empty());
+    QCOMPARE(p.front().file, path.string());
+    QCOMPARE(readText(path), std::string("old content\n"));
+    QVERIFY(!writeFileAtomically(path, "new", false).empty());
+    QCOMPARE(readText(path), std::string("old content\n"));
+    // A new path is fine with overwrite = false, and overwrite = true replaces.
+    QVERIFY(writeDesignFile(tmp("new.stewart.json"), file, false).empty());
+    QCOMPARE(readText(tmp("new.stewart.json")), serializeDesign(file));
+    QVERIFY(writeDesignFile(path, file, true).empty());
+    QCOMPARE(readText(path), serializeDesign(file));
+}
+
+void TestDesignIo::writeIntoDirectoryPathFails() {
+    const fs::path path = tmp("a-directory.stewart.json");
+    fs::create_directory(path);
+    writeText(path / "inside.txt", "keep me");
+    const Problems p = writeDesignFile(path, DesignFile{tabletopDesign(), Json::object()});
+    QVERIFY(!p.empty());
+    QVERIFY(fs::is_directory(path));
+    QCOMPARE(readText(path / "inside.txt"), std::string("keep me"));
+    // Parent folder missing.
+    QVERIFY(!writeFileAtomically(tmp("no/such/folder/x.json"), "x").empty());
+    QVERIFY(!fs::exists(tmp("no")));
+}
+
+void TestDesignIo::failedWriteLeavesOldFileIntact() {
+    // Make the write itself fail half-way, as a full disk would: RLIMIT_FSIZE caps the size of any file this
+    // process writes (works for root too, unlike a read-only folder). SIGXFSZ is ignored so write() returns
+    // EFBIG instead of killing the test.
+    const fs::path path = tmp("precious.stewart.json");
+    const std::string old_text = "{\"old\": true}\n";
+    writeText(path, old_text);
+    const std::string big(1 << 16, 'x');
+
+    struct rlimit saved {};
+    QVERIFY(getrlimit(RLIMIT_FSIZE, &saved) == 0);
+    auto* previous = std::signal(SIGXFSZ, SIG_IGN);
+    struct rlimit small = saved;
+    small.rlim_cur = 1024;
+    QVERIFY(setrlimit(RLIMIT_FSIZE, &small) == 0);
+    const Problems p = writeFileAtomically(path, big, true);
+    setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, previous);
+
+    QVERIFY2(!p.empty(), "a write that could not complete reported success");
+    QCOMPARE(p.front().file, path.string());
+    QCOMPARE(readText(path), old_text);
+    // No temporary file left behind.
+    int entries = 0;
+    for (const auto& entry : fs::directory_iterator(dir_->path().toStdString())) {
+        Q_UNUSED(entry);
+        ++entries;
+    }
+    QCOMPARE(entries, 1);
+}
+
+void TestDesignIo::readOnlyDirectoryLeavesOldFileIntact() {
+    if (::geteuid() == 0)
+        QSKIP("running as root: a read-only folder does not stop root (failedWriteLeavesOldFileIntact covers "
+              "it)");
+    const fs::path folder = tmp("ro");
+    fs::create_directory(folder);
+    const fs::path path = folder / "design.stewart.json";
+    writeText(path, "old\n");
+    fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec);
+    const Problems p = writeDesignFile(path, DesignFile{tabletopDesign(), Json::object()});
+    fs::permissions(folder, fs::perms::owner_all);
+    QVERIFY(!p.empty());
+    QCOMPARE(readText(path), std::string("old\n"));
+}
+
+void TestDesignIo::writeKeepsPermissionsAndLeavesNoTemporaryFiles() {
+    const fs::path path = tmp("private.stewart.json");
+    writeText(path, "old\n");
+    fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write);
+    QVERIFY(writeDesignFile(path, DesignFile{tabletopDesign(), Json::object()}).empty());
+    QCOMPARE(fs::status(path).permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+    int entries = 0;
+    for (const auto& entry : fs::directory_iterator(dir_->path().toStdString())) {
+        Q_UNUSED(entry);
+        ++entries;
+    }
+    QCOMPARE(entries, 1);
+}
+
+void TestDesignIo::invalidDesignIsNotWritten() {
+    Design d = tabletopDesign();
+    d.symmetric.base_radius = -1;
+    const fs::path path = tmp("invalid.stewart.json");
+    const Problems p = writeDesignFile(path, DesignFile{d, Json::object()});
+    QVERIFY(!p.empty());
+    QVERIFY(problemAt(p, "geometry.base_radius"));
+    QVERIFY(!fs::exists(path));
+}
+
+QTEST_APPLESS_MAIN(TestDesignIo)
+#include "test_design_io.moc"
