@@ -15,51 +15,48 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 } // namespace
 
 FrobeniusCondition frobeniusCondition(const Matrix6& A) {
-    // Gauss–Jordan on [A | I] with row pivoting: the pivots are those of partial-pivoting LU, and the right
-    // half ends as A⁻¹ (row swaps included), whose Frobenius norm is all that is needed.
-    double m[n][n];
-    double x[n][n];
+    // Gauss–Jordan on the augmented rows [A | I] with row pivoting: the pivots are those of partial-pivoting
+    // LU, and the right half ends as A⁻¹. Rows are updated over their full fixed length from a local copy of
+    // the pivot row (no aliasing), so the compiler vectorises the updates.
+    double a[n][2 * n];
     double norm2 = 0.0;
     for (int r = 0; r < n; ++r)
         for (int c = 0; c < n; ++c) {
-            m[r][c] = A(r, c);
-            x[r][c] = r == c ? 1.0 : 0.0;
-            norm2 += m[r][c] * m[r][c];
+            a[r][c] = A(r, c);
+            a[r][n + c] = r == c ? 1.0 : 0.0;
+            norm2 += a[r][c] * a[r][c];
         }
     FrobeniusCondition out;
     double det = 1.0;
     for (int k = 0; k < n; ++k) {
         int p = k;
-        double best = std::abs(m[k][k]);
+        double best = std::abs(a[k][k]);
         for (int i = k + 1; i < n; ++i)
-            if (std::abs(m[i][k]) > best)
-                best = std::abs(m[i][k]), p = i;
+            if (std::abs(a[i][k]) > best)
+                best = std::abs(a[i][k]), p = i;
         if (!(best > 0.0)) { // an exactly zero pivot (or NaN): singular, as in evaluatePose
             out.determinant = 0.0;
             return out;
         }
         if (p != k) {
-            for (int c = 0; c < n; ++c) {
-                std::swap(m[p][c], m[k][c]);
-                std::swap(x[p][c], x[k][c]);
-            }
+            for (int c = 0; c < 2 * n; ++c)
+                std::swap(a[p][c], a[k][c]);
             det = -det;
         }
-        const double pivot = m[k][k];
+        const double pivot = a[k][k];
         det *= pivot;
         const double inv = 1.0 / pivot;
-        for (int c = k + 1; c < n; ++c)
-            m[k][c] *= inv;
-        for (int c = 0; c < n; ++c)
-            x[k][c] *= inv;
+        double pivot_row[2 * n];
+        for (int c = 0; c < 2 * n; ++c)
+            pivot_row[c] = a[k][c] * inv;
+        for (int c = 0; c < 2 * n; ++c)
+            a[k][c] = pivot_row[c];
         for (int i = 0; i < n; ++i) {
             if (i == k)
                 continue;
-            const double f = m[i][k];
-            for (int c = k + 1; c < n; ++c)
-                m[i][c] -= f * m[k][c];
-            for (int c = 0; c < n; ++c)
-                x[i][c] -= f * x[k][c];
+            const double f = a[i][k];
+            for (int c = 0; c < 2 * n; ++c)
+                a[i][c] -= f * pivot_row[c];
         }
     }
     out.determinant = det;
@@ -67,8 +64,8 @@ FrobeniusCondition frobeniusCondition(const Matrix6& A) {
         return out;
     double inverse2 = 0.0;
     for (int r = 0; r < n; ++r)
-        for (int c = 0; c < n; ++c)
-            inverse2 += x[r][c] * x[r][c];
+        for (int c = n; c < 2 * n; ++c)
+            inverse2 += a[r][c] * a[r][c];
     const double inverse_norm = std::sqrt(inverse2);
     const double rcond =
         (inverse_norm > 0.0 && std::isfinite(inverse_norm)) ? 1.0 / (std::sqrt(norm2) * inverse_norm) : 0.0;
@@ -136,39 +133,89 @@ Tridiagonal tridiagonalize(const Matrix6& S) {
     return t;
 }
 
-//! Extreme eigenvalue of the unreduced block d[0..m-1], e2[0..m-2] (squared off-diagonals) by Laguerre's
-//! method from `start`, outside the spectrum on the side of the wanted eigenvalue. For a polynomial with
-//! real roots the iterates approach the nearest root monotonically (cubically for a simple root).
-double laguerreExtreme(const double* d, const double* e2, int m, double start) {
+//! p, p'/p, (p'/p)² − p''/p of det(xI − T) for the block, and the number of eigenvalues above x (sign
+//! changes of the leading principal minors p_0..p_m: the negative pivots of LDLᵀ of xI − T).
+struct CharacteristicValue {
+    double p = 0.0;
+    double G = 0.0;
+    double H = 0.0;
+    int above = 0;
+};
+
+CharacteristicValue characteristic(const double* d, const double* e2, int m, double x) {
+    double p0 = 1.0, p1 = x - d[0];
+    double q0 = 0.0, q1 = 1.0; // p'
+    double r0 = 0.0, r1 = 0.0; // p''
+    bool negative = p1 < 0.0;
+    int above = negative ? 1 : 0;
+    for (int k = 1; k < m; ++k) {
+        const double a = x - d[k];
+        const double p2 = a * p1 - e2[k - 1] * p0;
+        const double q2 = p1 + a * q1 - e2[k - 1] * q0;
+        const double r2 = 2.0 * q1 + a * r1 - e2[k - 1] * r0;
+        p0 = p1, p1 = p2, q0 = q1, q1 = q2, r0 = r1, r1 = r2;
+        // A zero minor takes the sign opposite to the previous one (branch-free).
+        const bool now_negative = (p1 < 0.0) | ((p1 == 0.0) & !negative);
+        above += now_negative != negative;
+        negative = now_negative;
+    }
+    CharacteristicValue v;
+    v.p = p1;
+    v.above = above;
+    if (p1 != 0.0) {
+        const double inverse = 1.0 / p1;
+        v.G = q1 * inverse;
+        v.H = v.G * v.G - r1 * inverse;
+    }
+    return v;
+}
+
+//! Extreme eigenvalue of the block d[0..m-1], e2[0..m-2] (squared off-diagonals), m ≥ 2, by Laguerre's
+//! method from `start`, outside the spectrum on the side of the wanted eigenvalue (`upper`: the largest).
+//! For a polynomial with real roots plain Laguerre steps approach the nearest root monotonically, cubically
+//! for a simple root but only linearly near a cluster; there the step for a double root is tried, and
+//! rejected when the Sturm count shows it passed the root.
+double laguerreExtreme(const double* d, const double* e2, int m, double start, bool upper) {
     double x = start;
-    double last_step = std::numeric_limits<double>::infinity();
-    for (int iteration = 0; iteration < 80; ++iteration) {
-        double p0 = 1.0, p1 = x - d[0];
-        double q0 = 0.0, q1 = 1.0; // p'
-        double r0 = 0.0, r1 = 0.0; // p''
-        for (int k = 1; k < m; ++k) {
-            const double a = x - d[k];
-            const double p2 = a * p1 - e2[k - 1] * p0;
-            const double q2 = p1 + a * q1 - e2[k - 1] * q0;
-            const double r2 = 2.0 * q1 + a * r1 - e2[k - 1] * r0;
-            p0 = p1, p1 = p2, q0 = q1, q1 = q2, r0 = r1, r1 = r2;
+    double x_before = start;
+    bool accelerated = false;
+    bool may_accelerate = true;
+    double last_plain = std::numeric_limits<double>::infinity();
+    for (int iteration = 0; iteration < 100; ++iteration) {
+        const CharacteristicValue v = characteristic(d, e2, m, x);
+        const bool passed = upper ? v.above > 0 : v.above < m;
+        if (passed) {
+            if (!accelerated)
+                break; // within rounding of the root
+            x = x_before;
+            accelerated = false;
+            may_accelerate = false;
+            continue;
         }
-        if (p1 == 0.0 || !std::isfinite(p1))
+        if (v.p == 0.0 || !std::isfinite(v.G))
             break;
-        const double G = q1 / p1;
-        const double H = G * G - r1 / p1;
-        const double disc = std::max(0.0, (m - 1) * (m * H - G * G));
-        const double denominator = G + std::copysign(std::sqrt(disc), G);
-        if (denominator == 0.0 || !std::isfinite(denominator))
+        const double mh = std::max(0.0, m * v.H - v.G * v.G);
+        const double plain_denominator = v.G + std::copysign(std::sqrt((m - 1) * mh), v.G);
+        if (plain_denominator == 0.0 || !std::isfinite(plain_denominator))
             break;
-        const double step = m / denominator;
-        // Monotone in exact arithmetic: a step that stops shrinking is rounding noise.
-        if (!(std::abs(step) < last_step))
+        const double plain = m / plain_denominator;
+        if (std::abs(plain) <= 2.0 * kEps * std::max(1.0, std::abs(x))) {
+            x -= plain;
             break;
+        }
+        // Linear convergence (step ratio ≈ 0.28 for a double root, → 0 for a simple one): a cluster.
+        const bool cluster = may_accelerate && std::abs(plain) > 0.15 * last_plain;
+        double step = plain;
+        if (cluster) {
+            const double double_denominator =
+                v.G + std::copysign(std::sqrt(0.5 * (m - 2) * mh), v.G); // Laguerre for multiplicity 2
+            if (double_denominator != 0.0 && std::isfinite(double_denominator))
+                step = m / double_denominator;
+        }
+        x_before = x;
+        accelerated = step != plain;
+        last_plain = std::abs(plain);
         x -= step;
-        last_step = std::abs(step);
-        if (last_step <= 2.0 * kEps * std::max(1.0, std::abs(x)))
-            break;
     }
     return x;
 }
@@ -212,8 +259,8 @@ std::pair<double, double> extremeEigenvalues(const Matrix6& symmetric) {
                 g_hi = std::max(g_hi, d[i] + radius);
             }
             const double margin = 4.0 * kEps;
-            hi = std::max(hi, laguerreExtreme(d + begin, e2 + begin, m, g_hi + margin));
-            lo = std::min(lo, laguerreExtreme(d + begin, e2 + begin, m, g_lo - margin));
+            hi = std::max(hi, laguerreExtreme(d + begin, e2 + begin, m, g_hi + margin, true));
+            lo = std::min(lo, laguerreExtreme(d + begin, e2 + begin, m, g_lo - margin, false));
         }
         begin = k + 1;
     }

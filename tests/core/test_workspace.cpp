@@ -1,0 +1,160 @@
+//! The reachable workspace: the volume of a case with an exact answer (a spherical sector shell) within its
+//! reported error, the error estimate calibrated over seeds and shrinking as samples grow, singular poses
+//! counted and not cut out, the shipped design (reproducible, independent of the number of threads),
+//! problems and cancellation.
+
+#include "stewart/workspace/reachable.h"
+
+#include <QtTest/QtTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace stewart;
+using namespace stewart::workspace;
+
+namespace {
+
+constexpr double kLegMin = 0.20, kLegMax = 0.30, kCone = 0.6;
+
+//! Platform joints on the base joints (a regular hexagon): at R = I every leg equals t, so the reachable
+//! positions are kLegMin ≤ |t| ≤ kLegMax within the cone angle(t, z) ≤ kCone (both joint angles equal it),
+//! and every pose is singular (six parallel legs).
+Design shellDesign() {
+    Joints j;
+    for (int i = 0; i < 6; ++i)
+        j.col(i) << 0.1 * std::cos(i * std::numbers::pi / 3), 0.1 * std::sin(i * std::numbers::pi / 3), 0.0;
+    Design d = *makeGeneralDesign(j, j, 0.25, 0.15).value;
+    d.limits = Limits{kLegMin, kLegMax, kCone, 0.0};
+    return d;
+}
+
+//! Volume of the spherical sector shell [m³].
+double shellVolume() {
+    return 2.0 * std::numbers::pi / 3.0 * (1.0 - std::cos(kCone)) *
+           (std::pow(kLegMax, 3) - std::pow(kLegMin, 3));
+}
+
+WorkspaceOptions shellOptions(std::uint64_t seed, std::int64_t samples) {
+    WorkspaceOptions o;
+    o.kind = WorkspaceKind::Position;
+    o.pose = shellDesign().homePose();
+    o.seed = seed;
+    o.tolerance = 0.0; // exactly `samples`
+    o.min_samples = samples;
+    o.max_samples = samples;
+    return o;
+}
+
+} // namespace
+
+class TestWorkspace : public QObject {
+    Q_OBJECT
+
+private slots:
+    void analyticVolumeWithinReportedError() {
+        const Design d = shellDesign();
+        WorkspaceOptions o;
+        o.pose = d.homePose();
+        o.tolerance = 0.002;
+        const auto r = reachableWorkspace(d, o);
+        QVERIFY(r.ok());
+        const WorkspaceVolume& v = *r.value;
+        const double exact = shellVolume();
+        QVERIFY(v.converged);
+        QVERIFY(v.volume_error <= 0.002 * v.volume);
+        QVERIFY2(std::abs(v.volume - exact) <= 3.0 * v.volume_error,
+                 qPrintable(QString("%1 vs %2 ± %3").arg(v.volume).arg(exact).arg(v.volume_error)));
+        // Singular poses are counted, not cut out: here every reachable pose is singular.
+        QCOMPARE(v.singular_fraction, 1.0);
+        QCOMPARE(v.singular_samples, v.reachable_samples);
+        // The bounding box of the sector: |x|, |y| ≤ ℓmax sin θ, ℓmin cos θ ≤ z ≤ ℓmax.
+        const double r_xy = kLegMax * std::sin(kCone);
+        for (int k = 0; k < 2; ++k) {
+            QVERIFY(std::abs(v.bounding_box.minimum[k] + r_xy) < 0.03 * r_xy);
+            QVERIFY(std::abs(v.bounding_box.maximum[k] - r_xy) < 0.03 * r_xy);
+            QVERIFY(v.sampling_box.minimum[k] <= -r_xy && v.sampling_box.maximum[k] >= r_xy);
+        }
+        QVERIFY(std::abs(v.bounding_box.minimum[2] - kLegMin * std::cos(kCone)) < 0.002);
+        QVERIFY(std::abs(v.bounding_box.maximum[2] - kLegMax) < 0.002);
+        QVERIFY(v.sampling_box.minimum[2] <= kLegMin * std::cos(kCone) &&
+                v.sampling_box.maximum[2] >= kLegMax);
+    }
+
+    void errorEstimateIsCalibrated() {
+        // Over 24 seeds the standard error covers the exact volume about 68 % of the time, never 4 times
+        // over.
+        const Design d = shellDesign();
+        const double exact = shellVolume();
+        int within = 0;
+        for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+            const WorkspaceVolume v = *reachableWorkspace(d, shellOptions(seed, 8192)).value;
+            const double z = std::abs(v.volume - exact) / v.volume_error;
+            within += z <= 1.0;
+            QVERIFY2(z < 4.0, qPrintable(QString("seed %1: %2 sigma").arg(seed).arg(z)));
+        }
+        QVERIFY2(within >= 10 && within <= 23, qPrintable(QString::number(within)));
+    }
+
+    void errorShrinksAsSamplesGrow() {
+        const Design d = shellDesign();
+        double previous = INFINITY;
+        for (std::int64_t n : {2048, 16384, 131072}) {
+            const WorkspaceVolume v = *reachableWorkspace(d, shellOptions(3, n)).value;
+            QCOMPARE(v.samples, n);
+            QVERIFY2(v.volume_error < 0.6 * previous,
+                     qPrintable(QString("%1: %2").arg(n).arg(v.volume_error)));
+            previous = v.volume_error;
+        }
+    }
+
+    void shippedDesign() {
+        const Design d = tabletopDesign();
+        for (WorkspaceKind kind : {WorkspaceKind::Position, WorkspaceKind::Orientation}) {
+            WorkspaceOptions o;
+            o.kind = kind;
+            o.pose = d.homePose();
+            o.threads = 1;
+            const WorkspaceVolume one = *reachableWorkspace(d, o).value;
+            o.threads = 2;
+            const WorkspaceVolume two = *reachableWorkspace(d, o).value;
+            QVERIFY(one.converged);
+            QVERIFY(one.volume > 0.0);
+            QCOMPARE(one.volume, two.volume); // bitwise: fixed chunks, reduced in order
+            QCOMPARE(one.volume_error, two.volume_error);
+            QCOMPARE(one.singular_fraction, 0.0);
+            const auto coords = workspaceCoordinates(kind);
+            for (size_t k = 0; k < coords.size(); ++k) {
+                QVERIFY(one.bounding_box.minimum[k] < d.homePose()[coords[k]]);
+                QVERIFY(one.bounding_box.maximum[k] > d.homePose()[coords[k]]);
+                QVERIFY(one.sampling_box.minimum[k] <= one.bounding_box.minimum[k]);
+                QVERIFY(one.sampling_box.maximum[k] >= one.bounding_box.maximum[k]);
+            }
+            // The volume is at most the box's and the reachable fraction times it.
+            QVERIFY(one.volume <= one.sampling_box.volume());
+        }
+    }
+
+    void problemsAndCancellation() {
+        const Design d = tabletopDesign();
+        WorkspaceOptions o;
+        o.pose = d.homePose();
+        o.pose.z += 0.5; // legs far too long
+        const auto unreachable = reachableWorkspace(d, o);
+        QVERIFY(!unreachable.ok());
+        QCOMPARE(unreachable.problems.front().path, std::string("pose"));
+        o.pose = d.homePose();
+        o.replicas = 1;
+        QVERIFY(!reachableWorkspace(d, o).ok());
+        o.replicas = 16;
+        std::stop_source stop;
+        stop.request_stop();
+        const auto cancelled = reachableWorkspace(d, o, stop.get_token());
+        QVERIFY(cancelled.ok());
+        QVERIFY(cancelled.value->cancelled);
+        QVERIFY(!cancelled.value->converged);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestWorkspace)
+#include "test_workspace.moc"
