@@ -48,7 +48,7 @@ int JointTableModel::columnCount(const QModelIndex& parent) const {
 }
 
 QVariant JointTableModel::data(const QModelIndex& index, int role) const {
-    if (!checkIndex(index, CheckIndexOption::IndexIsValid))
+    if (!index.isValid() || !checkIndex(index, CheckIndexOption::IndexIsValid))
         return {};
     const bool base = index.row() < kLegCount;
     const int leg = index.row() % kLegCount;
@@ -92,7 +92,7 @@ QVariant JointTableModel::headerData(int section, Qt::Orientation orientation, i
 }
 
 Qt::ItemFlags JointTableModel::flags(const QModelIndex& index) const {
-    if (!checkIndex(index, CheckIndexOption::IndexIsValid))
+    if (!index.isValid() || !checkIndex(index, CheckIndexOption::IndexIsValid))
         return Qt::NoItemFlags;
     Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
     if (m_document->design().kind == GeometryKind::General)
@@ -101,7 +101,7 @@ Qt::ItemFlags JointTableModel::flags(const QModelIndex& index) const {
 }
 
 bool JointTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {
-    if (role != Qt::EditRole || !checkIndex(index, CheckIndexOption::IndexIsValid))
+    if (role != Qt::EditRole || !index.isValid() || !checkIndex(index, CheckIndexOption::IndexIsValid))
         return false;
     bool ok = false;
     const double mm = value.toDouble(&ok);

@@ -1,0 +1,312 @@
+// The panels over one DesignDocument: every design slider changes the design and the readouts to what the
+// core computes, undo/redo restore them, a slider drag is one undo step, the pose sliders and their range
+// control, the joint table, and no "nan"/"inf" on screen at a singular pose.
+
+#include "stewart/design_io.h"
+#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/design_panel.h"
+#include "stewart/widgets/format.h"
+#include "stewart/widgets/joints_panel.h"
+#include "stewart/widgets/pose_panel.h"
+#include "stewart/widgets/readouts_panel.h"
+
+#include <QAbstractItemModelTester>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace stewart;
+using namespace stewart::widgets;
+
+namespace {
+
+//! The readouts show what the core computes for the document's design and pose.
+void verifyReadoutsMatchCore(const DesignDocument& doc, const ReadoutsPanel& readouts) {
+    PoseEvaluation e;
+    evaluatePose(doc.design(), doc.pose(), e, ConditionMetric::Both);
+    for (int i = 0; i < kLegCount; ++i)
+        QCOMPARE(readouts.legLengthText(i), ReadoutsPanel::formatLegLength(e.legs.lengths[i]));
+    QCOMPARE(readouts.detText(), ReadoutsPanel::formatDet(e.det_weighted_jacobian));
+    QCOMPARE(readouts.conditionNumber2Text(), ReadoutsPanel::formatConditionNumber(e.conditionNumber2()));
+    QCOMPARE(readouts.conditionNumberFrobeniusText(),
+             ReadoutsPanel::formatConditionNumber(e.conditionNumberFrobenius()));
+    QCOMPARE(readouts.singularValuesText(), ReadoutsPanel::formatSingularValues(e.singular_values));
+    const Vector6 stroke = strokeFraction(doc.design(), e.legs);
+    for (int i = 0; i < kLegCount; ++i)
+        QCOMPARE(readouts.strokeShown(i), stroke[i]);
+    std::vector<Violation> violations;
+    collectViolations(doc.design(), e.legs, violations);
+    QCOMPARE(readouts.reachabilityText().startsWith(QStringLiteral("Reachable")), violations.empty());
+}
+
+//! No label anywhere under `root` says nan or inf.
+void verifyNoNonFiniteText(QWidget* root) {
+    static const QRegularExpression bad(QStringLiteral("\\b(nan|inf|infinity)\\b"),
+                                        QRegularExpression::CaseInsensitiveOption);
+    for (const QLabel* label : root->findChildren<QLabel*>())
+        QVERIFY2(!bad.match(label->text()).hasMatch(),
+                 qPrintable(label->objectName() + ": " + label->text()));
+}
+
+//! A slider position near `current`, inside the slider, `fraction` of the range away.
+int nearbyPosition(const QSlider* slider, double fraction) {
+    const int span = slider->maximum() - slider->minimum();
+    const int delta = std::max(1, static_cast<int>(span * fraction));
+    const int up = slider->value() + delta;
+    return up <= slider->maximum() ? up : slider->value() - delta;
+}
+
+} // namespace
+
+class TestPanels : public QObject {
+    Q_OBJECT
+private slots:
+    void init() {
+        m_doc = new DesignDocument;
+        m_design = new DesignPanel(m_doc);
+        m_pose = new PosePanel(m_doc);
+        m_readouts = new ReadoutsPanel(m_doc);
+        m_joints = new JointsPanel(m_doc);
+    }
+    void cleanup() {
+        delete m_joints;
+        delete m_readouts;
+        delete m_pose;
+        delete m_design;
+        delete m_doc;
+    }
+
+    void everyParameterHasASlider() {
+        for (const ParameterSpec& spec : designParameters()) {
+            QVERIFY2(m_design->slider(spec.name) != nullptr, spec.name.data());
+            QDoubleSpinBox* spin = m_design->spinBox(spec.name);
+            QVERIFY(spin != nullptr);
+            // Engineering units from the table.
+            QCOMPARE(spin->suffix(), QStringLiteral(" ") + toQString(spec.display_unit));
+            QVERIFY(std::abs(spin->value() - spec.get(m_doc->design()) * spec.display_scale) <=
+                    std::pow(10.0, -spin->decimals()));
+        }
+    }
+
+    void eachSliderChangesDesignAndReadouts() {
+        verifyReadoutsMatchCore(*m_doc, *m_readouts);
+        const std::string original = serializeDesign(m_doc->designFile());
+        std::vector<std::string> states{original};
+        for (const ParameterSpec& spec : designParameters()) {
+            QSlider* slider = m_design->slider(spec.name);
+            QVERIFY(slider->isEnabled());
+            const int position = nearbyPosition(slider, 0.03);
+            const double expected = m_design->sliderValue(spec.name, position);
+            const QString before = m_readouts->legLengthText(0);
+            slider->setValue(position);
+            QVERIFY2(std::abs(spec.get(m_doc->design()) - expected) <=
+                         1e-12 * std::max(1.0, std::abs(expected)),
+                     spec.name.data());
+            QVERIFY(std::abs(m_design->spinBox(spec.name)->value() - expected * spec.display_scale) <=
+                    std::pow(10.0, -m_design->spinBox(spec.name)->decimals()));
+            verifyReadoutsMatchCore(*m_doc, *m_readouts);
+            if (spec.name == "base_radius" || spec.name == "home_height")
+                QVERIFY(m_readouts->legLengthText(0) != before);
+            states.push_back(serializeDesign(m_doc->designFile()));
+        }
+        QVERIFY(m_doc->isModified());
+        const int steps = static_cast<int>(states.size()) - 1;
+        QCOMPARE(m_doc->undoStack()->count(), steps);
+        for (int i = steps; i > 0; --i) {
+            m_doc->undoStack()->undo();
+            QCOMPARE(serializeDesign(m_doc->designFile()), states[static_cast<std::size_t>(i - 1)]);
+            verifyReadoutsMatchCore(*m_doc, *m_readouts);
+        }
+        QVERIFY(!m_doc->isModified());
+        for (int i = 1; i <= steps; ++i) {
+            m_doc->undoStack()->redo();
+            QCOMPARE(serializeDesign(m_doc->designFile()), states[static_cast<std::size_t>(i)]);
+        }
+        verifyReadoutsMatchCore(*m_doc, *m_readouts);
+    }
+
+    void spinBoxSetsTheValueInDisplayUnits() {
+        QDoubleSpinBox* spin = m_design->spinBox("platform_radius");
+        spin->setValue(180.0); // mm
+        QCOMPARE(m_doc->design().symmetric.platform_radius, 0.18);
+        QCOMPARE(m_design->slider("platform_radius")->value(),
+                 static_cast<int>(std::lround((0.18 - findParameter("platform_radius")->slider_minimum) /
+                                              (m_design->sliderValue("platform_radius", 1) -
+                                               m_design->sliderValue("platform_radius", 0)))));
+        verifyReadoutsMatchCore(*m_doc, *m_readouts);
+    }
+
+    void refusedValueIsReportedAndUndone() {
+        QSignalSpy problems(m_design, &DesignPanel::problemReported);
+        // Shortest leg above the longest: the core's validate refuses it.
+        QVERIFY(!m_doc->setParameter(*findParameter("leg_length_max"), 0.5));
+        m_design->spinBox("leg_length_min")->setValue(800.0);
+        QCOMPARE(problems.count(), 1);
+        QCOMPARE(m_doc->design().limits.leg_length_min, tabletopDesign().limits.leg_length_min);
+        QCOMPARE(m_design->spinBox("leg_length_min")->value(), tabletopDesign().limits.leg_length_min * 1e3);
+    }
+
+    void aDragIsOneUndoStep() {
+        QSlider* slider = m_design->slider("base_radius");
+        const double before = m_doc->design().symmetric.base_radius;
+        const int start = slider->value();
+        slider->setSliderDown(true); // emits sliderPressed
+        for (int i = 1; i <= 10; ++i)
+            slider->setValue(start + 3 * i);
+        slider->setSliderDown(false); // emits sliderReleased
+        QCOMPARE(m_doc->undoStack()->count(), 1);
+        QCOMPARE(m_doc->design().symmetric.base_radius, m_design->sliderValue("base_radius", start + 30));
+        // A second drag is a second step; keyboard steps (slider not down) one each.
+        slider->setSliderDown(true);
+        slider->setValue(start + 40);
+        slider->setValue(start + 50);
+        slider->setSliderDown(false);
+        slider->setValue(start + 51);
+        slider->setValue(start + 52);
+        QCOMPARE(m_doc->undoStack()->count(), 4);
+        m_doc->undoStack()->undo();
+        m_doc->undoStack()->undo();
+        m_doc->undoStack()->undo();
+        QCOMPARE(slider->value(), start + 30);
+        m_doc->undoStack()->undo();
+        QCOMPARE(m_doc->design().symmetric.base_radius, before);
+        QCOMPARE(slider->value(), start);
+        verifyReadoutsMatchCore(*m_doc, *m_readouts);
+    }
+
+    void poseSlidersMoveThePlatform() {
+        for (int k = 0; k < 6; ++k) {
+            QSlider* slider = m_pose->slider(k);
+            const QString before = m_readouts->legLengthText(0) + m_readouts->legLengthText(3);
+            slider->setSliderDown(true);
+            slider->setValue(100);
+            slider->setValue(300);
+            slider->setSliderDown(false);
+            QCOMPARE(m_doc->poseOffset()[k], m_pose->sliderValue(k, 300));
+            QVERIFY(m_doc->poseOffset()[k] != 0.0);
+            QVERIFY(m_readouts->legLengthText(0) + m_readouts->legLengthText(3) != before);
+            verifyReadoutsMatchCore(*m_doc, *m_readouts);
+        }
+        QCOMPARE(m_doc->undoStack()->count(), 6); // one per drag
+        QVERIFY(!m_doc->isModified());            // the pose is not saved in the design
+        m_doc->undoStack()->undo();
+        QCOMPARE(m_doc->poseOffset().rz, 0.0);
+        QCOMPARE(m_pose->slider(5)->value(), 0);
+        m_pose->goHome();
+        QCOMPARE(m_doc->pose(), m_doc->design().homePose());
+        for (int k = 0; k < 6; ++k)
+            QCOMPARE(m_pose->slider(k)->value(), 0);
+    }
+
+    void rangeControlCoversTheStudyTravel() {
+        m_pose->setRangePreset(0); // ±20 µm, ±1.5 mrad
+        QCOMPARE(m_pose->spinBox(0)->suffix(), QStringLiteral(" µm"));
+        QCOMPARE(m_pose->spinBox(3)->suffix(), QStringLiteral(" mrad"));
+        m_pose->slider(0)->setValue(PosePanel::kHalfPositions);
+        QCOMPARE(m_doc->poseOffset().x, 20e-6);
+        QCOMPARE(m_pose->spinBox(0)->value(), 20.0);
+        m_pose->slider(4)->setValue(-PosePanel::kHalfPositions);
+        QCOMPARE(m_doc->poseOffset().ry, -1.5e-3);
+        QCOMPARE(m_pose->spinBox(4)->value(), -1.5);
+        verifyReadoutsMatchCore(*m_doc, *m_readouts);
+
+        // Spin boxes take any value; "centre" re-centres the sliders on it.
+        m_pose->spinBox(1)->setValue(500.0); // µm
+        QCOMPARE(m_doc->poseOffset().y, 500e-6);
+        QCOMPARE(m_pose->slider(1)->value(), PosePanel::kHalfPositions); // pinned at the end
+        m_pose->centreRanges();
+        QCOMPARE(m_pose->slider(1)->value(), 0);
+        m_pose->slider(1)->setValue(PosePanel::kHalfPositions / 2);
+        QVERIFY(std::abs(m_doc->poseOffset().y - 510e-6) < 1e-15);
+
+        m_pose->setRangePreset(PosePanel::kDefaultRangePreset);
+        QCOMPARE(m_pose->spinBox(0)->suffix(), QStringLiteral(" mm"));
+        QCOMPARE(m_pose->spinBox(3)->suffix(), QStringLiteral(" deg"));
+        QVERIFY(std::abs(m_pose->spinBox(0)->value() - 0.02) < 1e-9);
+    }
+
+    void violationsNameLegLimitAndAmount() {
+        // Lift the platform until the legs are longer than allowed.
+        QVERIFY(!m_doc->setParameter(*findParameter("leg_length_max"), 0.37));
+        m_doc->setPoseCoordinate(2, 0.03);
+        QVERIFY(!m_doc->violations().empty());
+        QVERIFY(m_readouts->reachabilityText().startsWith(QStringLiteral("Not reachable")));
+        const QString text = m_readouts->violationsText();
+        const Violation& v = m_doc->violations().front();
+        QVERIFY2(text.contains(QStringLiteral("Leg %1").arg(v.leg)), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("leg_length_max")), qPrintable(text));
+        QVERIFY2(text.contains(formatQuantity(v.value - v.bound, millimetres(3))), qPrintable(text));
+        QVERIFY(m_readouts->strokeShown(v.leg - 1) > 1.0);
+        verifyReadoutsMatchCore(*m_doc, *m_readouts);
+    }
+
+    void singularPoseSaysSo() {
+        // All legs in the base plane: J' has no z column, the pose is singular.
+        m_doc->setPoseCoordinate(2, -m_doc->design().home_height);
+        QVERIFY(m_doc->evaluation().singular);
+        QVERIFY(!m_doc->evaluation().conditionNumber2().has_value());
+        QVERIFY(m_readouts->conditionNumber2Text().contains(QStringLiteral("does not exist")));
+        QVERIFY(m_readouts->conditionNumberFrobeniusText().contains(QStringLiteral("does not exist")));
+        QVERIFY(!m_readouts->findChild<QLabel*>(QStringLiteral("singularNote"))->isHidden());
+        verifyNoNonFiniteText(m_readouts);
+        verifyReadoutsMatchCore(*m_doc, *m_readouts);
+        m_doc->goHome();
+        QVERIFY(m_readouts->findChild<QLabel*>(QStringLiteral("singularNote"))->isHidden());
+        verifyNoNonFiniteText(m_readouts);
+    }
+
+    void jointTable() {
+        JointTableModel* model = m_joints->model();
+        QAbstractItemModelTester tester(model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QCOMPARE(model->rowCount(), 12);
+        QCOMPARE(model->columnCount(), 3);
+        QCOMPARE(model->headerData(0, Qt::Vertical).toString(), QStringLiteral("b1"));
+        QCOMPARE(model->headerData(6, Qt::Vertical).toString(), QStringLiteral("a1"));
+        const QModelIndex b3y = model->index(2, 1);
+        QCOMPARE(model->data(b3y, Qt::EditRole).toDouble(), m_doc->design().base_joints(1, 2) * 1e3);
+        QVERIFY(!(model->flags(b3y) & Qt::ItemIsEditable)); // symmetric
+        QVERIFY(!model->setData(b3y, 10.0));
+
+        // The table follows the design parameters.
+        QSignalSpy changed(model, &QAbstractItemModel::dataChanged);
+        QVERIFY(!m_doc->setParameter(*findParameter("base_radius"), 0.4));
+        QVERIFY(changed.count() >= 1);
+        QCOMPARE(model->data(b3y, Qt::EditRole).toDouble(), m_doc->design().base_joints(1, 2) * 1e3);
+
+        m_joints->kindBox()->setCurrentIndex(1);
+        emit m_joints->kindBox()->activated(1);
+        QCOMPARE(m_doc->design().kind, GeometryKind::General);
+        QVERIFY(model->flags(b3y) & Qt::ItemIsEditable);
+        QVERIFY(!m_design->slider("base_radius")->isEnabled()); // symmetric-only rows off
+        QVERIFY(m_design->slider("home_height")->isEnabled());
+        QVERIFY(model->setData(b3y, 123.0));
+        QCOMPARE(m_doc->design().base_joints(1, 2), 0.123);
+        verifyReadoutsMatchCore(*m_doc, *m_readouts);
+        m_doc->undoStack()->undo();
+        QVERIFY(std::abs(model->data(b3y, Qt::EditRole).toDouble() - 123.0) > 1e-6);
+
+        // A refused edit reports the core's problem.
+        QSignalSpy problems(m_joints, &JointsPanel::problemReported);
+        const QModelIndex a1x = model->index(6, 0);
+        const QModelIndex a1y = model->index(6, 1);
+        QVERIFY(model->setData(a1x, model->data(model->index(7, 0), Qt::EditRole)));
+        QVERIFY(!model->setData(a1y, model->data(model->index(7, 1), Qt::EditRole)));
+        QCOMPARE(problems.count(), 1);
+    }
+
+private:
+    DesignDocument* m_doc = nullptr;
+    DesignPanel* m_design = nullptr;
+    PosePanel* m_pose = nullptr;
+    ReadoutsPanel* m_readouts = nullptr;
+    JointsPanel* m_joints = nullptr;
+};
+
+QTEST_MAIN(TestPanels)
+#include "test_panels.moc"
