@@ -7,6 +7,7 @@
 
 #include <QtTest/QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -43,6 +44,19 @@ Design validSymmetric() {
     return *r.value;
 }
 
+//! Smallest distance between segments [p0, p1] and [q0, q1]: dense in the first parameter, exact (clamped
+//! projection) in the second; 1e5 samples resolve it to ~1e-6 of the segment length.
+double segmentDistance(const Vector3& p0, const Vector3& p1, const Vector3& q0, const Vector3& q1) {
+    const Vector3 dq = q1 - q0;
+    double best = 1e300;
+    for (int k = 0; k <= 100000; ++k) {
+        const Vector3 p = p0 + (p1 - p0) * (k / 100000.0);
+        const double t = std::clamp((p - q0).dot(dq) / dq.squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (p - (q0 + t * dq)).norm());
+    }
+    return best;
+}
+
 } // namespace
 
 class TestDesign : public QObject {
@@ -60,6 +74,7 @@ private slots:
     void validateReportsSeveralProblemsAtOnce();
     void constructorsRefuseInvalidInput();
     void tabletopDesign();
+    void zeroHalfAngleSumMakesPairedLegsIntersect();
     void homePose();
 };
 
@@ -366,6 +381,36 @@ void TestDesign::tabletopDesign() {
                                             d.home_height, 0.15)) < 1e-12);
     // The home pose is reachable within the design's own limits.
     QVERIFY(e.reachable());
+}
+
+void TestDesign::zeroHalfAngleSumMakesPairedLegsIntersect() {
+    // Why the tabletop design does not sit exactly at the study's optimum α_a + α_b = 0 (h = √3 r_a): with
+    // the joints of a pair apart, α_a = −α_b ≠ 0 makes each leg cross the symmetry plane of its pair, where
+    // it meets its mirror image. With both half-angles positive, legs stay inside their 60° wedge and apart.
+    auto pairDistances = [](double aa, double ab) {
+        Design d;
+        d.symmetric = SymmetricGeometry{0.30, 0.15, ab, aa};
+        d.home_height = std::sqrt(3.0) * 0.15;
+        d.updateJoints();
+        const Vector3 t(0, 0, d.home_height);
+        auto leg = [&](int i) {
+            return std::pair{d.base_joints.col(i).eval(), (d.platform_joints.col(i) + t).eval()};
+        };
+        const auto [b1, a1] = leg(0);
+        const auto [b2, a2] = leg(1);
+        const auto [b6, a6] = leg(5);
+        return std::pair{segmentDistance(b1, a1, b2, a2), segmentDistance(b1, a1, b6, a6)};
+    };
+    const double delta = 0.05;
+    const auto [d12_a, d16_a] = pairDistances(delta, -delta); // base pair crossed: legs 1 and 2 meet
+    QVERIFY2(d12_a < 1e-5, qPrintable(QString("legs 1-2: %1 m").arg(d12_a)));
+    const auto [d12_b, d16_b] = pairDistances(-delta, delta); // platform pair crossed: legs 1 and 6 meet
+    QVERIFY2(d16_b < 1e-5, qPrintable(QString("legs 1-6: %1 m").arg(d16_b)));
+    const auto [d12_c, d16_c] = pairDistances(kTabletopPlatformHalfAngle, kTabletopBaseHalfAngle);
+    qInfo("tabletop: closest approach of legs 1-2 %.2f mm, legs 1-6 %.2f mm", 1e3 * d12_c, 1e3 * d16_c);
+    QVERIFY(d12_c > 1e-3 && d16_c > 1e-3);
+    Q_UNUSED(d16_a);
+    Q_UNUSED(d12_b);
 }
 
 void TestDesign::homePose() {
