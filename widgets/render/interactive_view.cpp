@@ -32,9 +32,17 @@ InteractivePlatformView::~InteractivePlatformView() {
     bridge_ = nullptr;
 }
 
-void InteractivePlatformView::scheduleRender() { bridge_->scheduleRender(); }
+void InteractivePlatformView::scheduleRender() {
+    bridge_->scheduleRender();
+}
 
-int InteractivePlatformView::renderHeight() const { return bridge_->renderSize().height(); }
+int InteractivePlatformView::renderHeight() const {
+    return bridge_->renderSize().height();
+}
+
+void InteractivePlatformView::syncRenderSize() {
+    bridge_->syncSize();
+}
 
 QImage InteractivePlatformView::renderImage() {
     bridge_->scheduleRender();

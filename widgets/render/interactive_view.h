@@ -22,6 +22,7 @@ public:
 protected:
     void scheduleRender() override;
     [[nodiscard]] int renderHeight() const override;
+    void syncRenderSize() override;
 
 private:
     VtkBridgeWidget* bridge_ = nullptr;

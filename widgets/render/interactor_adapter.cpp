@@ -1,10 +1,10 @@
 #include "interactor_adapter.h"
 
+#include <QCursor>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QTimer>
 #include <QWheelEvent>
-#include <QCursor>
 #include <QWidget>
 #include <vtkCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -120,7 +120,8 @@ bool InteractorAdapter::eventFilter(QObject* watched, QEvent* event) {
     case QEvent::MouseButtonRelease: {
         auto* mouse = static_cast<QMouseEvent*>(event);
         const bool press = event->type() != QEvent::MouseButtonRelease;
-        setPosition(mouse->position(), mouse->modifiers(), event->type() == QEvent::MouseButtonDblClick ? 1 : 0);
+        setPosition(mouse->position(), mouse->modifiers(),
+                    event->type() == QEvent::MouseButtonDblClick ? 1 : 0);
         switch (mouse->button()) {
         case Qt::LeftButton:
             press ? interactor_->LeftButtonPressEvent() : interactor_->LeftButtonReleaseEvent();
@@ -168,7 +169,8 @@ bool InteractorAdapter::eventFilter(QObject* watched, QEvent* event) {
     case QEvent::KeyRelease: {
         auto* key = static_cast<QKeyEvent*>(event);
         const QString text = key->text();
-        const char ascii = text.size() == 1 && text.at(0).unicode() < 128 ? static_cast<char>(text.at(0).unicode()) : 0;
+        const char ascii =
+            text.size() == 1 && text.at(0).unicode() < 128 ? static_cast<char>(text.at(0).unicode()) : 0;
         const QByteArray printable = text.toLatin1();
         const char* sym = keySym(key->key());
         if (sym == nullptr) {

@@ -47,14 +47,18 @@ OffscreenPlatformView::~OffscreenPlatformView() {
     window_->Finalize();
 }
 
-void OffscreenPlatformView::onInteractorRender(vtkObject*, unsigned long, void*) { scheduleRender(); }
+void OffscreenPlatformView::onInteractorRender(vtkObject*, unsigned long, void*) {
+    scheduleRender();
+}
 
 void OffscreenPlatformView::scheduleRender() {
     render_pending_ = true;
     update();
 }
 
-int OffscreenPlatformView::renderHeight() const { return window_->GetSize()[1]; }
+int OffscreenPlatformView::renderHeight() const {
+    return window_->GetSize()[1];
+}
 
 void OffscreenPlatformView::syncSize() {
     const double dpr = devicePixelRatioF();
@@ -90,7 +94,8 @@ void OffscreenPlatformView::renderNow() {
     const unsigned char* src = pixels->GetPointer(0);
     for (int y = 0; y < h; ++y) {
         // OpenGL rows go bottom-up.
-        const unsigned char* row = src + static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(w) * 3;
+        const unsigned char* row =
+            src + static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(w) * 3;
         auto* out = reinterpret_cast<QRgb*>(image.scanLine(y));
         for (int x = 0; x < w; ++x) {
             out[x] = qRgb(row[3 * x], row[3 * x + 1], row[3 * x + 2]);

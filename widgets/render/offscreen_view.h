@@ -28,6 +28,7 @@ public:
 protected:
     void scheduleRender() override;
     [[nodiscard]] int renderHeight() const override;
+    void syncRenderSize() override { syncSize(); }
     void paintEvent(QPaintEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
 

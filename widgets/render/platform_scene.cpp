@@ -1,6 +1,6 @@
 #include "platform_scene.h"
 
-#include <Eigen/SVD>
+#include <Eigen/Dense>
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
 #include <vtkCamera.h>
@@ -59,12 +59,12 @@ constexpr std::array<double, 3> kTextColour{0.08, 0.09, 0.12};
 // Fractions of the design size s (see the header).
 constexpr double kBasePlateThickness = 0.05;
 constexpr double kTopPlateThickness = 0.04;
-constexpr double kPlateMargin = 0.10;  // plate radius = joint circle radius + this · s
+constexpr double kPlateMargin = 0.07; // plate radius = joint circle radius + this · s
 constexpr double kJointRadius = 0.032;
 constexpr double kBodyRadius = 0.030;
 constexpr double kRodRadius = 0.015;
 constexpr double kLabelOffset = 0.09;
-constexpr double kGridHalfExtent = 2.2;
+constexpr double kGridHalfExtent = 3.0;
 // Actuator body length as a fraction of the mean leg length at the home pose.
 constexpr double kBodyFraction = 0.55;
 constexpr double kViewAngle = 30.0; // [deg]
@@ -89,12 +89,13 @@ RowMatrix4 segmentMatrix(const Eigen::Vector3d& a, const Eigen::Vector3d& b, dou
     return m;
 }
 
-// The unit cylinder turned to stand on z, scaled to a plate of `radius` and `thickness`, centred at z = `centre_z`.
+// The unit cylinder turned to stand on z, scaled to a plate of `radius` and `thickness`, centred at z =
+// `centre_z`.
 RowMatrix4 plateMatrix(double radius, double thickness, double centre_z) {
     RowMatrix4 m = RowMatrix4::Zero();
-    m(0, 0) = radius;     // x -> x
-    m(2, 1) = thickness;  // y (cylinder axis) -> z
-    m(1, 2) = -radius;    // z -> -y (right-handed)
+    m(0, 0) = radius;    // x -> x
+    m(2, 1) = thickness; // y (cylinder axis) -> z
+    m(1, 2) = -radius;   // z -> -y (right-handed)
     m(2, 3) = centre_z;
     m(3, 3) = 1.0;
     return m;
@@ -108,7 +109,9 @@ RowMatrix4 circleMatrix(double radius, double z) {
     return m;
 }
 
-void assign(vtkMatrix4x4* target, const RowMatrix4& m) { target->DeepCopy(m.data()); }
+void assign(vtkMatrix4x4* target, const RowMatrix4& m) {
+    target->DeepCopy(m.data());
+}
 
 void setColour(vtkActor* actor, const std::array<double, 3>& c) {
     double current[3];
@@ -166,9 +169,10 @@ ViewDirection viewDirection(SceneView view) {
     case SceneView::Isometric:
         break;
     }
-    // 35° above the base plane, from azimuth −55° (front right): every leg and its number is visible.
-    const double elevation = 35.0 * std::numbers::pi / 180.0;
-    const double azimuth = -55.0 * std::numbers::pi / 180.0;
+    // 20° above the base plane, from azimuth −60° (front right): low enough to see the legs behind the top
+    // plate, high enough to see both plates' faces.
+    const double elevation = 20.0 * std::numbers::pi / 180.0;
+    const double azimuth = -60.0 * std::numbers::pi / 180.0;
     return {Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
                             std::sin(elevation)),
             Eigen::Vector3d::UnitZ()};
@@ -190,7 +194,9 @@ std::array<double, 3> strokeColour(double stroke_fraction) {
     return c;
 }
 
-std::array<double, 3> violationColour() { return {0.86, 0.06, 0.06}; }
+std::array<double, 3> violationColour() {
+    return {0.86, 0.06, 0.06};
+}
 
 double gridSpacing(double size) {
     if (!(size > 0.0) || !std::isfinite(size)) {
@@ -307,7 +313,8 @@ PlatformScene::Impl::Impl() {
     grid_actor = makeActor(grid_mapper, kGridColour, 0.0);
     grid_actor->GetProperty()->LightingOff();
 
-    for (auto* actor : {base_plate.Get(), top_plate.Get(), base_circle.Get(), top_circle.Get(), grid_actor.Get()}) {
+    for (auto* actor :
+         {base_plate.Get(), top_plate.Get(), base_circle.Get(), top_circle.Get(), grid_actor.Get()}) {
         renderer->AddActor(actor);
     }
 
@@ -326,7 +333,7 @@ PlatformScene::Impl::Impl() {
         label[i]->SetInput(std::to_string(i + 1).c_str());
         label[i]->GetPositionCoordinate()->SetCoordinateSystemToWorld();
         auto* text = label[i]->GetTextProperty();
-        text->SetFontSize(15);
+        text->SetFontSize(16);
         text->BoldOn();
         text->SetColor(kTextColour[0], kTextColour[1], kTextColour[2]);
         text->SetJustificationToCentered();
@@ -340,8 +347,8 @@ PlatformScene::Impl::Impl() {
     for (auto* axes : {base_axes.Get(), top_axes.Get()}) {
         axes->AxisLabelsOff();
         axes->SetShaftTypeToCylinder();
-        axes->SetCylinderRadius(0.025);
-        axes->SetConeRadius(0.35);
+        axes->SetCylinderRadius(0.02);
+        axes->SetConeRadius(0.3);
         axes->SetNormalizedTipLength(0.22, 0.22, 0.22);
         axes->SetNormalizedShaftLength(0.78, 0.78, 0.78);
         renderer->AddActor(axes);
@@ -427,10 +434,12 @@ void PlatformScene::Impl::rebuildGeometry(const Design& design) {
     const double mean_home = home.lengths.allFinite() ? home.lengths.mean() : design.home_height;
     body_length = kBodyFraction * mean_home;
 
-    const double axes_length = 1.25 * std::max(base_plate_r, top_plate_r);
+    // Base axes lie on the base plate; the platform's reach past its plate's rim so that they show.
+    const double axes_length = 0.5 * rb;
     base_axes->SetTotalLength(axes_length, axes_length, axes_length);
-    top_axes->SetTotalLength(0.9 * axes_length, 0.9 * axes_length, 0.9 * axes_length);
-    const double label_at = axes_length * 1.08;
+    const double top_axes_length = 1.2 * top_plate_r;
+    top_axes->SetTotalLength(top_axes_length, top_axes_length, 0.6 * top_axes_length);
+    const double label_at = axes_length * 1.12;
     base_axis_label[0]->GetPositionCoordinate()->SetValue(label_at, 0.0, 0.0);
     base_axis_label[1]->GetPositionCoordinate()->SetValue(0.0, label_at, 0.0);
     base_axis_label[2]->GetPositionCoordinate()->SetValue(0.0, 0.0, label_at);
@@ -462,14 +471,14 @@ void PlatformScene::Impl::rebuildGeometry(const Design& design) {
     const double top_z = design.home_height + top_t;
     frame_centre = Eigen::Vector3d(0.0, 0.0, 0.5 * (top_z - base_t));
     const double half_height = 0.5 * (top_z + base_t);
-    frame_radius = 1.08 * std::sqrt(std::pow(std::max(base_plate_r, top_plate_r), 2) + half_height * half_height);
+    frame_radius =
+        1.08 * std::sqrt(std::pow(std::max(base_plate_r, top_plate_r), 2) + half_height * half_height);
 }
 
 void PlatformScene::Impl::updatePose(const LegState& legs, const Vector6& stroke,
                                      const std::array<bool, 6>& violated) {
     const Eigen::Matrix3d r = platformRotation(platform_joints, legs.rotated_platform_joints);
-    const Eigen::Vector3d t =
-        (legs.platform_joints_in_base - legs.rotated_platform_joints).rowwise().mean();
+    const Eigen::Vector3d t = (legs.platform_joints_in_base - legs.rotated_platform_joints).rowwise().mean();
     RowMatrix4 pose = RowMatrix4::Identity();
     pose.block<3, 3>(0, 0) = r;
     pose.block<3, 1>(0, 3) = t;
@@ -538,9 +547,12 @@ void PlatformScene::Impl::frame(const ViewDirection& direction) {
 PlatformScene::PlatformScene() : impl_(std::make_unique<Impl>()) {}
 PlatformScene::~PlatformScene() = default;
 
-vtkRenderer* PlatformScene::renderer() const { return impl_->renderer; }
+vtkRenderer* PlatformScene::renderer() const {
+    return impl_->renderer;
+}
 
-void PlatformScene::showState(const Design& design, const LegState& legs, const std::array<bool, 6>& violated) {
+void PlatformScene::showState(const Design& design, const LegState& legs,
+                              const std::array<bool, 6>& violated) {
     if (!design.base_joints.allFinite() || !design.platform_joints.allFinite() ||
         !legs.platform_joints_in_base.allFinite() || !legs.rotated_platform_joints.allFinite()) {
         return; // keep the last valid picture rather than draw NaNs
@@ -564,23 +576,30 @@ void PlatformScene::showState(const Design& design, const LegState& legs, const 
             camera->GetPosition(p);
             camera->GetFocalPoint(f);
             camera->GetViewUp(up);
-            impl_->frame({Eigen::Vector3d(p[0] - f[0], p[1] - f[1], p[2] - f[2]), Eigen::Vector3d(up[0], up[1], up[2])});
+            impl_->frame({Eigen::Vector3d(p[0] - f[0], p[1] - f[1], p[2] - f[2]),
+                          Eigen::Vector3d(up[0], up[1], up[2])});
         }
     }
     impl_->has_state = true;
     impl_->renderer->ResetCameraClippingRange();
 }
 
-bool PlatformScene::hasState() const { return impl_->has_state; }
+bool PlatformScene::hasState() const {
+    return impl_->has_state;
+}
 
 void PlatformScene::setView(SceneView view) {
     impl_->view = view;
     impl_->frame(viewDirection(view));
 }
 
-SceneView PlatformScene::view() const { return impl_->view; }
+SceneView PlatformScene::view() const {
+    return impl_->view;
+}
 
-void PlatformScene::resetCamera() { setView(SceneView::Isometric); }
+void PlatformScene::resetCamera() {
+    setView(SceneView::Isometric);
+}
 
 std::optional<Eigen::Vector2d> PlatformScene::worldToDisplay(const Eigen::Vector3d& point) const {
     auto* renderer = impl_->renderer.Get();
@@ -602,7 +621,11 @@ std::optional<Eigen::Vector2d> PlatformScene::worldToDisplay(const Eigen::Vector
     return Eigen::Vector2d(display[0], display[1]);
 }
 
-double PlatformScene::bodyLength() const { return impl_->body_length; }
-double PlatformScene::size() const { return impl_->s; }
+double PlatformScene::bodyLength() const {
+    return impl_->body_length;
+}
+double PlatformScene::size() const {
+    return impl_->s;
+}
 
 } // namespace stewart::widgets

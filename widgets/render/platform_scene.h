@@ -1,11 +1,12 @@
 #pragma once
-//! The VTK scene of a Stewart platform: plates, joint circles, joints, legs (actuator body + rod), leg numbers,
-//! base and platform frames and a ground grid with its scale. Qt-free; the views in this folder show it.
+//! The VTK scene of a Stewart platform: plates, joint circles, joints, legs (actuator body + rod), leg
+//! numbers, base and platform frames and a ground grid with its scale. Qt-free; the views in this folder show
+//! it.
 //!
 //! Everything is built once; `showState` only rewrites actor matrices and colours, so it is cheap enough for
-//! every slider move. Sizes (plate thickness, joint and leg radii, axes, grid spacing) scale with the design's
-//! size `s = max(r_b, r_a)` (joint circle radii), so a 1 mm and a 10 m design look alike.
-//! World coordinates are the base frame B [m].
+//! every slider move. Sizes (plate thickness, joint and leg radii, axes, grid spacing) scale with the
+//! design's size `s = max(r_b, r_a)` (joint circle radii), so a 1 mm and a 10 m design look alike. World
+//! coordinates are the base frame B [m].
 
 #include "stewart/design.h"
 #include "stewart/kinematics.h"
@@ -58,7 +59,8 @@ public:
     void resetCamera();
 
     //! Where `point` (in B [m]) appears in the renderer's window: display pixels, origin bottom-left
-    //! (VTK's convention), x right, y up. Empty when the point is behind the camera or the window has no size.
+    //! (VTK's convention), x right, y up. Empty when the point is behind the camera or the window has no
+    //! size.
     [[nodiscard]] std::optional<Eigen::Vector2d> worldToDisplay(const Eigen::Vector3d& point) const;
 
     //! Actuator body length used for the current design [m] (a fixed fraction of the mean home leg length).

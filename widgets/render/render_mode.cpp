@@ -28,7 +28,8 @@ RenderSupport support(std::optional<RenderMode> requested) {
     // Never let VTK touch X without a display: it aborts on a bad X connection.
     std::string why;
     if (!canOpenXDisplay(why)) {
-        return {RenderMode::Unavailable, QStringLiteral("no X display (%1)").arg(QString::fromStdString(why))};
+        return {RenderMode::Unavailable,
+                QStringLiteral("no X display (%1)").arg(QString::fromStdString(why))};
     }
     if (requested == RenderMode::Offscreen) {
         return {RenderMode::Offscreen, QStringLiteral("off-screen rendering requested")};
@@ -39,7 +40,8 @@ RenderSupport support(std::optional<RenderMode> requested) {
     const QString platform = QGuiApplication::platformName();
     if (platformLacksGLWidgets(platform)) {
         return {RenderMode::Offscreen,
-                QStringLiteral("Qt platform \"%1\" cannot show OpenGL widgets; rendering off screen").arg(platform)};
+                QStringLiteral("Qt platform \"%1\" cannot show OpenGL widgets; rendering off screen")
+                    .arg(platform)};
     }
     QOpenGLContext probe;
     if (!probe.create()) {
@@ -83,9 +85,13 @@ QString renderModeName(RenderMode mode) {
     return QStringLiteral("unavailable");
 }
 
-RenderSupport detectRenderSupport() { return support(requestedByEnvironment()); }
+RenderSupport detectRenderSupport() {
+    return support(requestedByEnvironment());
+}
 
-RenderMode detectRenderMode() { return detectRenderSupport().mode; }
+RenderMode detectRenderMode() {
+    return detectRenderSupport().mode;
+}
 
 PlatformView* createPlatformView(QWidget* parent, RenderMode mode) {
     const RenderSupport s = support(mode);
@@ -100,7 +106,9 @@ PlatformView* createPlatformView(QWidget* parent, RenderMode mode) {
     return new UnavailableView(s.reason, parent);
 }
 
-PlatformView* createPlatformView(QWidget* parent) { return createPlatformView(parent, detectRenderMode()); }
+PlatformView* createPlatformView(QWidget* parent) {
+    return createPlatformView(parent, detectRenderMode());
+}
 
 void prepareOpenGLDefaults() {
     QSurfaceFormat format;

@@ -6,12 +6,15 @@ ScenePlatformView::ScenePlatformView(QWidget* parent) : PlatformView(parent) {
     setMinimumSize(160, 120);
 }
 
-void ScenePlatformView::showState(const Design& design, const LegState& legs, const std::array<bool, 6>& violated) {
+void ScenePlatformView::showState(const Design& design, const LegState& legs,
+                                  const std::array<bool, 6>& violated) {
+    syncRenderSize(); // the first state frames the camera for the window's aspect
     scene_.showState(design, legs, violated);
     scheduleRender();
 }
 
 void ScenePlatformView::setCameraPreset(CameraPreset preset) {
+    syncRenderSize();
     switch (preset) {
     case CameraPreset::Isometric:
         scene_.setView(SceneView::Isometric);
@@ -30,11 +33,14 @@ void ScenePlatformView::setCameraPreset(CameraPreset preset) {
 }
 
 void ScenePlatformView::resetCamera() {
+    syncRenderSize();
     scene_.resetCamera();
     scheduleRender();
 }
 
 std::optional<QPointF> ScenePlatformView::projectToImage(const Vector3& point_in_base) const {
+    // Syncing the size changes no visible state: the projection must use the size the next image has.
+    const_cast<ScenePlatformView*>(this)->syncRenderSize();
     const auto display = scene_.worldToDisplay(point_in_base);
     if (!display) {
         return std::nullopt;

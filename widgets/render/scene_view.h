@@ -24,6 +24,8 @@ protected:
     virtual void scheduleRender() = 0;
     //! Height of the VTK render window in device pixels (for flipping y).
     [[nodiscard]] virtual int renderHeight() const = 0;
+    //! Give the VTK render window the widget's size now (a hidden widget gets no resize events).
+    virtual void syncRenderSize() = 0;
 
 private:
     PlatformScene scene_;

@@ -16,7 +16,11 @@ UnavailableView::UnavailableView(const QString& reason, QWidget* parent) : Platf
 void UnavailableView::showState(const Design&, const LegState&, const std::array<bool, 6>&) {}
 void UnavailableView::setCameraPreset(CameraPreset) {}
 void UnavailableView::resetCamera() {}
-QImage UnavailableView::renderImage() { return {}; }
-QString UnavailableView::message() const { return label_->text(); }
+QImage UnavailableView::renderImage() {
+    return {};
+}
+QString UnavailableView::message() const {
+    return label_->text();
+}
 
 } // namespace stewart::widgets

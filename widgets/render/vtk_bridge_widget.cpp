@@ -30,7 +30,8 @@ VtkBridgeWidget::VtkBridgeWidget(QWidget* parent) : QOpenGLWidget(parent) {
     interactor_->SetRenderWindow(window_);
     // The interactor's renders become update() (coalesced by Qt); the render happens in paintGL.
     interactor_->EnableRenderOff();
-    render_observer_ = interactor_->AddObserver(vtkCommand::RenderEvent, this, &VtkBridgeWidget::onInteractorRender);
+    render_observer_ =
+        interactor_->AddObserver(vtkCommand::RenderEvent, this, &VtkBridgeWidget::onInteractorRender);
     interactor_->Initialize();
     adapter_ = new InteractorAdapter(interactor_, this);
 }
@@ -46,8 +47,12 @@ VtkBridgeWidget::~VtkBridgeWidget() {
     interactor_->SetRenderWindow(nullptr);
 }
 
-vtkGenericOpenGLRenderWindow* VtkBridgeWidget::renderWindow() const { return window_; }
-vtkGenericRenderWindowInteractor* VtkBridgeWidget::interactor() const { return interactor_; }
+vtkGenericOpenGLRenderWindow* VtkBridgeWidget::renderWindow() const {
+    return window_;
+}
+vtkGenericRenderWindowInteractor* VtkBridgeWidget::interactor() const {
+    return interactor_;
+}
 
 void VtkBridgeWidget::scheduleRender() {
     render_pending_ = true;
@@ -95,8 +100,8 @@ void VtkBridgeWidget::onWindowEvent(vtkObject*, unsigned long event, void* call_
 void VtkBridgeWidget::initializeGL() {
     window_->SetReadyForRendering(true);
     gl::adoptContextState(window_);
-    for (const auto event :
-         {vtkCommand::WindowMakeCurrentEvent, vtkCommand::WindowIsCurrentEvent, vtkCommand::WindowFrameEvent}) {
+    for (const auto event : {vtkCommand::WindowMakeCurrentEvent, vtkCommand::WindowIsCurrentEvent,
+                             vtkCommand::WindowFrameEvent}) {
         window_observers_.push_back(window_->AddObserver(event, this, &VtkBridgeWidget::onWindowEvent));
     }
     window_->SetOwnContext(false);
@@ -140,7 +145,9 @@ void VtkBridgeWidget::syncSize() {
     }
 }
 
-void VtkBridgeWidget::resizeGL(int, int) { syncSize(); }
+void VtkBridgeWidget::resizeGL(int, int) {
+    syncSize();
+}
 
 void VtkBridgeWidget::paintGL() {
     if (!window_->GetReadyForRendering()) {

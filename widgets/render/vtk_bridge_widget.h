@@ -33,6 +33,8 @@ public:
     [[nodiscard]] int contextCount() const { return context_count_; }
     //! Size of VTK's render window in device pixels.
     [[nodiscard]] QSize renderSize() const;
+    //! Give VTK the widget's size in device pixels and its DPI (done before each paint anyway).
+    void syncSize();
 
 signals:
     void frameRendered();
@@ -44,7 +46,6 @@ protected:
 
 private:
     void cleanupGL();
-    void syncSize();
     void onWindowEvent(vtkObject* caller, unsigned long event, void* call_data);
     void onInteractorRender(vtkObject*, unsigned long, void*);
 

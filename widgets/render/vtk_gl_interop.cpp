@@ -17,10 +17,11 @@ public:
     static BridgeRenderWindow* New();
     vtkTypeMacro(BridgeRenderWindow, vtkGenericOpenGLRenderWindow)
 
-    void OpenGLInitContext() override {
+        void OpenGLInitContext() override {
         if (!this->Initialized) {
             // GLEW 2.2 (a GLX build) first loads the core GL entry points, then looks up GLX extensions and
-            // fails with GLEW_ERROR_NO_GLX_DISPLAY when the current context is EGL. VTK needs only the former.
+            // fails with GLEW_ERROR_NO_GLX_DISPLAY when the current context is EGL. VTK needs only the
+            // former.
             const GLenum result = glewInit();
             if (result == GLEW_ERROR_NO_GLX_DISPLAY && (GLEW_VERSION_3_2 || GLEW_VERSION_3_1)) {
                 this->GlewInitValid = true;
@@ -40,7 +41,9 @@ vtkStandardNewMacro(BridgeRenderWindow);
 
 } // namespace
 
-vtkGenericOpenGLRenderWindow* newBridgeRenderWindow() { return BridgeRenderWindow::New(); }
+vtkGenericOpenGLRenderWindow* newBridgeRenderWindow() {
+    return BridgeRenderWindow::New();
+}
 
 void adoptContextState(vtkGenericOpenGLRenderWindow* window) {
     auto* state = window->GetState();
@@ -48,7 +51,8 @@ void adoptContextState(vtkGenericOpenGLRenderWindow* window) {
     state->vtkglDepthFunc(GL_LEQUAL);
 }
 
-void blitToFramebuffer(vtkGenericOpenGLRenderWindow* window, unsigned int framebuffer, int width, int height) {
+void blitToFramebuffer(vtkGenericOpenGLRenderWindow* window, unsigned int framebuffer, int width,
+                       int height) {
     auto* display = window->GetDisplayFramebuffer();
     if (display == nullptr) {
         return;

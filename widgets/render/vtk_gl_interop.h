@@ -7,9 +7,10 @@ class vtkGenericOpenGLRenderWindow;
 
 namespace stewart::widgets::gl {
 
-//! A new vtkGenericOpenGLRenderWindow (reference owned by the caller: wrap it with vtkSmartPointer::Take) that
-//! also accepts an EGL context: there GLEW's glewInit returns GLEW_ERROR_NO_GLX_DISPLAY after it loaded every
-//! core entry point, and VTK 9.1 would log that error on every frame. Any other GLEW error is still reported.
+//! A new vtkGenericOpenGLRenderWindow (reference owned by the caller: wrap it with vtkSmartPointer::Take)
+//! that also accepts an EGL context: there GLEW's glewInit returns GLEW_ERROR_NO_GLX_DISPLAY after it loaded
+//! every core entry point, and VTK 9.1 would log that error on every frame. Any other GLEW error is still
+//! reported.
 vtkGenericOpenGLRenderWindow* newBridgeRenderWindow();
 
 //! After Qt made a new context current: forget VTK's cached GL state (Qt changed it behind VTK's back) and

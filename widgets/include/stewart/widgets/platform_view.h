@@ -1,7 +1,8 @@
 #pragma once
 //! The 3D view of plates and legs. `createPlatformView` picks how to show the VTK scene:
 //!   - a GL-capable Qt platform with an X server: the interactive Qt6 OpenGL bridge widget;
-//!   - Qt's `offscreen` platform (CI, --screenshot) with an X server: the same scene rendered off screen by VTK
+//!   - Qt's `offscreen` platform (CI, --screenshot) with an X server: the same scene rendered off screen by
+//!   VTK
 //!     and shown as an image (mouse still rotates/zooms via the interactor);
 //!   - no X server: a label saying that 3D is unavailable; everything else in the application works.
 //! See docs/qt6-vtk.md and docs/rendering.md.
@@ -19,9 +20,9 @@
 #include <QImage>
 #include <QPointF>
 #include <QString>
+#include <QWidget>
 #include <array>
 #include <optional>
-#include <QWidget>
 
 namespace stewart::widgets {
 
@@ -38,13 +39,16 @@ public:
 
     //! Show `design` at the pose whose legs are `legs`; `violated[i]` marks leg i+1 red. Cheap: call on every
     //! slider change (updates actor transforms, not the pipeline).
-    virtual void showState(const Design& design, const LegState& legs, const std::array<bool, 6>& violated) = 0;
-    //! Look from a preset direction (Top: down −z, y up; Front: along +y; Side: along −x), framed on the design.
+    virtual void showState(const Design& design, const LegState& legs,
+                           const std::array<bool, 6>& violated) = 0;
+    //! Look from a preset direction (Top: down −z, y up; Front: along +y; Side: along −x), framed on the
+    //! design.
     virtual void setCameraPreset(CameraPreset preset) = 0;
     //! Back to the framed isometric view (the same as key 'r').
     virtual void resetCamera() = 0;
-    //! Render now and return the 3D image at the widget's size in device pixels (null image when unavailable).
-    //! Format_RGB32. The interactive view must have been shown (its GL context exists only then).
+    //! Render now and return the 3D image at the widget's size in device pixels (null image when
+    //! unavailable). Format_RGB32. The interactive view must have been shown (its GL context exists only
+    //! then).
     virtual QImage renderImage() = 0;
     [[nodiscard]] virtual RenderMode renderMode() const = 0;
 
