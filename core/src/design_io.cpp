@@ -266,12 +266,21 @@ Result<DesignFile> parseDesign(std::string_view text, const std::string& source)
     if (auto inertia = r.vector3("payload.inertia", lookup(root, "payload.inertia")))
         d.payload.inertia = *inertia;
 
-    if (r.problems_.empty()) {
-        d.updateJoints();
-        for (Problem p : validate(d)) {
-            p.file = source;
-            r.problems_.push_back(p);
-        }
+    // Cross-field checks (limits in order, coincident joints) run even when a value above was wrong, so every
+    // problem is listed at once; a check on a path already reported (or inside/around it) is not repeated.
+    d.updateJoints();
+    const Problems reported = r.problems_;
+    auto overlaps = [&](const std::string& path) {
+        for (const Problem& q : reported)
+            if (q.path.starts_with(path) || path.starts_with(q.path))
+                return true;
+        return false;
+    };
+    for (Problem p : validate(d)) {
+        if (overlaps(p.path))
+            continue;
+        p.file = source;
+        r.problems_.push_back(p);
     }
     result.problems = r.problems_;
     if (result.problems.empty())

@@ -28,7 +28,9 @@ Optimum optimumAsStated(double z) {
 }
 
 Optimum optimum(double z) {
-    return Optimum{std::sqrt(1.0 + z * z), std::atan(z) - pi / 3.0};
+    // The maximum of the study's |det J'| (and of NLopt's numerical one): the mirror image of the stated
+    // branch (tests/core/test_study.cpp, docs/design-study-notes.md).
+    return Optimum{std::sqrt(1.0 + z * z), pi / 3.0 - std::atan(z)};
 }
 
 Eigen::Matrix<double, 6, 3> forcePseudoinverseAsPrinted() {

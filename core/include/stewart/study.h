@@ -23,7 +23,9 @@ struct Optimum {
 
 //! The study's statement: α_a + α_b = ±arccos[(1 + √3 z) / (2√(1 + z²))], + for z > √3, − for z < √3.
 Optimum optimumAsStated(double height);
-//! The same optimum in one expression, α_a + α_b = arctan z − π/3 (equal to the study's for every z).
+//! The optimum that holds (NLopt confirms it): α_a + α_b = π/3 − arctan z, r_b = √(1 + z²). Its magnitude
+//! is the study's arccos, but the branch is the opposite: + for z < √3, − for z > √3
+//! (docs/design-study-notes.md).
 Optimum optimum(double height);
 
 //! The study's pseudoinverse of the first three rows of Jᵀ at its optimum (6×3, unitless), as printed.
