@@ -36,10 +36,7 @@ double angleBetweenUnit(double dot) {
 }
 } // namespace
 
-void inverseKinematics(const Design& design, const Pose& pose, LegState& legs) {
-    const Matrix3 R = pose.rotation();
-    const Vector3 t = pose.translation();
-    const Vector3 platform_normal = R.col(2);
+void legVectors(const Design& design, const Matrix3& R, const Vector3& t, LegState& legs) {
     legs.rotated_platform_joints.noalias() = R * design.platform_joints;
     legs.platform_joints_in_base = legs.rotated_platform_joints.colwise() + t;
     legs.vectors = legs.platform_joints_in_base - design.base_joints;
@@ -50,6 +47,14 @@ void inverseKinematics(const Design& design, const Pose& pose, LegState& legs) {
             legs.unit_vectors.col(i) = legs.vectors.col(i) / l;
         else
             legs.unit_vectors.col(i).setZero();
+    }
+}
+
+void inverseKinematics(const Design& design, const Pose& pose, LegState& legs) {
+    const Matrix3 R = pose.rotation();
+    legVectors(design, R, pose.translation(), legs);
+    const Vector3 platform_normal = R.col(2);
+    for (int i = 0; i < kLegCount; ++i) {
         legs.base_joint_angles[i] = angleBetweenUnit(legs.unit_vectors(2, i));
         legs.platform_joint_angles[i] = angleBetweenUnit(platform_normal.dot(legs.unit_vectors.col(i)));
     }

@@ -9,11 +9,20 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <ctime>
 
 namespace {
 
 using namespace stewart;
 using namespace stewart::workspace;
+
+//! CPU time of the whole process, all threads [s]: on a shared machine the wall-clock rate understates
+//! what the cores deliver, so the benchmarks report both.
+double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 MapSpec poseMap(const Design& d, MapMetric metric, int n) {
     return MapSpec{d, *makeMapAxis("x", -0.05, 0.05, n).value, *makeMapAxis("y", -0.05, 0.05, n).value,
@@ -27,13 +36,20 @@ void mapAllCores(benchmark::State& state, MapMetric metric) {
     const MapSpec spec = poseMap(tabletopDesign(), metric, n);
     MapOptions options;
     options.coarsest_stride = 1;
+    const double cpu_start = processCpuSeconds();
     for (auto _ : state) {
         MapResult result(spec);
         computeMap(result, options, {}, {}, &pool);
         benchmark::DoNotOptimize(result.values().data());
     }
+    const double cells = static_cast<double>(state.iterations()) * n * n;
     state.SetItemsProcessed(state.iterations() * n * n);
     state.counters["threads"] = pool.size();
+    // Cells per second of CPU time summed over the workers, and that times the workers: the rate of an
+    // otherwise idle machine.
+    const double per_cpu_second = cells / (processCpuSeconds() - cpu_start);
+    state.counters["per_cpu_second"] = per_cpu_second;
+    state.counters["idle_estimate"] = per_cpu_second * pool.size();
 }
 
 void BM_MapFrobeniusAllCores(benchmark::State& s) {

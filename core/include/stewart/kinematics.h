@@ -43,6 +43,11 @@ struct LegState {
 //! Fill `legs` for `pose`. No allocation. A leg of zero length gets a zero unit vector.
 void inverseKinematics(const Design& design, const Pose& pose, LegState& legs);
 
+//! inverseKinematics for rotation R and translation t without the joint angles (base_joint_angles and
+//! platform_joint_angles are left as they were): for callers that test the joint-angle limit through
+//! cosines, such as the workspace maps, where an acos per joint is a tenth of a cell. No allocation.
+void legVectors(const Design& design, const Matrix3& R, const Vector3& t, LegState& legs);
+
 //! Leg lengths only [m].
 Vector6 legLengths(const Design& design, const Pose& pose);
 

@@ -88,9 +88,28 @@ void prepareDesign(const Design& design, CellWorkspace& ws) {
 
 namespace {
 
-ReasonMask limitReasons(const Design& design, CellWorkspace& ws) {
+//! The limits violated at `pose`. Leg lengths are compared as collectViolations does; joint angles first
+//! through their cosines (angle > max ⇔ cos angle < cos max), with a margin far above rounding. A cell that
+//! may violate a limit gets the joint angles and the core's collectViolations, so the reasons are exactly
+//! the core's; the common reachable cell needs no acos.
+ReasonMask limitReasons(const Design& design, const Pose& pose, const Matrix3& R, CellWorkspace& ws) {
     PoseEvaluation& e = ws.evaluation;
     ws.violations.clear();
+    const Limits& lim = design.limits;
+    const double cos_max = std::cos(lim.joint_angle_max) + 1e-12;
+    bool suspect = false;
+    for (int i = 0; i < kLegCount; ++i) {
+        const double l = e.legs.lengths[i];
+        const double base_cos = e.legs.unit_vectors(2, i);
+        const double platform_cos = R.col(2).dot(e.legs.unit_vectors.col(i));
+        suspect |= (l < lim.leg_length_min) | (l > lim.leg_length_max) | (base_cos < cos_max) |
+                   (platform_cos < cos_max);
+    }
+    if (!suspect) {
+        e.violation_count = 0;
+        return kReachable;
+    }
+    inverseKinematics(design, pose, e.legs);
     collectViolations(design, e.legs, ws.violations);
     e.violation_count = static_cast<int>(ws.violations.size());
     ReasonMask mask = kReachable;
@@ -115,8 +134,9 @@ ReasonMask limitReasons(const Design& design, CellWorkspace& ws) {
 //! evaluatePose(..., Frobenius) would, with the fast 6×6 condition number.
 ReasonMask evaluateCommon(const Design& design, const Pose& pose, CellWorkspace& ws, bool need_clearance) {
     PoseEvaluation& e = ws.evaluation;
-    inverseKinematics(design, pose, e.legs);
-    ReasonMask mask = limitReasons(design, ws);
+    const Matrix3 R = pose.rotation();
+    legVectors(design, R, pose.translation(), e.legs);
+    ReasonMask mask = limitReasons(design, pose, R, ws);
     jacobian(e.legs, e.jacobian);
     weightedJacobian(e.jacobian, design.weighting_length, e.weighted_jacobian);
     const FrobeniusCondition c = frobeniusCondition(e.weighted_jacobian);

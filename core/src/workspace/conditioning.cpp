@@ -170,43 +170,51 @@ CharacteristicValue characteristic(const double* d, const double* e2, int m, dou
     return v;
 }
 
-//! Extreme eigenvalue of the block d[0..m-1], e2[0..m-2] (squared off-diagonals), m ≥ 2, by Laguerre's
-//! method from `start`, outside the spectrum on the side of the wanted eigenvalue (`upper`: the largest).
+//! One Laguerre iterate approaching an extreme eigenvalue of a block from outside its spectrum.
 //! For a polynomial with real roots plain Laguerre steps approach the nearest root monotonically, cubically
 //! for a simple root but only linearly near a cluster; there the step for a double root is tried, and
 //! rejected when the Sturm count shows it passed the root.
-double laguerreExtreme(const double* d, const double* e2, int m, double start, bool upper) {
-    double x = start;
-    double x_before = start;
+struct LaguerreIterate {
+    double x = 0.0;
+    double x_before = 0.0;
+    double last_plain = std::numeric_limits<double>::infinity();
+    bool upper = true; //!< approaching the largest eigenvalue from above (else the smallest from below)
     bool accelerated = false;
     bool may_accelerate = true;
-    double last_plain = std::numeric_limits<double>::infinity();
-    for (int iteration = 0; iteration < 100; ++iteration) {
-        const CharacteristicValue v = characteristic(d, e2, m, x);
+    bool done = false;
+
+    //! Advance from the characteristic value at x.
+    void advance(const CharacteristicValue& v, int m) {
         const bool passed = upper ? v.above > 0 : v.above < m;
         if (passed) {
-            if (!accelerated)
-                break; // within rounding of the root
+            if (!accelerated) {
+                done = true; // within rounding of the root
+                return;
+            }
             x = x_before;
             accelerated = false;
             may_accelerate = false;
-            continue;
+            return;
         }
-        if (v.p == 0.0 || !std::isfinite(v.G))
-            break;
+        if (v.p == 0.0 || !std::isfinite(v.G)) {
+            done = true;
+            return;
+        }
         const double mh = std::max(0.0, m * v.H - v.G * v.G);
         const double plain_denominator = v.G + std::copysign(std::sqrt((m - 1) * mh), v.G);
-        if (plain_denominator == 0.0 || !std::isfinite(plain_denominator))
-            break;
+        if (plain_denominator == 0.0 || !std::isfinite(plain_denominator)) {
+            done = true;
+            return;
+        }
         const double plain = m / plain_denominator;
         if (std::abs(plain) <= 2.0 * kEps * std::max(1.0, std::abs(x))) {
             x -= plain;
-            break;
+            done = true;
+            return;
         }
         // Linear convergence (step ratio ≈ 0.28 for a double root, → 0 for a simple one): a cluster.
-        const bool cluster = may_accelerate && std::abs(plain) > 0.15 * last_plain;
         double step = plain;
-        if (cluster) {
+        if (may_accelerate && std::abs(plain) > 0.15 * last_plain) {
             const double double_denominator =
                 v.G + std::copysign(std::sqrt(0.5 * (m - 2) * mh), v.G); // Laguerre for multiplicity 2
             if (double_denominator != 0.0 && std::isfinite(double_denominator))
@@ -217,7 +225,25 @@ double laguerreExtreme(const double* d, const double* e2, int m, double start, b
         last_plain = std::abs(plain);
         x -= step;
     }
-    return x;
+};
+
+//! Largest and smallest eigenvalue of the block d[0..m-1], e2[0..m-2] (squared off-diagonals), m ≥ 2, from
+//! starting points above and below its spectrum. The two iterations run interleaved: their recurrences are
+//! independent, so the processor overlaps them.
+std::pair<double, double> laguerreExtremes(const double* d, const double* e2, int m, double start_lo,
+                                           double start_hi) {
+    LaguerreIterate hi{start_hi, start_hi};
+    LaguerreIterate lo{start_lo, start_lo};
+    lo.upper = false;
+    for (int iteration = 0; iteration < 100 && !(hi.done && lo.done); ++iteration) {
+        const CharacteristicValue vh = characteristic(d, e2, m, hi.x);
+        const CharacteristicValue vl = characteristic(d, e2, m, lo.x);
+        if (!hi.done)
+            hi.advance(vh, m);
+        if (!lo.done)
+            lo.advance(vl, m);
+    }
+    return {lo.x, hi.x};
 }
 
 } // namespace
@@ -251,16 +277,22 @@ std::pair<double, double> extremeEigenvalues(const Matrix6& symmetric) {
             lo = std::min(lo, d[begin]);
             hi = std::max(hi, d[begin]);
         } else {
-            double g_lo = std::numeric_limits<double>::infinity(), g_hi = -g_lo;
+            // Start outside the spectrum: above min(Gershgorin, ‖T‖_F), below max(Gershgorin, 0) (the
+            // matrix is positive semi-definite).
+            double g_lo = std::numeric_limits<double>::infinity(), g_hi = -g_lo, frobenius2 = 0.0;
             for (int i = begin; i <= k; ++i) {
                 const double radius =
                     (i > begin ? std::sqrt(e2[i - 1]) : 0.0) + (i < k ? std::sqrt(e2[i]) : 0.0);
                 g_lo = std::min(g_lo, d[i] - radius);
                 g_hi = std::max(g_hi, d[i] + radius);
+                frobenius2 += d[i] * d[i] + (i < k ? 2.0 * e2[i] : 0.0);
             }
             const double margin = 4.0 * kEps;
-            hi = std::max(hi, laguerreExtreme(d + begin, e2 + begin, m, g_hi + margin, true));
-            lo = std::min(lo, laguerreExtreme(d + begin, e2 + begin, m, g_lo - margin, false));
+            const auto [block_lo, block_hi] =
+                laguerreExtremes(d + begin, e2 + begin, m, std::max(g_lo, 0.0) - margin,
+                                 std::min(g_hi, std::sqrt(frobenius2)) + margin);
+            hi = std::max(hi, block_hi);
+            lo = std::min(lo, block_lo);
         }
         begin = k + 1;
     }

@@ -82,7 +82,9 @@ inline bool reachableByLimits(ReasonMask mask) {
 //! Per-thread scratch of `evaluateCell`; reuse one per thread (no allocation per cell).
 struct CellWorkspace {
     CellWorkspace();
-    PoseEvaluation evaluation;         //!< legs, J, J', det, 1/κ_F (1/κ_2 when the metric needs it)
+    //! legs, J, J', det, 1/κ_F (1/κ_2 when the metric needs it). The joint angles are filled only at
+    //! cells that may violate a limit (the others are screened through cosines, without acos).
+    PoseEvaluation evaluation;
     std::vector<Violation> violations; //!< the violated limits of the last cell (capacity reserved)
     double leg_clearance = 0.0;        //!< smallest leg–leg distance of the last cell, when computed [m]
     //! Wrench requirement of the design last given to `prepareDesign` [N, N m].
