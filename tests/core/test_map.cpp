@@ -13,9 +13,44 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <numbers>
 #include <random>
+
+// Counts global operator new while g_counting is set (the map engine's containers use it; fixed-size Eigen
+// types do not allocate). Sanitizer builds intercept allocation themselves: the check is skipped there.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define STEWART_COUNT_NEW 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define STEWART_COUNT_NEW 0
+#endif
+#endif
+#ifndef STEWART_COUNT_NEW
+#define STEWART_COUNT_NEW 1
+#endif
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_news{0};
+} // namespace
+#if STEWART_COUNT_NEW
+void* operator new(std::size_t size) {
+    if (g_counting.load(std::memory_order_relaxed))
+        g_news.fetch_add(1, std::memory_order_relaxed);
+    if (void* p = std::malloc(size ? size : 1))
+        return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+#endif
 
 using namespace stewart;
 using namespace stewart::workspace;
@@ -431,6 +466,42 @@ private slots:
         MapResult pooled(spec);
         QVERIFY(computeMap(pooled, MapOptions{4, 0}, {}, {}, &pool));
         QCOMPARE(pooled.values(), full.values());
+    }
+
+    void noAllocationPerCell() {
+        if (!STEWART_COUNT_NEW)
+            QSKIP("allocation counting is off under sanitizers");
+        Design d = tabletopDesign();
+        d.limits.leg_diameter = 0.005;
+        CellWorkspace ws;
+        prepareDesign(d, ws);
+        std::mt19937_64 rng(15);
+        std::vector<Pose> poses;
+        for (int k = 0; k < 500; ++k)
+            poses.push_back(randomPose(rng, d, 3.0)); // many violate limits: the core path is taken too
+        double sink = 0.0;
+        g_news = 0;
+        g_counting = true;
+        for (const Pose& p : poses)
+            for (MapMetric m : kMapMetrics)
+                sink += evaluateCell(d, p, m, ws).value;
+        g_counting = false;
+        QCOMPARE(g_news.load(), 0L);
+        QVERIFY(sink == sink || std::isnan(sink));
+        // A whole map allocates per call (results, workspaces, task functions), not per cell.
+        WorkerPool pool(2);
+        auto allocations = [&](int n, MapMetric metric) {
+            MapSpec spec{d, *makeMapAxis("x", -0.05, 0.05, n).value,
+                         *makeMapAxis("base_radius", 0.25, 0.35, n).value, metric, std::nullopt};
+            MapResult result(spec);
+            g_news = 0;
+            g_counting = true;
+            computeMap(result, MapOptions{8, 0}, {}, {}, &pool);
+            g_counting = false;
+            return g_news.load();
+        };
+        for (MapMetric m : {MapMetric::InverseConditionNumber2, MapMetric::ActuatorForceBall})
+            QCOMPARE(allocations(16, m), allocations(96, m));
     }
 
     void badAxesAndSpecs() {
