@@ -325,12 +325,9 @@ Result<WorkspaceVolume> reachableWorkspace(const Design& design, const Workspace
         first += static_cast<std::uint64_t>(per_replica);
         per_replica = static_cast<std::int64_t>(first - 1); // doubling
 
-        std::vector<double> volumes, fractions;
-        for (const Acc& a : total) {
+        std::vector<double> volumes;
+        for (const Acc& a : total)
             volumes.push_back(box_volume * static_cast<double>(a.reachable) / static_cast<double>(a.n));
-            if (a.reachable > 0)
-                fractions.push_back(static_cast<double>(a.singular) / static_cast<double>(a.reachable));
-        }
         const ReplicaEstimate e = replicaEstimate(volumes);
         v.volume = e.mean;
         v.volume_error = e.standard_error;
