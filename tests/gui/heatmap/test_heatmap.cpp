@@ -1,0 +1,681 @@
+// The workspace heat map over a DesignDocument: the map is the core's (cells compared with evaluatePose), it
+// recomputes when the metric, the axes or the document change, a click moves the pose or the design there
+// (one undo step), Cancel stops a 2048 × 2048 map early, a burst of changes never blocks the event loop and
+// ends with the map of the final design, the CSV export reads back to the same numbers, no text says
+// "nan"/"inf", and the colour map is viridis. Also measures the latency while dragging (printed, not
+// asserted) and writes a picture of the panel to the build folder (heatmap-panel.png).
+
+#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/heatmap_colormap.h"
+#include "stewart/widgets/heatmap_controller.h"
+#include "stewart/widgets/heatmap_labels.h"
+#include "stewart/widgets/heatmap_panel.h"
+#include "stewart/widgets/heatmap_view.h"
+#include "stewart/workspace/json.h"
+
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QImage>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace stewart;
+using namespace stewart::widgets;
+using workspace::MapAxis;
+using workspace::MapMetric;
+
+namespace {
+
+constexpr int kWait = 120000; // [ms]: a busy 2-core machine
+
+void loadTabletop(DesignDocument& doc) {
+    const QString path = findShippedDesign(QStringLiteral("tabletop-sos.stewart.json"));
+    QVERIFY2(!path.isEmpty(), "resources/designs/tabletop-sos.stewart.json not found");
+    const Problems problems = doc.open(path);
+    QVERIFY2(problems.empty(), qPrintable(formatProblems(problems)));
+}
+
+MapAxis axis(std::string_view name, double minimum, double maximum, int count) {
+    auto a = workspace::makeMapAxis(name, minimum, maximum, count);
+    if (!a.ok())
+        qFatal("bad axis %s", std::string(name).c_str());
+    return *a.value;
+}
+
+//! Change the settings and wait until the map of the new settings is complete.
+bool applyAndWait(HeatmapController& c, const HeatmapSettings& s) {
+    QSignalSpy finished(&c, &HeatmapController::finished);
+    c.setSettings(s);
+    if (!finished.wait(kWait))
+        return false;
+    return finished.last().at(0).toBool() && c.result() && c.result()->complete();
+}
+
+//! Wait until the latest request has ended (a document change starts one on the next event-loop turn).
+bool waitIdle(HeatmapController& c) {
+    QCoreApplication::processEvents();
+    QElapsedTimer t;
+    t.start();
+    while (c.isRunning() || c.lastTiming().request == 0) {
+        if (t.elapsed() > kWait)
+            return false;
+        QTest::qWait(5);
+    }
+    return true;
+}
+
+//! The metric the core's evaluatePose gives at a pose.
+double coreMetric(const Design& design, const Pose& pose, MapMetric metric) {
+    PoseEvaluation e;
+    evaluatePose(design, pose, e, ConditionMetric::Both);
+    switch (metric) {
+    case MapMetric::InverseConditionNumber2:
+        return e.inverse_condition_number_2;
+    case MapMetric::InverseConditionNumberFrobenius:
+        return e.inverse_condition_number_frobenius;
+    case MapMetric::DetWeightedJacobian:
+        return std::abs(e.det_weighted_jacobian);
+    default:
+        return std::nan("");
+    }
+}
+
+//! A few cells of the map on show against evaluatePose at the cell's pose (pose axes only).
+void verifyCellsMatchCore(const HeatmapController& c) {
+    const auto result = c.result();
+    QVERIFY(result && result->complete());
+    const workspace::MapSpec& spec = result->spec();
+    QVERIFY(spec.pose.has_value());
+    const int columns = result->columns();
+    const int rows = result->rows();
+    const std::pair<int, int> cells[] = {{0, 0},           {columns - 1, rows - 1}, {columns / 2, rows / 2},
+                                         {columns / 3, 1}, {1, rows / 4},           {columns - 2, rows / 3}};
+    for (const auto& [col, row] : cells) {
+        Pose pose = *spec.pose;
+        pose[spec.x.pose_index] = spec.x.value(col);
+        pose[spec.y.pose_index] = spec.y.value(row);
+        const double expected = coreMetric(spec.design, pose, spec.metric);
+        const double got = result->value(col, row);
+        QVERIFY2(
+            std::abs(got - expected) <= 1e-9 + 1e-7 * std::abs(expected),
+            qPrintable(
+                QStringLiteral("cell (%1, %2): map %3, core %4").arg(col).arg(row).arg(got).arg(expected)));
+        PoseEvaluation e;
+        evaluatePose(spec.design, pose, e, ConditionMetric::Both);
+        const bool reachable = result->reasons(col, row) == workspace::kReachable;
+        QCOMPARE(reachable, e.violation_count == 0 && !e.singular);
+    }
+}
+
+bool hasNanText(const QString& text) {
+    static const QRegularExpression re(QStringLiteral("(?<![A-Za-z])(nan|inf|infinity)(?![A-Za-z])"),
+                                       QRegularExpression::CaseInsensitiveOption);
+    return re.match(text).hasMatch();
+}
+
+double median(std::vector<double> v) {
+    if (v.empty())
+        return std::nan("");
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+QString outputPath(const QString& name) {
+    return QStringLiteral(STEWART_BINARY_DIR "/") + name;
+}
+
+} // namespace
+
+class TestHeatmap : public QObject {
+    Q_OBJECT
+private slots:
+    void colourMapIsViridis();
+    void defaultsAndAxisChoices();
+    void metricAndAxesChangeRecomputes();
+    void documentChangeRecomputesAndMovesMarker();
+    void clickMovesPose();
+    void clickSetsDesignParametersInOneUndoStep();
+    void cancelStopsLargeMap();
+    void burstOfChangesNeverBlocks();
+    void csvExportRoundTrips();
+    void csvExportRefusals();
+    void pngExportWritesTheView();
+    void noNanText();
+    void measureLatencyWhileDragging();
+    void screenshot();
+};
+
+void TestHeatmap::colourMapIsViridis() {
+    // The published end points and middle: #440154, #21918c, #fde725 (within rounding).
+    auto near = [](QColor c, int r, int g, int b) {
+        return std::abs(c.red() - r) <= 1 && std::abs(c.green() - g) <= 1 && std::abs(c.blue() - b) <= 1;
+    };
+    QVERIFY(near(viridisColour(0.0), 0x44, 0x01, 0x54));
+    QVERIFY(near(viridisColour(128.0 / 255.0), 0x21, 0x91, 0x8c));
+    QVERIFY(near(viridisColour(1.0), 0xfd, 0xe7, 0x25));
+    QCOMPARE(viridisColour(std::nan("")), viridisColour(0.0));
+    // Perceptually ordered: CIE L* rises monotonically from dark to light, in nearly equal steps.
+    auto lightness = [](QColor c) {
+        auto lin = [](double u) { return u <= 0.04045 ? u / 12.92 : std::pow((u + 0.055) / 1.055, 2.4); };
+        const double y = 0.2126 * lin(c.redF()) + 0.7152 * lin(c.greenF()) + 0.0722 * lin(c.blueF());
+        return y > 216.0 / 24389.0 ? 116.0 * std::cbrt(y) - 16.0 : y * 24389.0 / 27.0;
+    };
+    double previous = lightness(viridisColour(0.0));
+    const double total = lightness(viridisColour(1.0)) - previous;
+    QVERIFY(total > 60.0);
+    constexpr int steps = 64;
+    for (int k = 1; k <= steps; ++k) {
+        const double l = lightness(viridisColour(static_cast<double>(k) / steps));
+        QVERIFY2(l > previous, qPrintable(QStringLiteral("L* not increasing at step %1").arg(k)));
+        const double step = l - previous;
+        QVERIFY2(step > 0.5 * total / steps && step < 1.6 * total / steps,
+                 qPrintable(QStringLiteral("uneven L* step %1 at %2").arg(step).arg(k)));
+        previous = l;
+    }
+    QCOMPARE(viridisRgb(0.5), viridisColour(512.0 / 1023.0).rgb());
+}
+
+void TestHeatmap::defaultsAndAxisChoices() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    const HeatmapSettings s = defaultHeatmapSettings(doc);
+    QCOMPARE(toQString(s.x.name()), QStringLiteral("x"));
+    QCOMPARE(toQString(s.y.name()), QStringLiteral("y"));
+    QCOMPARE(s.x.minimum, -0.1);
+    QCOMPARE(s.x.maximum, 0.1);
+    QCOMPARE(s.x.count, 128);
+    QCOMPARE(s.metric, MapMetric::InverseConditionNumber2);
+    const auto choices = heatmapAxisChoices(doc.design());
+    QCOMPARE(static_cast<size_t>(choices.size()), 6 + designParameters().size());
+    const auto z = defaultHeatmapAxis("z", doc, 16);
+    QVERIFY(z);
+    QCOMPARE(0.5 * (z->minimum + z->maximum), doc.design().home_height);
+    QCOMPARE(heatmapAxisTitle(*defaultHeatmapAxis("rx", doc, 8)), QStringLiteral("rx [deg]"));
+    QCOMPARE(heatmapAxisTitle(*defaultHeatmapAxis("base_radius", doc, 8)),
+             QStringLiteral("Base radius r_b [mm]"));
+    QVERIFY(!defaultHeatmapAxis("no_such_axis", doc, 8));
+}
+
+void TestHeatmap::metricAndAxesChangeRecomputes() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapController c(&doc);
+    HeatmapSettings s = defaultHeatmapSettings(doc);
+    s.x = axis("x", -0.1, 0.1, 33);
+    s.y = axis("y", -0.1, 0.1, 29);
+    QVERIFY(applyAndWait(c, s));
+    verifyCellsMatchCore(c);
+    QCOMPARE(c.result()->spec().metric, MapMetric::InverseConditionNumber2);
+
+    // The metric.
+    QSignalSpy updated(&c, &HeatmapController::mapUpdated);
+    s.metric = MapMetric::InverseConditionNumberFrobenius;
+    QVERIFY(applyAndWait(c, s));
+    QVERIFY(updated.count() >= 1);
+    QCOMPARE(updated.last().at(0).toInt(), 1);
+    QCOMPARE(c.result()->spec().metric, MapMetric::InverseConditionNumberFrobenius);
+    verifyCellsMatchCore(c);
+
+    // The axes: x against rz.
+    s.y = axis("rz", -0.3, 0.3, 21);
+    s.metric = MapMetric::DetWeightedJacobian;
+    QVERIFY(applyAndWait(c, s));
+    QCOMPARE(toQString(c.result()->spec().y.name()), QStringLiteral("rz"));
+    QCOMPARE(c.result()->rows(), 21);
+    verifyCellsMatchCore(c);
+
+    // Passes arrive coarse to fine.
+    QSignalSpy passes(&c, &HeatmapController::mapUpdated);
+    s.x.count = 64;
+    s.y.count = 64;
+    QVERIFY(applyAndWait(c, s));
+    QVERIFY(!passes.isEmpty());
+    for (int k = 1; k < passes.count(); ++k)
+        QVERIFY(passes.at(k).at(0).toInt() < passes.at(k - 1).at(0).toInt());
+    QCOMPARE(passes.last().at(0).toInt(), 1);
+
+    // Settings the core refuses: no map, and the problem is said.
+    QSignalSpy problems(&c, &HeatmapController::problemsChanged);
+    s.y = s.x; // the same axis twice
+    c.setSettings(s);
+    QVERIFY(!c.problems().empty());
+    QVERIFY(!c.result());
+    QVERIFY(!problems.isEmpty());
+}
+
+void TestHeatmap::documentChangeRecomputesAndMovesMarker() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapController c(&doc);
+    HeatmapSettings s = defaultHeatmapSettings(doc);
+    s.x = axis("x", -0.05, 0.05, 24);
+    s.y = axis("y", -0.05, 0.05, 24);
+    QVERIFY(applyAndWait(c, s));
+    const quint64 request = c.lastTiming().request;
+
+    // Moving along a mapped axis only moves the marker.
+    QSignalSpy moved(&c, &HeatmapController::currentPointChanged);
+    QSignalSpy started(&c, &HeatmapController::started);
+    doc.setPoseCoordinate(0, 0.01);
+    QTest::qWait(50);
+    QVERIFY(!moved.isEmpty());
+    QCOMPARE(started.count(), 0);
+    QCOMPARE(c.lastTiming().request, request);
+    QCOMPARE(c.currentPoint().first, 0.01);
+
+    // Moving along another coordinate changes the map.
+    doc.setPoseCoordinate(2, 0.004);
+    QVERIFY(waitIdle(c));
+    QCOMPARE(started.count(), 1);
+    QCOMPARE(c.result()->spec().pose->z, doc.pose().z);
+    verifyCellsMatchCore(c);
+
+    // So does the design.
+    doc.setParameter(*findParameter("weighting_length"), 0.12);
+    QVERIFY(waitIdle(c));
+    QCOMPARE(started.count(), 2);
+    QCOMPARE(c.result()->spec().design.weighting_length, 0.12);
+    verifyCellsMatchCore(c);
+}
+
+void TestHeatmap::clickMovesPose() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapPanel panel(&doc);
+    panel.resize(900, 720);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    HeatmapController& c = *panel.controller();
+    HeatmapSettings s = c.settings();
+    s.x = axis("x", -0.04, 0.04, 64);
+    s.y = axis("y", -0.03, 0.03, 48);
+    QVERIFY(applyAndWait(c, s));
+    HeatmapView* view = panel.view();
+    const int undoBefore = doc.undoStack()->count();
+    for (const auto& [col, row] : {std::pair{40, 9}, std::pair{3, 44}}) {
+        const QPoint at = view->cellCentre(col, row).toPoint();
+        QCOMPARE(view->cellAt(at), std::optional<QPoint>(QPoint(col, row)));
+        QVERIFY(!view->toolTipAt(at).isEmpty());
+        QTest::mouseClick(view, Qt::LeftButton, {}, at);
+        QCOMPARE(doc.pose().x, c.result()->spec().x.value(col));
+        QCOMPARE(doc.pose().y, c.result()->spec().y.value(row));
+        QCOMPARE(doc.pose().z, doc.design().home_height);
+        QCOMPARE(c.currentPoint(), std::pair(doc.pose().x, doc.pose().y));
+    }
+    QCOMPARE(doc.undoStack()->count(), undoBefore + 2);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.pose().x, c.result()->spec().x.value(40));
+    // Clicking does not recompute a map of the clicked axes.
+    QCOMPARE(c.isRunning(), false);
+}
+
+void TestHeatmap::clickSetsDesignParametersInOneUndoStep() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapPanel panel(&doc);
+    panel.resize(900, 720);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    HeatmapController& c = *panel.controller();
+    HeatmapSettings s = c.settings();
+    s.x = axis("base_radius", 0.25, 0.35, 21);
+    s.y = axis("platform_radius", 0.12, 0.18, 13);
+    s.metric = MapMetric::InverseConditionNumberFrobenius;
+    QVERIFY(applyAndWait(c, s));
+    QVERIFY(!c.result()->spec().pose); // each design at its home pose
+    QVERIFY(panel.poseBox()->isEnabled());
+
+    const Design before = doc.design();
+    const int undoBefore = doc.undoStack()->count();
+    const quint64 request = c.lastTiming().request;
+    const QPoint at = panel.view()->cellCentre(15, 2).toPoint();
+    QTest::mouseClick(panel.view(), Qt::LeftButton, {}, at);
+    QCOMPARE(doc.design().symmetric.base_radius, s.x.value(15));
+    QCOMPARE(doc.design().symmetric.platform_radius, s.y.value(2));
+    QCOMPARE(doc.undoStack()->count(), undoBefore + 1);
+    QTest::qWait(50);
+    QCOMPARE(c.lastTiming().request, request); // the map does not depend on the mapped parameters
+    QCOMPARE(c.currentPoint(), std::pair(s.x.value(15), s.y.value(2)));
+
+    // The map's cell is the core's evaluation of that design at its home pose.
+    PoseEvaluation e;
+    evaluatePose(doc.design(), doc.design().homePose(), e, ConditionMetric::Both);
+    QVERIFY(std::abs(c.result()->value(15, 2) - e.inverse_condition_number_frobenius) < 1e-12);
+
+    doc.undoStack()->undo();
+    QCOMPARE(doc.design().symmetric.base_radius, before.symmetric.base_radius);
+    QCOMPARE(doc.design().symmetric.platform_radius, before.symmetric.platform_radius);
+}
+
+void TestHeatmap::cancelStopsLargeMap() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapController c(&doc);
+    HeatmapSettings s = defaultHeatmapSettings(doc);
+    QVERIFY(applyAndWait(c, s));
+
+    s.x.count = workspace::kMaxMapAxisCount;
+    s.y.count = workspace::kMaxMapAxisCount;
+    for (const int delay : {0, 300}) {
+        QSignalSpy finished(&c, &HeatmapController::finished);
+        c.setSettings(s);
+        QVERIFY(c.isRunning());
+        if (delay > 0)
+            QTest::qWait(delay);
+        QElapsedTimer t;
+        t.start();
+        c.cancel();
+        QVERIFY(finished.wait(kWait));
+        const qint64 ms = t.elapsed();
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(finished.first().at(0).toBool(), false);
+        QVERIFY(!c.isRunning());
+        QVERIFY(c.wasCancelled());
+        QVERIFY(!c.latestResult() || !c.latestResult()->complete());
+        if (c.latestResult()) {
+            QCOMPARE(c.latestResult()->columns(), 2048);
+        }
+        qInfo("cancel of a 2048 x 2048 map %d ms after its start: finished %lld ms after cancel()", delay,
+              ms);
+    }
+    // After a cancel, a change of the document starts again.
+    doc.setPoseCoordinate(2, 0.001);
+    QTRY_VERIFY_WITH_TIMEOUT(c.isRunning(), 5000);
+    c.cancel();
+    QVERIFY(waitIdle(c));
+}
+
+void TestHeatmap::burstOfChangesNeverBlocks() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapPanel panel(&doc);
+    panel.resize(900, 720);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    HeatmapController& c = *panel.controller();
+    QVERIFY(waitIdle(c));
+
+    const ParameterSpec& radius = *findParameter("base_radius");
+    const quint64 gesture = doc.newGesture();
+    double slowest = 0;
+    QElapsedTimer t;
+    double last = 0;
+    for (int k = 1; k <= 60; ++k) {
+        last = 0.30 + 0.0005 * k;
+        t.start();
+        QVERIFY(!doc.setParameter(radius, last, gesture));
+        QCoreApplication::processEvents();
+        slowest = std::max(slowest, static_cast<double>(t.nsecsElapsed()) * 1e-6);
+        if (k % 4 == 0)
+            QTest::qWait(8);
+    }
+    qInfo("burst of 60 base_radius changes (128 x 128 map): slowest change + event processing %.2f ms",
+          slowest);
+    QVERIFY2(slowest < 1000.0, "the GUI thread waited for the computation");
+    QCOMPARE(doc.undoStack()->count(), 1); // one gesture
+
+    QVERIFY(waitIdle(c));
+    QVERIFY(c.result() && c.result()->complete());
+    QCOMPARE(c.result()->spec().design.symmetric.base_radius, last);
+    verifyCellsMatchCore(c);
+}
+
+void TestHeatmap::csvExportRoundTrips() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapController c(&doc);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+
+    struct Case {
+        const char* x;
+        double x0, x1;
+        const char* y;
+        double y0, y1;
+        MapMetric metric;
+    };
+    const Case cases[] = {
+        {"x", -0.1, 0.1, "y", -0.1, 0.1, MapMetric::InverseConditionNumber2},
+        // Overlapping limits: where leg_length_min > leg_length_max the design is invalid (empty metric).
+        {"leg_length_min", 0.30, 0.42, "leg_length_max", 0.33, 0.45, MapMetric::ActuatorForceBox},
+    };
+    for (const Case& k : cases) {
+        HeatmapSettings s = c.settings();
+        s.x = axis(k.x, k.x0, k.x1, 24);
+        s.y = axis(k.y, k.y0, k.y1, 20);
+        s.metric = k.metric;
+        QVERIFY(applyAndWait(c, s));
+        const QString path = dir.filePath(QStringLiteral("map-%1.csv").arg(QLatin1String(k.x)));
+        const Problems problems = c.exportCsv(path);
+        QVERIFY2(problems.empty(), qPrintable(formatProblems(problems)));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QStringList lines =
+            QString::fromUtf8(file.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        const auto& result = *c.result();
+        QCOMPARE(lines.first(), QStringLiteral("%1,%2,%3,reason")
+                                    .arg(QLatin1String(k.x), QLatin1String(k.y),
+                                         toQString(workspace::metricName(k.metric))));
+        QCOMPARE(lines.size(), 1 + 24 * 20);
+        // Exactly the core's writer.
+        QCOMPARE(QString::fromUtf8(QByteArray::fromStdString(workspace::mapToCsv(result))),
+                 lines.join(QLatin1Char('\n')) + QLatin1Char('\n'));
+        int empty = 0;
+        for (int row = 0; row < 20; ++row)
+            for (int col = 0; col < 24; ++col) {
+                const QStringList f = lines.at(1 + row * 24 + col).split(QLatin1Char(','));
+                QCOMPARE(f.size(), 4);
+                QCOMPARE(f[0].toDouble(), result.spec().x.value(col));
+                QCOMPARE(f[1].toDouble(), result.spec().y.value(row));
+                const double v = result.value(col, row);
+                if (std::isnan(v)) {
+                    QVERIFY(f[2].isEmpty());
+                    ++empty;
+                } else {
+                    QCOMPARE(f[2].toDouble(), v);
+                }
+                QCOMPARE(f[3], toQString(workspace::reasonName(
+                                   workspace::primaryReason(result.reasons(col, row)))));
+            }
+        if (k.metric == MapMetric::ActuatorForceBox)
+            QVERIFY(empty > 0);
+    }
+}
+
+void TestHeatmap::csvExportRefusals() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapController c(&doc);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("map.csv"));
+    QVERIFY(!c.exportCsv(path).empty()); // no map yet
+    QVERIFY(applyAndWait(c, c.settings()));
+    QVERIFY(c.exportCsv(path).empty());
+    QVERIFY(!c.exportCsv(path, false).empty()); // exists
+    // An incomplete map is not exported.
+    HeatmapSettings s = c.settings();
+    s.x.count = s.y.count = 2048;
+    QSignalSpy finished(&c, &HeatmapController::finished);
+    c.setSettings(s);
+    QTRY_VERIFY_WITH_TIMEOUT(c.result() && c.result()->columns() == 2048, kWait);
+    c.cancel();
+    QVERIFY(finished.wait(kWait));
+    QVERIFY(!c.result()->complete());
+    const Problems p = c.exportCsv(path);
+    QVERIFY(!p.empty());
+    QVERIFY(toQString(p.front().message).contains(QStringLiteral("not complete")));
+}
+
+void TestHeatmap::pngExportWritesTheView() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapPanel panel(&doc);
+    panel.resize(800, 640);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(waitIdle(*panel.controller()));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("map.png"));
+    const Problems problems = panel.exportPng(path);
+    QVERIFY2(problems.empty(), qPrintable(formatProblems(problems)));
+    const QImage image(path);
+    QVERIFY(!image.isNull());
+    QCOMPARE(image.size(), panel.view()->size() * panel.view()->devicePixelRatio());
+    QVERIFY(!panel.exportPng(path, false).empty());
+    // The colours of the plot are viridis: the pixel at a reachable cell is the colour-map colour.
+    const QRectF plot = panel.view()->plotRect();
+    QVERIFY(plot.width() > 100 && plot.height() > 100);
+    const auto range = panel.view()->colourRange();
+    QVERIFY(range);
+    const auto& r = *panel.controller()->result();
+    const int col = r.columns() / 2;
+    const int row = r.rows() / 2;
+    QCOMPARE(r.reasons(col, row), workspace::ReasonMask{workspace::kReachable});
+    const QPoint at = panel.view()->cellCentre(col, row).toPoint();
+    const QColor pixel = image.pixelColor(at);
+    // The crosshair is at the centre: look one cell aside.
+    Q_UNUSED(pixel);
+    const QPoint aside = panel.view()->cellCentre(col + 6, row + 6).toPoint();
+    const double t = (r.value(col + 6, row + 6) - range->first) / (range->second - range->first);
+    const QColor expected(viridisRgb(t));
+    const QColor got = image.pixelColor(aside);
+    QVERIFY2(std::abs(got.red() - expected.red()) <= 2 && std::abs(got.green() - expected.green()) <= 2 &&
+                 std::abs(got.blue() - expected.blue()) <= 2,
+             qPrintable(QStringLiteral("pixel %1, expected %2").arg(got.name(), expected.name())));
+}
+
+void TestHeatmap::noNanText() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapPanel panel(&doc);
+    panel.resize(820, 660);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    HeatmapController& c = *panel.controller();
+    HeatmapView* view = panel.view();
+
+    auto verifyTexts = [&](const QString& what) {
+        QStringList texts = view->colourBarLabels() + view->legendLabels();
+        texts << view->statusText() << view->titleText() << view->subtitleText() << panel.messageText();
+        const QRectF plot = view->plotRect();
+        for (double y = plot.top() + 1; y < plot.bottom(); y += plot.height() / 23.0)
+            for (double x = plot.left() + 1; x < plot.right(); x += plot.width() / 23.0)
+                texts << view->toolTipAt(QPointF(x, y));
+        for (const QString& t : texts)
+            QVERIFY2(!hasNanText(t), qPrintable(what + QStringLiteral(": ") + t));
+    };
+
+    HeatmapSettings s = c.settings();
+    s.x = axis("x", -0.12, 0.12, 40);
+    s.y = axis("rz", -1.2, 1.2, 40);
+    for (MapMetric metric : workspace::kMapMetrics) {
+        s.metric = metric;
+        QVERIFY(applyAndWait(c, s));
+        verifyTexts(toQString(workspace::metricName(metric)));
+    }
+    // Design axes with invalid designs (no value at all in a corner).
+    s.x = axis("leg_length_min", 0.30, 0.42, 30);
+    s.y = axis("leg_length_max", 0.33, 0.45, 30);
+    s.metric = MapMetric::ActuatorForceBall;
+    QVERIFY(applyAndWait(c, s));
+    verifyTexts(QStringLiteral("overlapping limits"));
+    QVERIFY(view->legendLabels().join(QLatin1Char(' ')).contains(QStringLiteral("invalid design")));
+    // No value anywhere: the colour bar says so without a number.
+    s.x = axis("leg_length_min", 0.40, 0.44, 12);
+    s.y = axis("leg_length_max", 0.33, 0.36, 12);
+    QVERIFY(applyAndWait(c, s));
+    QVERIFY(!view->colourRange());
+    QVERIFY(view->colourBarLabels().contains(QStringLiteral("—")));
+    verifyTexts(QStringLiteral("all invalid"));
+    const QString tip = view->toolTipAt(view->cellCentre(3, 3));
+    QVERIFY(tip.contains(QStringLiteral("does not exist")));
+    QVERIFY(tip.contains(QStringLiteral("invalid design")));
+}
+
+void TestHeatmap::measureLatencyWhileDragging() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapPanel panel(&doc);
+    panel.resize(900, 720);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    HeatmapController& c = *panel.controller();
+    QVERIFY(waitIdle(c)); // the default: x–y, ±100 mm, 128 × 128, inverse_condition_number_2
+    QCOMPARE(c.settings().x.count, 128);
+
+    // Single changes: z − h moved by 0.5 mm, then wait for the complete map.
+    std::vector<double> first;
+    std::vector<double> complete;
+    for (int k = 1; k <= 8; ++k) {
+        doc.setPoseCoordinate(2, 0.0005 * k);
+        QVERIFY(waitIdle(c));
+        first.push_back(c.lastTiming().first_pass_ms);
+        complete.push_back(c.lastTiming().complete_ms);
+    }
+    // A drag: one change every 16 ms (a 60 Hz mouse), 60 steps.
+    std::vector<double> dragFirst;
+    const quint64 gesture = doc.newGesture();
+    QElapsedTimer drag;
+    drag.start();
+    quint64 seen = 0;
+    int shown = 0;
+    for (int k = 1; k <= 60; ++k) {
+        doc.setPoseCoordinate(2, 0.005 + 0.0003 * k, gesture);
+        QTest::qWait(16);
+        const HeatmapTiming& t = c.lastTiming();
+        if (t.request != seen && std::isfinite(t.first_pass_ms)) {
+            dragFirst.push_back(t.first_pass_ms);
+            seen = t.request;
+        }
+        shown += 0;
+    }
+    const auto dragMs = static_cast<double>(drag.elapsed());
+    QVERIFY(waitIdle(c));
+    const double finalComplete = c.lastTiming().complete_ms;
+    Q_UNUSED(shown);
+    qInfo("heat map 128 x 128 (x-y, inverse_condition_number_2), %d worker threads:",
+          workspace::resolveThreadCount(0));
+    qInfo("  single change -> first (1:8) pass shown: median %.2f ms, max %.2f ms", median(first),
+          *std::max_element(first.begin(), first.end()));
+    qInfo("  single change -> complete map shown:    median %.2f ms, max %.2f ms", median(complete),
+          *std::max_element(complete.begin(), complete.end()));
+    qInfo("  drag at 60 Hz (60 steps, %.0f ms): %zu requests reached the screen, change -> first pass "
+          "median %.2f ms, max %.2f ms",
+          dragMs, dragFirst.size(), median(dragFirst),
+          dragFirst.empty() ? std::nan("") : *std::max_element(dragFirst.begin(), dragFirst.end()));
+    qInfo("  end of drag -> complete map: %.2f ms after the last change", finalComplete);
+    QVERIFY(c.result()->complete());
+    QCOMPARE(c.result()->spec().pose->z, doc.pose().z);
+}
+
+void TestHeatmap::screenshot() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapPanel panel(&doc);
+    panel.resize(940, 760);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    HeatmapController& c = *panel.controller();
+    HeatmapSettings s = c.settings();
+    s.x = axis("x", -0.1, 0.1, 128);
+    s.y = axis("y", -0.1, 0.1, 128);
+    s.metric = MapMetric::InverseConditionNumber2;
+    QVERIFY(applyAndWait(c, s));
+    QTest::qWait(50);
+    const QString path = outputPath(QStringLiteral("heatmap-panel.png"));
+    QVERIFY(panel.grab().save(path));
+    qInfo("panel picture: %s", qPrintable(path));
+    QVERIFY(panel.exportPng(outputPath(QStringLiteral("heatmap-export.png"))).empty());
+}
+
+QTEST_MAIN(TestHeatmap)
+#include "test_heatmap.moc"

@@ -1,0 +1,482 @@
+#include "stewart/widgets/heatmap_panel.h"
+
+#include "stewart/widgets/heatmap_labels.h"
+#include "stewart/widgets/heatmap_view.h"
+
+#include <QBuffer>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMainWindow>
+#include <QMenu>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <filesystem>
+#include <tuple>
+
+namespace stewart::widgets {
+
+using workspace::MapAxis;
+using workspace::MapMetric;
+
+namespace {
+
+//! The spin boxes accept pose coordinates up to these [m, rad].
+constexpr double kLinearLimit = 2.0;
+constexpr double kAngularLimit = 3.141592653589793;
+
+QString axisName(const MapAxis& axis) {
+    return toQString(axis.name());
+}
+
+QString joinProblems(const Problems& problems) {
+    QStringList lines;
+    for (const Problem& p : problems)
+        lines << toQString(p.path.empty() ? p.message : p.path + ": " + p.message);
+    return lines.join(QStringLiteral("; "));
+}
+
+} // namespace
+
+HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
+    : QWidget(parent), m_document(document), m_controller(new HeatmapController(document, this)) {
+    setObjectName(QStringLiteral("heatmapPanel"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+    layout->setSpacing(4);
+
+    auto* grid = new QGridLayout;
+    grid->setHorizontalSpacing(6);
+    grid->setVerticalSpacing(4);
+
+    m_metric = new QComboBox(this);
+    m_metric->setObjectName(QStringLiteral("heatmapMetric"));
+    for (MapMetric metric : workspace::kMapMetrics) {
+        m_metric->addItem(metricTitle(metric), static_cast<int>(metric));
+        m_metric->setItemData(m_metric->count() - 1, metricDescription(metric), Qt::ToolTipRole);
+    }
+    m_metric->setToolTip(tr("The figure of merit shown in colour (the core's metric names are in each "
+                            "item's tooltip)."));
+    m_resolution = new QComboBox(this);
+    m_resolution->setObjectName(QStringLiteral("heatmapResolution"));
+    for (int n : kResolutions)
+        m_resolution->addItem(QStringLiteral("%1 × %1").arg(n), n);
+    m_resolution->setToolTip(tr("Cells along each axis. The map is computed coarse to fine (every 8th cell "
+                                "first), so even a large map shows at once."));
+    m_pose = new QComboBox(this);
+    m_pose->setObjectName(QStringLiteral("heatmapPose"));
+    m_pose->addItem(tr("each design's home pose"), true);
+    m_pose->addItem(tr("the current pose"), false);
+    m_pose->setToolTip(tr("For design-parameter axes: evaluate each cell's design at its own home pose, or "
+                          "at the current absolute pose."));
+
+    buildAxisRow(m_x, QStringLiteral("heatmapX"));
+    buildAxisRow(m_y, QStringLiteral("heatmapY"));
+
+    m_centre = new QPushButton(tr("Centre"), this);
+    m_centre->setObjectName(QStringLiteral("heatmapCentre"));
+    m_centre->setToolTip(tr("Centre both ranges on the current pose or design, keeping their spans."));
+    m_live = new QCheckBox(tr("Live"), this);
+    m_live->setObjectName(QStringLiteral("heatmapLive"));
+    m_live->setChecked(true);
+    m_live->setToolTip(tr("Recompute the map on every change of the design or the pose."));
+    m_compute = new QPushButton(tr("Compute"), this);
+    m_compute->setObjectName(QStringLiteral("heatmapCompute"));
+    m_compute->setToolTip(tr("Compute the map now (after Cancel, or with Live off)."));
+    m_exportPng = new QPushButton(tr("Export PNG…"), this);
+    m_exportPng->setObjectName(QStringLiteral("heatmapExportPng"));
+    m_exportPng->setToolTip(tr("Export the map with its axes, colour bar and legend as a PNG image."));
+    m_exportCsv = new QPushButton(tr("Export CSV…"), this);
+    m_exportCsv->setObjectName(QStringLiteral("heatmapExportCsv"));
+    m_exportCsv->setToolTip(tr("Export the complete map as CSV, as `stewart-cli map --csv` writes it: "
+                               "x,y,metric,reason in SI units."));
+
+    auto label = [this](const QString& text) { return new QLabel(text, this); };
+    // Metric    [metric.......................]   Cells [128 × 128]   [x] Live  [Compute]
+    // X  [axis]  [minimum] to [maximum]            At    [pose.....]
+    // Y  [axis]  [minimum] to [maximum]            [Centre]            [PNG…] [CSV…]
+    grid->addWidget(label(tr("Metric")), 0, 0);
+    grid->addWidget(m_metric, 0, 1, 1, 4);
+    for (const auto& [row, r, name] : {std::tuple{&m_x, 1, tr("X")}, std::tuple{&m_y, 2, tr("Y")}}) {
+        grid->addWidget(label(name), r, 0);
+        grid->addWidget(row->box, r, 1);
+        grid->addWidget(row->minimum, r, 2);
+        grid->addWidget(label(tr("to")), r, 3);
+        grid->addWidget(row->maximum, r, 4);
+    }
+    grid->addWidget(label(tr("Cells")), 0, 5);
+    grid->addWidget(m_resolution, 0, 6);
+    grid->addWidget(label(tr("At")), 1, 5);
+    grid->addWidget(m_pose, 1, 6, 1, 2);
+    grid->addWidget(m_centre, 2, 6);
+    auto* run = new QHBoxLayout;
+    run->addWidget(m_live);
+    run->addWidget(m_compute);
+    grid->addLayout(run, 0, 7);
+    auto* exports = new QHBoxLayout;
+    exports->addWidget(m_exportPng);
+    exports->addWidget(m_exportCsv);
+    grid->addLayout(exports, 2, 7);
+    grid->setColumnStretch(1, 3);
+    grid->setColumnStretch(2, 2);
+    grid->setColumnStretch(4, 2);
+    grid->setColumnStretch(6, 2);
+    grid->setColumnMinimumWidth(5, 0);
+    layout->addLayout(grid);
+
+    m_view = new HeatmapView(m_controller, this);
+    layout->addWidget(m_view, 1);
+
+    auto* bottom = new QHBoxLayout;
+    m_message = new QLabel(this);
+    m_message->setObjectName(QStringLiteral("heatmapMessage"));
+    m_message->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_message->setMinimumWidth(100);
+    m_message->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    m_progress = new QProgressBar(this);
+    m_progress->setObjectName(QStringLiteral("heatmapProgress"));
+    m_progress->setRange(0, 1000);
+    m_progress->setMaximumWidth(220);
+    m_progress->setTextVisible(true);
+    m_progress->setVisible(false);
+    m_cancel = new QPushButton(tr("Cancel"), this);
+    m_cancel->setObjectName(QStringLiteral("heatmapCancel"));
+    m_cancel->setToolTip(tr("Stop computing; the cells computed so far stay on show."));
+    m_cancel->setEnabled(false);
+    bottom->addWidget(m_message, 1);
+    bottom->addWidget(m_progress);
+    bottom->addWidget(m_cancel);
+    layout->addLayout(bottom);
+
+    m_progressTimer = new QTimer(this);
+    m_progressTimer->setInterval(100);
+
+    fillAxisBoxes();
+    syncControls();
+
+    connect(m_metric, &QComboBox::currentIndexChanged, this,
+            [this] { m_controller->setMetric(static_cast<MapMetric>(m_metric->currentData().toInt())); });
+    connect(m_resolution, &QComboBox::currentIndexChanged, this, [this] {
+        const int n = m_resolution->currentData().toInt();
+        m_controller->setResolution(n, n);
+    });
+    connect(m_pose, &QComboBox::currentIndexChanged, this,
+            [this] { m_controller->setAtHomePose(m_pose->currentData().toBool()); });
+    connect(m_x.box, &QComboBox::currentIndexChanged, this, [this] { axisChosen(Qt::Horizontal); });
+    connect(m_y.box, &QComboBox::currentIndexChanged, this, [this] { axisChosen(Qt::Vertical); });
+    for (QDoubleSpinBox* box : {m_x.minimum, m_x.maximum})
+        connect(box, &QDoubleSpinBox::valueChanged, this, [this] { rangeEdited(Qt::Horizontal); });
+    for (QDoubleSpinBox* box : {m_y.minimum, m_y.maximum})
+        connect(box, &QDoubleSpinBox::valueChanged, this, [this] { rangeEdited(Qt::Vertical); });
+    connect(m_centre, &QPushButton::clicked, this, &HeatmapPanel::centreOnCurrent);
+    connect(m_live, &QCheckBox::toggled, m_controller, &HeatmapController::setLive);
+    connect(m_compute, &QPushButton::clicked, m_controller, &HeatmapController::recompute);
+    connect(m_cancel, &QPushButton::clicked, m_controller, &HeatmapController::cancel);
+    connect(m_exportPng, &QPushButton::clicked, this, &HeatmapPanel::exportPngInteractively);
+    connect(m_exportCsv, &QPushButton::clicked, this, &HeatmapPanel::exportCsvInteractively);
+
+    connect(m_controller, &HeatmapController::settingsChanged, this, &HeatmapPanel::syncControls);
+    connect(m_controller, &HeatmapController::started, this, [this] {
+        m_cancel->setEnabled(true);
+        m_progressTimer->start();
+        updateProgress();
+    });
+    connect(m_controller, &HeatmapController::mapUpdated, this, &HeatmapPanel::updateProgress);
+    connect(m_controller, &HeatmapController::finished, this, [this] {
+        m_progressTimer->stop();
+        updateProgress();
+    });
+    connect(m_controller, &HeatmapController::problemsChanged, this, [this] {
+        m_problemText = joinProblems(m_controller->problems());
+        updateProgress();
+    });
+    connect(m_progressTimer, &QTimer::timeout, this, &HeatmapPanel::updateProgress);
+    connect(m_view, &HeatmapView::cellClicked, this, [this](int c, int r) {
+        const Problems problems = m_controller->moveToCell(c, r);
+        if (!problems.empty())
+            report(problems, tr("Cannot move there"));
+    });
+    connect(m_view, &HeatmapView::cellHovered, this, [this](int c, int r) {
+        m_hoverText = c < 0 ? QString() : m_view->cellText(c, r, false);
+        updateMessage();
+    });
+    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
+        fillAxisBoxes();
+        syncControls();
+    });
+    updateProgress();
+}
+
+void HeatmapPanel::buildAxisRow(AxisRow& row, const QString& objectPrefix) {
+    row.box = new QComboBox(this);
+    row.box->setObjectName(objectPrefix + QStringLiteral("Axis"));
+    row.box->setToolTip(tr("A pose coordinate (the other four stay at the current pose) or a design "
+                           "parameter from the parameter table."));
+    row.minimum = new QDoubleSpinBox(this);
+    row.minimum->setObjectName(objectPrefix + QStringLiteral("Minimum"));
+    row.minimum->setToolTip(tr("First value of the axis (the centre of the first cells)."));
+    row.maximum = new QDoubleSpinBox(this);
+    row.maximum->setObjectName(objectPrefix + QStringLiteral("Maximum"));
+    row.maximum->setToolTip(tr("Last value of the axis (the centre of the last cells)."));
+    for (QDoubleSpinBox* box : {row.minimum, row.maximum}) {
+        box->setKeyboardTracking(false);
+        box->setAccelerated(true);
+        box->setAlignment(Qt::AlignRight);
+    }
+}
+
+void HeatmapPanel::fillAxisBoxes() {
+    for (QComboBox* box : {m_x.box, m_y.box}) {
+        const QSignalBlocker block(box);
+        box->clear();
+        bool separated = false;
+        for (const MapAxis& axis : heatmapAxisChoices(m_document->design())) {
+            if (axis.kind == MapAxis::Kind::DesignParameter && !separated) {
+                box->insertSeparator(box->count());
+                separated = true;
+            }
+            QString text = heatmapAxisLabel(axis);
+            if (axis.kind == MapAxis::Kind::PoseCoordinate)
+                text = axis.pose_index == 2 ? tr("z (absolute height)") : text;
+            box->addItem(text, axisName(axis));
+            if (axis.kind == MapAxis::Kind::DesignParameter)
+                box->setItemData(box->count() - 1, toQString(axis.parameter->tooltip), Qt::ToolTipRole);
+        }
+    }
+}
+
+void HeatmapPanel::syncControls() {
+    const HeatmapSettings& s = m_controller->settings();
+    {
+        const QSignalBlocker block(m_metric);
+        m_metric->setCurrentIndex(m_metric->findData(static_cast<int>(s.metric)));
+    }
+    {
+        const QSignalBlocker block(m_resolution);
+        const int index = m_resolution->findData(s.x.count);
+        if (index >= 0 && s.x.count == s.y.count) {
+            m_resolution->setCurrentIndex(index);
+        } else {
+            const QString text = QStringLiteral("%1 × %2").arg(s.x.count).arg(s.y.count);
+            if (m_resolution->findText(text) < 0)
+                m_resolution->addItem(text, s.x.count);
+            m_resolution->setCurrentIndex(m_resolution->findText(text));
+        }
+    }
+    const bool designAxis =
+        s.x.kind == MapAxis::Kind::DesignParameter || s.y.kind == MapAxis::Kind::DesignParameter;
+    {
+        const QSignalBlocker block(m_pose);
+        m_pose->setCurrentIndex(s.at_home_pose ? 0 : 1);
+        m_pose->setEnabled(designAxis);
+    }
+    for (const auto& [row, axis] : {std::pair{&m_x, &s.x}, std::pair{&m_y, &s.y}}) {
+        const QSignalBlocker blockBox(row->box);
+        const QSignalBlocker blockMin(row->minimum);
+        const QSignalBlocker blockMax(row->maximum);
+        row->box->setCurrentIndex(row->box->findData(axisName(*axis)));
+        const DisplayUnit unit = heatmapAxisUnit(*axis);
+        double lo = 0;
+        double hi = 0;
+        if (axis->kind == MapAxis::Kind::DesignParameter && axis->parameter != nullptr) {
+            lo = axis->parameter->minimum;
+            hi = std::isfinite(axis->parameter->maximum) ? axis->parameter->maximum : 1e6;
+        } else {
+            const double limit = axis->pose_index < 3 ? kLinearLimit : kAngularLimit;
+            lo = -limit;
+            hi = limit + (axis->pose_index == 2 ? limit : 0.0);
+        }
+        const int decimals = axis->kind == MapAxis::Kind::PoseCoordinate ? 2 : std::max(unit.decimals, 2);
+        for (QDoubleSpinBox* box : {row->minimum, row->maximum}) {
+            box->setDecimals(decimals);
+            box->setRange(lo * unit.scale, hi * unit.scale);
+            box->setSuffix(unit.symbol.isEmpty() ? QString() : QStringLiteral(" ") + unit.symbol);
+            box->setSingleStep(
+                std::max(std::pow(10.0, -decimals), (axis->maximum - axis->minimum) * unit.scale / 20.0));
+        }
+        row->minimum->setValue(axis->minimum * unit.scale);
+        row->maximum->setValue(axis->maximum * unit.scale);
+    }
+}
+
+void HeatmapPanel::axisChosen(Qt::Orientation which) {
+    AxisRow& row = which == Qt::Horizontal ? m_x : m_y;
+    const HeatmapSettings& s = m_controller->settings();
+    const MapAxis& current = which == Qt::Horizontal ? s.x : s.y;
+    const MapAxis& other = which == Qt::Horizontal ? s.y : s.x;
+    const QString name = row.box->currentData().toString();
+    if (name.isEmpty())
+        return;
+    auto axis = defaultHeatmapAxis(name.toStdString(), *m_document, current.count);
+    if (!axis)
+        return;
+    HeatmapSettings next = s;
+    MapAxis& mine = which == Qt::Horizontal ? next.x : next.y;
+    MapAxis& theirs = which == Qt::Horizontal ? next.y : next.x;
+    mine = *axis;
+    // Choosing the other axis's coordinate swaps the two.
+    if (axisName(other) == name)
+        theirs = current;
+    m_controller->setSettings(next);
+}
+
+void HeatmapPanel::rangeEdited(Qt::Orientation which) {
+    AxisRow& row = which == Qt::Horizontal ? m_x : m_y;
+    HeatmapSettings next = m_controller->settings();
+    MapAxis& axis = which == Qt::Horizontal ? next.x : next.y;
+    const DisplayUnit unit = heatmapAxisUnit(axis);
+    axis.minimum = row.minimum->value() / unit.scale;
+    axis.maximum = row.maximum->value() / unit.scale;
+    m_controller->setSettings(next);
+}
+
+void HeatmapPanel::centreOnCurrent() {
+    HeatmapSettings next = m_controller->settings();
+    for (MapAxis* axis : {&next.x, &next.y}) {
+        const double half = 0.5 * (axis->maximum - axis->minimum);
+        double centre = currentAxisValue(*axis, *m_document);
+        if (axis->kind == MapAxis::Kind::DesignParameter && axis->parameter != nullptr) {
+            // Keep the range valid for the parameter.
+            const ParameterSpec& p = *axis->parameter;
+            const double lo =
+                p.minimum + (p.minimum_exclusive ? 1e-9 * std::max(1.0, std::abs(p.minimum)) : 0.0);
+            centre = std::clamp(centre, lo + half, std::max(lo + half, p.maximum - half));
+        }
+        axis->minimum = centre - half;
+        axis->maximum = centre + half;
+    }
+    m_controller->setSettings(next);
+}
+
+void HeatmapPanel::updateProgress() {
+    const bool running = m_controller->isRunning();
+    m_cancel->setEnabled(running);
+    const auto result = m_controller->result();
+    m_exportCsv->setEnabled(result && result->complete());
+    const bool show = running && m_controller->elapsedSeconds() * 1e3 >= kProgressDelayMs;
+    if (show) {
+        const double fraction = m_controller->progress();
+        if (fraction <= 0.0) {
+            m_progress->setRange(0, 0); // busy until the first pass
+        } else {
+            m_progress->setRange(0, 1000);
+            m_progress->setValue(static_cast<int>(std::lround(fraction * 1000)));
+        }
+        m_progress->setFormat(tr("%1 % · %2 s")
+                                  .arg(QString::number(fraction * 100.0, 'f', fraction < 0.1 ? 1 : 0))
+                                  .arg(QString::number(m_controller->elapsedSeconds(), 'f', 1)));
+    }
+    m_progress->setVisible(show);
+    updateMessage();
+}
+
+void HeatmapPanel::updateMessage() {
+    QString text;
+    if (!m_problemText.isEmpty())
+        text = m_problemText;
+    else if (!m_hoverText.isEmpty())
+        text = m_hoverText;
+    else if (m_controller->isRunning() && m_progress->isVisible())
+        text = tr("Computing %1 × %2 cells…")
+                   .arg(m_controller->settings().x.count)
+                   .arg(m_controller->settings().y.count);
+    else if (m_controller->wasCancelled())
+        text = tr("Cancelled: the cells computed so far are shown. Compute to finish the map.");
+    else
+        text = tr("Hover over a cell for its values; click it to move the platform there.");
+    m_message->setText(text);
+}
+
+QString HeatmapPanel::messageText() const {
+    return m_message->text();
+}
+
+void HeatmapPanel::report(const Problems& problems, const QString& what) {
+    m_problemText = QStringLiteral("%1: %2").arg(what, joinProblems(problems));
+    updateMessage();
+    emit problemReported(m_problemText);
+    // The next change of the map replaces the message.
+    QTimer::singleShot(8000, this, [this, text = m_problemText] {
+        if (m_problemText == text) {
+            m_problemText = joinProblems(m_controller->problems());
+            updateMessage();
+        }
+    });
+}
+
+QImage HeatmapPanel::renderImage() const {
+    return m_view->grab().toImage();
+}
+
+Problems HeatmapPanel::exportPng(const QString& path, bool overwrite) const {
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!renderImage().save(&buffer, "PNG"))
+        return {Problem{"", path.toStdString(), "could not encode the map as PNG"}};
+    return writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
+                               std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())),
+                               overwrite);
+}
+
+Problems HeatmapPanel::exportCsv(const QString& path, bool overwrite) const {
+    return m_controller->exportCsv(path, overwrite);
+}
+
+QString HeatmapPanel::suggestedFileName(const QString& suffix) const {
+    const HeatmapSettings& s = m_controller->settings();
+    QString base = m_document->filePath().isEmpty() ? QDir::homePath() + QStringLiteral("/map")
+                                                    : m_document->filePath().section(QLatin1Char('.'), 0, 0);
+    if (base.endsWith(QStringLiteral(".stewart")))
+        base.chop(8);
+    return QStringLiteral("%1-%2-%3-%4.%5")
+        .arg(base, toQString(workspace::metricName(s.metric)), axisName(s.x), axisName(s.y), suffix);
+}
+
+void HeatmapPanel::exportPngInteractively() {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export the map as PNG"),
+                                     suggestedFileName(QStringLiteral("png")), tr("PNG images (*.png)"));
+    if (path.isEmpty())
+        return;
+    if (const Problems p = exportPng(path); !p.empty())
+        report(p, tr("PNG export failed"));
+}
+
+void HeatmapPanel::exportCsvInteractively() {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export the map as CSV"), suggestedFileName(QStringLiteral("csv")), tr("CSV files (*.csv)"));
+    if (path.isEmpty())
+        return;
+    if (const Problems p = exportCsv(path); !p.empty())
+        report(p, tr("CSV export failed"));
+}
+
+QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, QMenu* viewMenu,
+                            Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(QMainWindow::tr("Workspace map"), window);
+    dock->setObjectName(QStringLiteral("heatmapDock"));
+    dock->setWidget(new HeatmapPanel(document, dock));
+    window->addDockWidget(area, dock);
+    if (viewMenu != nullptr) {
+        QAction* toggle = dock->toggleViewAction();
+        toggle->setObjectName(QStringLiteral("actionShowHeatmap"));
+        toggle->setStatusTip(QMainWindow::tr("Show or hide the workspace heat map"));
+        viewMenu->addAction(toggle);
+    }
+    return dock;
+}
+
+} // namespace stewart::widgets

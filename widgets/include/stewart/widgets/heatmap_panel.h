@@ -1,0 +1,125 @@
+#pragma once
+//! The workspace heat-map panel: choose the metric, the two axes (any two of x y z rx ry rz or of the
+//! parameter table's design parameters), their ranges in engineering units, the resolution and, for design
+//! axes, the pose; the map (HeatmapView) recomputes live on every document change without blocking; a
+//! progress bar with Cancel shows while a large map is computed; a click on a cell moves the platform (or the
+//! design) there as one undo step; the map exports to PNG (the plot with its colour bar and legend) and CSV
+//! (the CLI's format).
+//!
+//! Adding it to a main window (3 lines; or call addHeatmapDock below):
+//!     auto* dock = new QDockWidget(tr("Workspace map"), this);
+//!     dock->setObjectName("heatmapDock"); dock->setWidget(new HeatmapPanel(m_document, dock));
+//!     addDockWidget(Qt::RightDockWidgetArea, dock); viewMenu->addAction(dock->toggleViewAction());
+
+#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/heatmap_controller.h"
+
+#include <QWidget>
+
+#include <array>
+
+class QCheckBox;
+class QComboBox;
+class QDockWidget;
+class QDoubleSpinBox;
+class QLabel;
+class QMainWindow;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QTimer;
+
+namespace stewart::widgets {
+
+class HeatmapView;
+
+class HeatmapPanel : public QWidget {
+    Q_OBJECT
+public:
+    //! Resolutions offered (square maps; the controller accepts any count up to kMaxMapAxisCount).
+    static constexpr std::array<int, 8> kResolutions{16, 32, 64, 128, 256, 512, 1024, 2048};
+    //! A computation running longer than this shows the progress bar [ms].
+    static constexpr int kProgressDelayMs = 150;
+
+    explicit HeatmapPanel(DesignDocument* document, QWidget* parent = nullptr);
+
+    [[nodiscard]] HeatmapController* controller() const { return m_controller; }
+    [[nodiscard]] HeatmapView* view() const { return m_view; }
+    [[nodiscard]] QComboBox* metricBox() const { return m_metric; }
+    [[nodiscard]] QComboBox* axisBox(Qt::Orientation axis) const {
+        return axis == Qt::Horizontal ? m_x.box : m_y.box;
+    }
+    [[nodiscard]] QDoubleSpinBox* minimumBox(Qt::Orientation axis) const {
+        return axis == Qt::Horizontal ? m_x.minimum : m_y.minimum;
+    }
+    [[nodiscard]] QDoubleSpinBox* maximumBox(Qt::Orientation axis) const {
+        return axis == Qt::Horizontal ? m_x.maximum : m_y.maximum;
+    }
+    [[nodiscard]] QComboBox* resolutionBox() const { return m_resolution; }
+    [[nodiscard]] QComboBox* poseBox() const { return m_pose; }
+    [[nodiscard]] QProgressBar* progressBar() const { return m_progress; }
+    [[nodiscard]] QPushButton* cancelButton() const { return m_cancel; }
+    //! The line under the map: the cell under the mouse, the progress or the last problem.
+    [[nodiscard]] QString messageText() const;
+
+    //! The map as exported: the plot with its axes, colour bar and legend.
+    [[nodiscard]] QImage renderImage() const;
+    //! Write renderImage() as PNG to `path`, atomically; refused when `path` exists and !overwrite.
+    Problems exportPng(const QString& path, bool overwrite = true) const;
+    //! Write the complete map as CSV (HeatmapController::exportCsv).
+    Problems exportCsv(const QString& path, bool overwrite = true) const;
+
+public slots:
+    //! Ask for a file name, then export (these open dialogs; tests call exportPng/exportCsv).
+    void exportPngInteractively();
+    void exportCsvInteractively();
+    //! Centre both axis ranges on the current pose or design, keeping their spans.
+    void centreOnCurrent();
+
+signals:
+    //! A problem to show (an export that failed, a click on a cell that cannot be reached).
+    void problemReported(const QString& message);
+
+private:
+    struct AxisRow {
+        QComboBox* box = nullptr;
+        QDoubleSpinBox* minimum = nullptr;
+        QDoubleSpinBox* maximum = nullptr;
+    };
+    void buildAxisRow(AxisRow& row, const QString& objectPrefix);
+    void fillAxisBoxes();
+    void syncControls();
+    void axisChosen(Qt::Orientation which);
+    void rangeEdited(Qt::Orientation which);
+    void updateProgress();
+    void updateMessage();
+    void report(const Problems& problems, const QString& what);
+    [[nodiscard]] QString suggestedFileName(const QString& suffix) const;
+
+    DesignDocument* m_document;
+    HeatmapController* m_controller;
+    HeatmapView* m_view = nullptr;
+    QComboBox* m_metric = nullptr;
+    QComboBox* m_resolution = nullptr;
+    QComboBox* m_pose = nullptr;
+    AxisRow m_x;
+    AxisRow m_y;
+    QCheckBox* m_live = nullptr;
+    QPushButton* m_compute = nullptr;
+    QPushButton* m_centre = nullptr;
+    QPushButton* m_exportPng = nullptr;
+    QPushButton* m_exportCsv = nullptr;
+    QLabel* m_message = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QPushButton* m_cancel = nullptr;
+    QTimer* m_progressTimer = nullptr;
+    QString m_hoverText;
+    QString m_problemText;
+};
+
+//! Put a HeatmapPanel for `document` in a dock "Workspace map" (object name "heatmapDock") in `area` of
+//! `window`, and its show/hide action in `viewMenu` (when given). Returns the dock.
+QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, QMenu* viewMenu = nullptr,
+                            Qt::DockWidgetArea area = Qt::RightDockWidgetArea);
+
+} // namespace stewart::widgets
