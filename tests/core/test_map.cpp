@@ -19,6 +19,7 @@
 #include <new>
 #include <numbers>
 #include <random>
+#include <thread>
 
 // Counts global operator new while g_counting is set (the map engine's containers use it; fixed-size Eigen
 // types do not allocate). Sanitizer builds intercept allocation themselves: the check is skipped there.
@@ -461,6 +462,37 @@ private slots:
         QVERIFY(!finished);
         QCOMPARE(cancelled.completedStride(), 8);
         QVERIFY(!cancelled.complete());
+        // Another thread reads the finished lattice while the map is computed (as a GUI paints), and a third
+        // one stops a second map part-way.
+        MapResult watched(spec);
+        std::atomic<bool> finished_watch{false};
+        std::atomic<long> mismatches{0}, reads{0};
+        std::thread reader([&] {
+            while (!finished_watch.load()) {
+                const int s = watched.completedStride();
+                if (s == 0)
+                    continue;
+                for (int r = 0; r < watched.rows(); r += s)
+                    for (int c = 0; c < watched.columns(); c += s, ++reads)
+                        mismatches += watched.value(c, r) != full.value(c, r);
+            }
+        });
+        QVERIFY(computeMap(watched, MapOptions{8, 2}));
+        finished_watch = true;
+        reader.join();
+        QCOMPARE(mismatches.load(), 0L);
+        std::stop_source later;
+        MapSpec big = spec;
+        big.x = *makeMapAxis("x", -0.05, 0.05, 1000).value;
+        big.y = *makeMapAxis("y", -0.05, 0.05, 1000).value;
+        MapResult stopped(big);
+        std::thread stopper([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            later.request_stop();
+        });
+        QVERIFY(!computeMap(stopped, MapOptions{8, 2}, later.get_token()));
+        stopper.join();
+        QVERIFY(!stopped.complete());
         // A pool shared by several maps.
         WorkerPool pool(2);
         MapResult pooled(spec);
