@@ -5,10 +5,11 @@
 //! - 1/κ_F = 1/(‖A‖_F ‖A⁻¹‖_F) from a Gauss–Jordan inverse with partial pivoting. Its pivots are those of
 //!   the core's PartialPivLU, so the singular test (an exactly zero pivot, or 1/κ_F below
 //!   kSingularReciprocalCondition) decides the same way.
-//! - 1/κ_2 = σ_min/σ_max from the extreme eigenvalues of AᵀA: Householder tridiagonalisation, then Newton's
-//!   method on the characteristic polynomial from outside the spectrum (monotone for a polynomial with real
-//!   roots), with a Sturm-guarded double step for clustered eigenvalues. As in the core, this is used only
-//!   below κ_F = kEigenSingularValueConditionLimit (relative error ~ ε κ²); above it the core's Jacobi SVD.
+//! - 1/κ_2 = σ_min/σ_max from the extreme eigenvalues of AᵀA only: Householder tridiagonalisation, then
+//!   Laguerre's method from outside the spectrum (monotone for a polynomial with real roots; the largest
+//!   and smallest eigenvalue iterated together), with a Sturm-count-guarded double-root step for the nearly
+//!   repeated singular values of symmetric designs. As in the core, this is used only below
+//!   κ_F = kEigenSingularValueConditionLimit (relative error ~ ε κ²); above it the core's Jacobi SVD.
 
 #include "stewart/types.h"
 
