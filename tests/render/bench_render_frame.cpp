@@ -9,7 +9,8 @@
 // Per frame: a new pose (a sweep of x, z and rz), inverse kinematics, showState (scene update), then
 //   interactive: QWidget::repaint() of the QOpenGLWidget (VTK render + blit + Qt's composition and swap),
 //   offscreen:   renderImage() (VTK render into its own window + read back into a QImage).
-// Prints the median, 95th percentile and maximum [ms] of the scene update and of the whole frame.
+// Prints the median, 95th percentile and maximum [ms] of the scene update, of the VTK part (until the view's
+// frameRendered signal) and of the whole frame.
 
 #include "stewart/design.h"
 #include "stewart/kinematics.h"
@@ -102,15 +103,21 @@ int main(int argc, char** argv) {
     LegState legs;
     std::vector<Violation> violations;
     std::vector<double> update_ms;
+    std::vector<double> render_ms;
     std::vector<double> frame_ms;
+    QElapsedTimer timer;
+    double rendered = 0.0;
+    // End of the VTK part of the frame: render + blit (interactive) or render + read back (offscreen).
+    QObject::connect(view, &PlatformView::frameRendered,
+                     [&] { rendered = static_cast<double>(timer.nsecsElapsed()) * 1e-6; });
     const int warmup = 10;
     for (int k = 0; k < frames + warmup; ++k) {
         const double phase = 2.0 * M_PI * k / 120.0;
         const Pose pose{
             0.02 * std::sin(phase), 0.0, design.home_height + 0.015 * std::sin(2 * phase), 0.0, 0.0,
             0.1 * std::cos(phase)};
-        QElapsedTimer timer;
         timer.start();
+        rendered = 0.0;
         inverseKinematics(design, pose, legs);
         violations.clear();
         collectViolations(design, legs, violations);
@@ -128,6 +135,7 @@ int main(int argc, char** argv) {
         const double total = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
         if (k >= warmup) {
             update_ms.push_back(updated);
+            render_ms.push_back(rendered - updated);
             frame_ms.push_back(total);
         }
     }
@@ -136,12 +144,15 @@ int main(int argc, char** argv) {
         last.save(save);
     }
     const Stats u = stats(update_ms);
+    const Stats r = stats(render_ms);
     const Stats f = stats(frame_ms);
     std::printf("mode %s, %dx%d device pixels, %d frames (after %d warm-up), platform %s\n",
                 qPrintable(mode_name), last.width(), last.height(), frames, warmup,
                 qPrintable(QGuiApplication::platformName()));
     std::printf("scene update (IK + showState): median %.3f ms, p95 %.3f ms, max %.3f ms\n", u.median, u.p95,
                 u.max);
+    std::printf("VTK render + %s: median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+                wanted == RenderMode::Interactive ? "blit     " : "read back", r.median, r.p95, r.max);
     std::printf(
         "whole frame:                   median %.2f ms, p95 %.2f ms, max %.2f ms (%.1f frames/s at median)\n",
         f.median, f.p95, f.max, 1000.0 / f.median);
