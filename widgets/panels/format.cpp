@@ -43,7 +43,14 @@ QString formatQuantity(double si_value, const DisplayUnit& unit) {
 QString formatNumber(double value, int significant) {
     if (!std::isfinite(value))
         return QStringLiteral("—");
-    return QString::number(value, 'g', significant);
+    if (value == 0.0)
+        return QStringLiteral("0");
+    // Fixed notation with `significant` digits (trailing zeros kept, so columns of numbers line up) between
+    // 1e-3 and 1e6, scientific outside.
+    const int exponent = static_cast<int>(std::floor(std::log10(std::abs(value))));
+    if (exponent >= -3 && exponent < 6)
+        return QString::number(value, 'f', std::max(0, significant - 1 - exponent));
+    return QString::number(value, 'e', std::max(0, significant - 1));
 }
 
 QString formatOptional(const std::optional<double>& value, const QString& missing, int significant) {
@@ -58,31 +65,29 @@ QString describeViolation(const Violation& violation) {
     const bool angle =
         violation.kind == LimitKind::BaseJointAngle || violation.kind == LimitKind::PlatformJointAngle;
     const DisplayUnit unit = spec != nullptr ? displayUnit(*spec) : (angle ? degrees(2) : millimetres(3));
-    const QString label = spec != nullptr ? toQString(spec->label) : toQString(limitName(violation.kind));
-    const QString side = toQString(limitSide(violation.kind));
-    const double excess = std::abs(violation.value - violation.bound);
-    const QString limit =
-        QStringLiteral("%1 (%2 = %3)")
-            .arg(label, toQString(limitName(violation.kind)), formatQuantity(violation.bound, unit));
-    // Report the excess with more decimals than the limit itself, so a small violation does not read "0".
+    // The value and the excess with at least three decimals, so a small violation does not read "0".
     DisplayUnit fine = unit;
     fine.decimals = std::max(unit.decimals, 3);
-    QString what;
+    const QString name = toQString(limitName(violation.kind));
+    const QString bound = formatQuantity(violation.bound, unit);
+    const QString value = formatQuantity(violation.value, fine);
+    const QString excess = formatQuantity(std::abs(violation.value - violation.bound), fine);
+    QString text;
     switch (violation.kind) {
     case LimitKind::LegLengthMin:
-        what = QCoreApplication::translate("stewart", "shorter than %1 by %2");
+        text = QCoreApplication::translate("stewart", "ℓ %1 < %2 %3 by %4")
+                   .arg(value, name, bound, excess);
         break;
     case LimitKind::LegLengthMax:
-        what = QCoreApplication::translate("stewart", "longer than %1 by %2");
+        text = QCoreApplication::translate("stewart", "ℓ %1 > %2 %3 by %4")
+                   .arg(value, name, bound, excess);
         break;
     case LimitKind::BaseJointAngle:
     case LimitKind::PlatformJointAngle:
-        what = QCoreApplication::translate("stewart", "%3 joint angle %4 exceeds %1 by %2");
+        text = QCoreApplication::translate("stewart", "%1 joint %2 > %3 %4 by %5")
+                   .arg(toQString(limitSide(violation.kind)), value, name, bound, excess);
         break;
     }
-    QString text = what.arg(limit, formatQuantity(excess, fine));
-    if (angle)
-        text = text.arg(side, formatQuantity(violation.value, unit));
     return QCoreApplication::translate("stewart", "Leg %1: %2").arg(violation.leg).arg(text);
 }
 

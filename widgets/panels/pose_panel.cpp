@@ -54,7 +54,17 @@ PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent
     for (const RangePreset& preset : rangePresets())
         m_range->addItem(tr(preset.label));
     m_range->setCurrentIndex(kDefaultRangePreset);
-    top->addWidget(m_range, 1);
+    top->addWidget(m_range);
+    m_home = new QPushButton(tr("Home"), this);
+    m_home->setObjectName(QStringLiteral("poseHome"));
+    m_home->setToolTip(tr("Return to the home pose (0, 0, h, 0, 0, 0) and centre the sliders on it."));
+    m_centre = new QPushButton(tr("Centre"), this);
+    m_centre->setObjectName(QStringLiteral("poseCentre"));
+    m_centre->setToolTip(
+        tr("Centre the slider ranges on the current pose, to explore a small range around it."));
+    top->addWidget(m_home);
+    top->addWidget(m_centre);
+    top->addStretch(1);
     layout->addLayout(top);
 
     static const char* const names[6] = {"x", "y", "z − h", "rx", "ry", "rz"};
@@ -68,8 +78,11 @@ PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent
         QT_TRANSLATE_NOOP("PosePanel", "Rotation about the base y axis (applied second)."),
         QT_TRANSLATE_NOOP("PosePanel", "Rotation about the base z axis (applied last)."),
     };
+    // Translations on the left, rotations on the right.
     auto* grid = new QGridLayout;
     grid->setColumnStretch(1, 1);
+    grid->setColumnStretch(5, 1);
+    grid->setColumnMinimumWidth(3, 16);
     for (int k = 0; k < 6; ++k) {
         Row& row = m_rows[static_cast<std::size_t>(k)];
         row.label = new QLabel(QString::fromUtf8(names[k]), this);
@@ -88,9 +101,10 @@ PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent
         row.spin->setAccelerated(true);
         row.spin->setToolTip(tr(tips[k]));
         row.spin->setAlignment(Qt::AlignRight);
-        grid->addWidget(row.label, k, 0);
-        grid->addWidget(row.slider, k, 1);
-        grid->addWidget(row.spin, k, 2);
+        const int column = isLinear(k) ? 0 : 4;
+        grid->addWidget(row.label, k % 3, column);
+        grid->addWidget(row.slider, k % 3, column + 1);
+        grid->addWidget(row.spin, k % 3, column + 2);
 
         Row* r = &row;
         connect(row.slider, &QSlider::sliderPressed, this,
@@ -104,19 +118,6 @@ PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent
                 [this, k](double shown) { m_document->setPoseCoordinate(k, shown / scale(k)); });
     }
     layout->addLayout(grid);
-
-    auto* buttons = new QHBoxLayout;
-    m_home = new QPushButton(tr("Home"), this);
-    m_home->setObjectName(QStringLiteral("poseHome"));
-    m_home->setToolTip(tr("Return to the home pose (0, 0, h, 0, 0, 0) and centre the sliders on it."));
-    m_centre = new QPushButton(tr("Centre"), this);
-    m_centre->setObjectName(QStringLiteral("poseCentre"));
-    m_centre->setToolTip(
-        tr("Centre the slider ranges on the current pose, to explore a small range around it."));
-    buttons->addWidget(m_home);
-    buttons->addWidget(m_centre);
-    buttons->addStretch(1);
-    layout->addLayout(buttons);
     layout->addStretch(1);
 
     connect(m_home, &QPushButton::clicked, this, &PosePanel::goHome);

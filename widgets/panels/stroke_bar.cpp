@@ -40,18 +40,24 @@ void StrokeBar::paintEvent(QPaintEvent*) {
 
     const bool finite = std::isfinite(m_fraction);
     const bool violated = finite && (m_fraction < 0.0 || m_fraction > 1.0);
-    if (finite) {
-        const double shown = std::clamp(m_fraction, 0.0, 1.0);
-        QRectF fill = frame.adjusted(1, 1, -1, -1);
-        fill.setWidth(fill.width() * shown);
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(violated ? QColor(0xd0, 0x30, 0x30) : QColor(0x3a, 0x7b, 0xd5));
-        painter.drawRect(fill);
-    }
-    painter.setPen(palette().color(QPalette::Text));
     const QString text =
         finite ? QStringLiteral("%1 %").arg(m_fraction * 100.0, 0, 'f', 1) : QStringLiteral("—");
+    QRectF fill = frame.adjusted(1, 1, -1, -1);
+    if (finite)
+        fill.setWidth(fill.width() * std::clamp(m_fraction, 0.0, 1.0));
+    else
+        fill.setWidth(0);
+    // The text in the window's colour over the empty part, and in white over the filled part.
+    painter.setPen(palette().color(QPalette::Text));
     painter.drawText(rect(), Qt::AlignCenter, text);
+    if (fill.width() > 0) {
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(violated ? QColor(0xc0, 0x28, 0x28) : QColor(0x2f, 0x6f, 0xc4));
+        painter.drawRect(fill);
+        painter.setClipRect(fill);
+        painter.setPen(Qt::white);
+        painter.drawText(rect(), Qt::AlignCenter, text);
+    }
 }
 
 } // namespace stewart::widgets

@@ -16,6 +16,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -37,6 +38,9 @@ QDockWidget* makeDock(const QString& title, const QString& objectName, QWidget* 
         area->setWidgetResizable(true);
         area->setFrameShape(QFrame::NoFrame);
         area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+        // Never narrower than the content: nothing is clipped at the right edge.
+        area->setMinimumWidth(content->minimumSizeHint().width() +
+                              area->verticalScrollBar()->sizeHint().width() + 2 * area->frameWidth());
         dock->setWidget(area);
     } else {
         dock->setWidget(content);
@@ -124,16 +128,17 @@ void MainWindow::createDocks() {
     auto* readoutsDock =
         makeDock(tr("Readouts"), QStringLiteral("readoutsDock"), m_readoutsPanel, this, true);
 
+    // Design on the left, readouts on the right, the pose under the 3D view; the bottom-left and
+    // bottom-right corners belong to the side docks so they run the full height.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     addDockWidget(Qt::LeftDockWidgetArea, designDock);
     tabifyDockWidget(designDock, jointsDock);
     tabifyDockWidget(jointsDock, historyDock);
     designDock->raise();
-    addDockWidget(Qt::RightDockWidgetArea, poseDock);
     addDockWidget(Qt::RightDockWidgetArea, readoutsDock);
-    splitDockWidget(poseDock, readoutsDock, Qt::Vertical);
-    resizeDocks({designDock, poseDock}, {400, 430}, Qt::Horizontal);
-    resizeDocks({poseDock, readoutsDock}, {260, 640}, Qt::Vertical);
-
+    addDockWidget(Qt::BottomDockWidgetArea, poseDock);
+    resizeDocks({designDock, readoutsDock}, {370, 420}, Qt::Horizontal);
     connect(m_designPanel, &DesignPanel::problemReported, this,
             [this](const QString& m) { statusBar()->showMessage(m, 10000); });
     connect(m_jointsPanel, &JointsPanel::problemReported, this,

@@ -655,6 +655,33 @@ void TestHeatmap::measureLatencyWhileDragging() {
     qInfo("  end of drag -> complete map: %.2f ms after the last change", finalComplete);
     QVERIFY(c.result()->complete());
     QCOMPARE(c.result()->spec().pose->z, doc.pose().z);
+
+    // A large map while dragging: its coarse pass takes longer than the interval between two changes, and
+    // the view still follows (each computation shows its first pass before the newest request replaces it).
+    c.setResolution(1024, 1024);
+    QElapsedTimer big;
+    big.start();
+    QVERIFY(waitIdle(c));
+    const double bigComplete = c.lastTiming().complete_ms;
+    const double bigFirst = c.lastTiming().first_pass_ms;
+    QSignalSpy updates(&c, &HeatmapController::mapUpdated);
+    const quint64 before = c.lastTiming().request;
+    const quint64 bigGesture = doc.newGesture();
+    drag.restart();
+    for (int k = 1; k <= 60; ++k) {
+        doc.setPoseCoordinate(2, 0.02 + 0.0003 * k, bigGesture);
+        QTest::qWait(16);
+    }
+    const auto bigDragMs = static_cast<double>(drag.elapsed());
+    const qsizetype framesDuringDrag = updates.count();
+    QVERIFY(waitIdle(c));
+    qInfo("heat map 1024 x 1024: first pass %.1f ms, complete %.1f ms; drag at 60 Hz for %.0f ms: %lld "
+          "map updates shown, %llu requests; complete %.1f ms after the last change",
+          bigFirst, bigComplete, bigDragMs, static_cast<long long>(framesDuringDrag),
+          static_cast<unsigned long long>(c.lastTiming().request - before), c.lastTiming().complete_ms);
+    QVERIFY(framesDuringDrag >= 2);
+    QCOMPARE(c.result()->spec().pose->z, doc.pose().z);
+    QVERIFY(c.result()->complete());
 }
 
 void TestHeatmap::screenshot() {
@@ -675,6 +702,20 @@ void TestHeatmap::screenshot() {
     QVERIFY(panel.grab().save(path));
     qInfo("panel picture: %s", qPrintable(path));
     QVERIFY(panel.exportPng(outputPath(QStringLiteral("heatmap-export.png"))).empty());
+
+    // Narrower, as in a dock; and a map of two design parameters with the pose away from home.
+    panel.resize(640, 560);
+    QTest::qWait(50);
+    QVERIFY(panel.grab().save(outputPath(QStringLiteral("heatmap-panel-small.png"))));
+    panel.resize(940, 760);
+    doc.setPoseCoordinate(3, 0.05);
+    s.x = axis("platform_radius", 0.08, 0.22, 96);
+    s.y = axis("home_height", 0.18, 0.34, 96);
+    s.metric = MapMetric::InverseConditionNumberFrobenius;
+    s.at_home_pose = false;
+    QVERIFY(applyAndWait(c, s));
+    QTest::qWait(50);
+    QVERIFY(panel.grab().save(outputPath(QStringLiteral("heatmap-panel-design.png"))));
 }
 
 QTEST_MAIN(TestHeatmap)

@@ -34,14 +34,14 @@ QString toQString(std::string_view text);
 
 //! "12.345 mm"; "—" when `si_value` is not finite (never "nan"/"inf").
 QString formatQuantity(double si_value, const DisplayUnit& unit);
-//! A unitless number with `significant` significant digits ("1.234e-05" style when small or large); "—" when
-//! not finite.
+//! A unitless number with `significant` significant digits, trailing zeros kept ("1.260"); scientific below
+//! 1e-3 and from 1e6 ("1.234e-05"); "—" when not finite.
 QString formatNumber(double value, int significant = 5);
 //! `value` formatted, or `missing` when it does not exist.
 QString formatOptional(const std::optional<double>& value, const QString& missing, int significant = 5);
 
-//! "Leg 3: longer than Longest leg (leg_length_max = 1000.0 mm) by 12.3 mm": the leg, the limit and by how
-//! much, in the parameter table's display units.
+//! "Leg 3: ℓ 362.161 mm > leg_length_max 355.0 mm by 7.161 mm": the leg, the limit (its design-file
+//! key) and by how much, in the parameter table's display units.
 QString describeViolation(const Violation& violation);
 
 } // namespace stewart::widgets
