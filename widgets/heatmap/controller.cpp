@@ -105,6 +105,7 @@ HeatmapController::~HeatmapController() {
         const std::lock_guard lock(m_mutex);
         if (m_pending)
             m_pending->stop.request_stop();
+        m_workerStop.request_stop();
     }
     m_runningStop.request_stop();
     m_worker.request_stop();
@@ -209,8 +210,11 @@ void HeatmapController::cancel() {
         m_scheduled = false;
         m_force = false;
     }
-    if (m_running)
+    if (m_running) {
         m_runningStop.request_stop(); // the worker reports finished(false)
+        const std::lock_guard lock(m_mutex);
+        m_workerStop.request_stop(); // an older computation still on its first pass, too
+    }
 }
 
 void HeatmapController::documentChanged() {
@@ -240,6 +244,10 @@ void HeatmapController::startRequest() {
     Result<MapSpec> spec = currentSpec();
     if (!spec.ok()) {
         m_runningStop.request_stop();
+        {
+            const std::lock_guard lock(m_mutex);
+            m_workerStop.request_stop();
+        }
         ++m_generation; // whatever still runs is stale
         m_shownGeneration = m_generation;
         m_requestedSpec.reset();
@@ -255,7 +263,6 @@ void HeatmapController::startRequest() {
     if (!force && m_requestedSpec && sameMap(*m_requestedSpec, *spec.value))
         return; // the map does not depend on what changed
     setProblems({});
-    m_runningStop.request_stop();
     m_runningStop = std::stop_source();
     ++m_generation;
     m_requestedSpec = *spec.value;
@@ -269,8 +276,16 @@ void HeatmapController::startRequest() {
     m_timing.columns = spec.value->x.count;
     m_timing.rows = spec.value->y.count;
     {
+        // Throttle to the latest request: it replaces any request still waiting, and stops the computation
+        // running unless that has not shown its first pass yet; then it stops right after that pass
+        // (workerLoop), so that even a map whose coarse pass takes longer than the interval between two
+        // changes keeps following them.
         const std::lock_guard lock(m_mutex);
+        if (m_pending)
+            m_pending->stop.request_stop();
         m_pending = Job{m_generation, std::move(*spec.value), m_runningStop};
+        if (m_workerShowedPass)
+            m_workerStop.request_stop();
     }
     m_wake.notify_one();
     emit started();
@@ -285,6 +300,8 @@ void HeatmapController::workerLoop(const std::stop_token& quit) {
                 return;
             job = std::move(*m_pending);
             m_pending.reset();
+            m_workerStop = job.stop;
+            m_workerShowedPass = false;
         }
         std::shared_ptr<MapResult> result;
         bool complete = false;
@@ -296,10 +313,14 @@ void HeatmapController::workerLoop(const std::stop_token& quit) {
                 std::shared_ptr<const MapResult> shared = result;
                 complete = workspace::computeMap(
                     *result, workspace::MapOptions{}, job.stop.get_token(),
-                    [this, generation, shared](const MapResult&, int stride) {
+                    [this, generation, shared, stop = job.stop](const MapResult&, int stride) mutable {
                         QMetaObject::invokeMethod(
                             this, [this, generation, shared, stride] { onPass(generation, shared, stride); },
                             Qt::QueuedConnection);
+                        const std::lock_guard lock(m_mutex);
+                        m_workerShowedPass = true;
+                        if (m_pending)
+                            stop.request_stop(); // a newer request waits: this pass was the last one
                     },
                     m_pool.get());
             } catch (const std::exception& e) {

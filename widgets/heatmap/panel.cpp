@@ -181,7 +181,8 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     for (QDoubleSpinBox* box : {m_y.minimum, m_y.maximum})
         connect(box, &QDoubleSpinBox::valueChanged, this, [this] { rangeEdited(Qt::Vertical); });
     connect(m_centre, &QPushButton::clicked, this, &HeatmapPanel::centreOnCurrent);
-    connect(m_live, &QCheckBox::toggled, m_controller, &HeatmapController::setLive);
+    connect(m_live, &QCheckBox::toggled, this,
+            [this](bool live) { m_controller->setLive(live && isVisible()); });
     connect(m_compute, &QPushButton::clicked, m_controller, &HeatmapController::recompute);
     connect(m_cancel, &QPushButton::clicked, m_controller, &HeatmapController::cancel);
     connect(m_exportPng, &QPushButton::clicked, this, &HeatmapPanel::exportPngInteractively);
@@ -397,6 +398,16 @@ void HeatmapPanel::updateMessage() {
     else
         text = tr("Hover over a cell for its values; click it to move the platform there.");
     m_message->setText(text);
+}
+
+void HeatmapPanel::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    m_controller->setLive(m_live->isChecked());
+}
+
+void HeatmapPanel::hideEvent(QHideEvent* event) {
+    QWidget::hideEvent(event);
+    m_controller->setLive(false);
 }
 
 QString HeatmapPanel::messageText() const {

@@ -339,7 +339,6 @@ QString HeatmapView::subtitleText() const {
     } else {
         parts << tr("each design at its home pose");
     }
-    parts << tr("%1 × %2 cells").arg(m_result->columns()).arg(m_result->rows());
     return parts.join(QStringLiteral("  ·  "));
 }
 
@@ -347,9 +346,10 @@ QString HeatmapView::statusText() const {
     if (!m_result)
         return m_controller->isRunning() ? tr("computing…") : QString();
     const int stride = m_result->completedStride();
+    const QString size = QStringLiteral("%1 × %2").arg(m_result->columns()).arg(m_result->rows());
     if (stride == 1)
-        return tr("complete");
-    const QString preview = tr("preview 1:%1").arg(stride);
+        return tr("%1 · complete").arg(size);
+    const QString preview = tr("%1 · preview 1:%2").arg(size).arg(stride);
     if (!m_controller->isRunning() && m_controller->wasCancelled())
         return tr("cancelled — %1").arg(preview);
     return preview;
@@ -522,7 +522,7 @@ void HeatmapView::paintEvent(QPaintEvent*) {
     titleFont.setPointSizeF(titleFont.pointSizeF() * 1.1);
     painter.setPen(palette().color(QPalette::WindowText));
     painter.setFont(titleFont);
-    painter.drawText(QPointF(layout.plot.left(), layout.titleBaseline), titleText());
+    painter.drawText(QPointF(layout.figureLeft, layout.titleBaseline), titleText());
     painter.setFont(font());
     const QString status = statusText();
     if (!status.isEmpty()) {
@@ -531,12 +531,13 @@ void HeatmapView::paintEvent(QPaintEvent*) {
         painter.setPen(palette().color(QPalette::PlaceholderText));
         painter.drawText(QPointF(std::max(layout.plot.left(), x), layout.titleBaseline), status);
     }
-    painter.setPen(palette().color(QPalette::PlaceholderText));
-    painter.drawText(QRectF(layout.plot.left(), layout.subtitleBaseline - QFontMetricsF(font()).ascent(),
-                            width() - layout.plot.left() - kGap, QFontMetricsF(font()).height()),
-                     Qt::AlignLeft | Qt::AlignTop | Qt::TextSingleLine,
-                     QFontMetricsF(font()).elidedText(subtitleText(), Qt::ElideRight,
-                                                      width() - layout.plot.left() - kGap));
+    {
+        const QFontMetricsF fm(font());
+        const double w = width() - layout.figureLeft - kGap;
+        painter.setPen(palette().color(QPalette::PlaceholderText));
+        painter.drawText(QPointF(layout.figureLeft, layout.subtitleBaseline),
+                         fm.elidedText(subtitleText(), Qt::ElideRight, w));
+    }
 
     if (!m_result) {
         painter.setPen(palette().color(QPalette::WindowText));
@@ -608,7 +609,8 @@ void HeatmapView::drawAxes(QPainter& painter, const Layout& layout) const {
         }
         const QString title = heatmapAxisTitle(ay);
         painter.save();
-        painter.translate(kGap + fm.ascent(), plot.center().y() + fm.horizontalAdvance(title) / 2);
+        painter.translate(layout.figureLeft + fm.ascent(),
+                          plot.center().y() + fm.horizontalAdvance(title) / 2);
         painter.rotate(-90);
         painter.drawText(QPointF(0, 0), title);
         painter.restore();

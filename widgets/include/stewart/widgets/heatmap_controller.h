@@ -4,10 +4,11 @@
 //!
 //! Every change of the document (design, pose, a new file) or of the settings asks for a new map. Requests
 //! are coalesced to the latest one (one per event-loop turn); each cancels the computation still running
-//! through its std::stop_source, and the worker always takes the newest request. The passes of the core's
-//! progressive computation (every 8th, 4th, 2nd cell, then all) reach the GUI thread as queued calls, so a
-//! coarse map shows within milliseconds while the user drags a slider and the interface never waits. The map
-//! on show stays until a newer computation has finished its first pass, so the view never goes blank.
+//! through its std::stop_source (a computation that has not delivered its first pass yet is stopped right
+//! after it), and the worker always takes the newest request. The passes of the core's progressive
+//! computation (every 8th, 4th, 2nd cell, then all) reach the GUI thread as queued calls, so a coarse map
+//! shows within milliseconds while the user drags a slider and the interface never waits. The map on show
+//! stays until a newer computation has finished its first pass, so the view never goes blank.
 //!
 //! A change the map does not depend on (moving the pose along a mapped pose axis, setting a mapped
 //! parameter) only moves the current-point marker (currentPointChanged), without recomputing.
@@ -177,6 +178,8 @@ private:
     std::mutex m_mutex;
     std::condition_variable_any m_wake;
     std::optional<Job> m_pending;
+    std::stop_source m_workerStop;   // of the computation the worker runs
+    bool m_workerShowedPass = false; // it has delivered a pass
 
     std::unique_ptr<workspace::WorkerPool> m_pool; // used by the worker only
     std::jthread m_worker;                         // last: stops and joins first

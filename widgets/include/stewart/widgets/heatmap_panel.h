@@ -80,6 +80,12 @@ signals:
     //! A problem to show (an export that failed, a click on a cell that cannot be reached).
     void problemReported(const QString& message);
 
+protected:
+    //! While hidden (a closed or tabbed-away dock) the map does not follow the document; shown again, it
+    //! catches up with one computation.
+    void showEvent(QShowEvent* event) override;
+    void hideEvent(QHideEvent* event) override;
+
 private:
     struct AxisRow {
         QComboBox* box = nullptr;
