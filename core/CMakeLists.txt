@@ -1,7 +1,7 @@
 # stewart_core: all computation. Qt-free: Eigen, NLopt and nlohmann_json only. SI units inside.
 add_library(stewart_core
   src/analysis_json.cpp
-  src/dense6.cpp
+  src/conditioning.cpp
   src/design.cpp
   src/design_io.cpp
   src/diagnostics.cpp

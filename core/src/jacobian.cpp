@@ -1,6 +1,6 @@
 #include "stewart/jacobian.h"
 
-#include "dense6.h"
+#include "stewart/conditioning.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -48,23 +48,16 @@ void evaluatePose(const Design& design, const Pose& pose, PoseEvaluation& out, C
     out.inverse_condition_number_2 = 0.0;
     out.singular_values.setZero();
 
-    // A zero pivot (a zero-length leg, coincident legs) makes J' exactly singular.
-    detail::Lu6 lu;
-    const bool invertible = lu.factor(out.weighted_jacobian);
-    out.det_weighted_jacobian = invertible ? lu.determinant() : 0.0;
-    const double inverse_norm = invertible ? lu.inverseFrobeniusNorm() : 0.0;
-    const double norm = out.weighted_jacobian.norm();
-    const double rcond =
-        (inverse_norm > 0.0 && std::isfinite(inverse_norm)) ? 1.0 / (norm * inverse_norm) : 0.0;
-    out.singular = !(rcond >= kSingularReciprocalCondition);
-    out.inverse_condition_number_frobenius = out.singular ? 0.0 : rcond;
+    const FrobeniusCondition fc = frobeniusCondition(out.weighted_jacobian);
+    out.det_weighted_jacobian = fc.determinant;
+    out.singular = fc.singular;
+    out.inverse_condition_number_frobenius = fc.inverse_condition_number;
 
     if (metric == ConditionMetric::Frobenius)
         return;
     Vector6 eigenvalues;
-    if (!out.singular && rcond > 1.0 / kEigenSingularValueConditionLimit &&
-        detail::symmetricEigenvalues(out.weighted_jacobian.transpose() * out.weighted_jacobian,
-                                     eigenvalues)) {
+    if (!out.singular && fc.inverse_condition_number > 1.0 / kEigenSingularValueConditionLimit &&
+        symmetricEigenvalues(out.weighted_jacobian.transpose() * out.weighted_jacobian, eigenvalues)) {
         // Eigenvalues of J'ᵀJ' ascend; singular values are reported descending.
         out.singular_values = eigenvalues.cwiseMax(0.0).cwiseSqrt().reverse();
     } else {

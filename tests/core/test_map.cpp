@@ -4,7 +4,7 @@
 //! cancellation and thread-count independence.
 
 #include "stewart/parameters.h"
-#include "stewart/workspace/conditioning.h"
+#include "stewart/conditioning.h"
 #include "stewart/workspace/interference.h"
 #include "stewart/workspace/map.h"
 

@@ -1,6 +1,6 @@
 #include "stewart/workspace/cell.h"
 
-#include "stewart/workspace/conditioning.h"
+#include "stewart/conditioning.h"
 #include "stewart/workspace/interference.h"
 
 #include <cmath>

@@ -2,7 +2,6 @@
 find_package(Threads REQUIRED)
 target_sources(stewart_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cell.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/conditioning.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dexterity.cpp
   ${CMAKE_CURRENT_LIST_DIR}/interference.cpp
   ${CMAKE_CURRENT_LIST_DIR}/json.cpp

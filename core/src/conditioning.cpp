@@ -1,4 +1,4 @@
-#include "stewart/workspace/conditioning.h"
+#include "stewart/conditioning.h"
 
 #include "stewart/jacobian.h"
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <utility>
 
-namespace stewart::workspace {
+namespace stewart {
 
 namespace {
 constexpr int n = 6;
@@ -314,4 +314,63 @@ double inverseConditionNumber2(const Matrix6& A, double inverse_condition_froben
     return sv[0] > 0.0 ? sv[5] / sv[0] : 0.0;
 }
 
-} // namespace stewart::workspace
+bool symmetricEigenvalues(const Matrix6& symmetric, Vector6& eigenvalues) {
+    const Tridiagonal t = tridiagonalize(symmetric);
+    double d[n], e[n];
+    for (int k = 0; k < n; ++k)
+        d[k] = t.d[k];
+    for (int k = 0; k < n - 1; ++k)
+        e[k] = t.e[k];
+    e[n - 1] = 0.0;
+
+    // Implicit QL on the tridiagonal (d, e): deflate from the top, one eigenvalue at a time.
+    for (int l = 0; l < n; ++l) {
+        for (int iteration = 0;; ++iteration) {
+            int m = l;
+            for (; m < n - 1; ++m)
+                if (std::abs(e[m]) <= kEps * (std::abs(d[m]) + std::abs(d[m + 1])))
+                    break;
+            if (m == l)
+                break;
+            if (iteration == 60)
+                return false;
+            // Shift: the eigenvalue of the leading 2×2 block closer to d[l].
+            double g = (d[l + 1] - d[l]) / (2.0 * e[l]);
+            double r = std::sqrt(g * g + 1.0);
+            g = d[m] - d[l] + e[l] / (g + std::copysign(r, g));
+            double s = 1.0, c = 1.0, p = 0.0;
+            int i = m - 1;
+            bool deflated = false;
+            for (; i >= l; --i) {
+                const double f = s * e[i];
+                const double b = c * e[i];
+                r = std::sqrt(f * f + g * g);
+                e[i + 1] = r;
+                if (r == 0.0) { // underflow: the block splits here
+                    d[i + 1] -= p;
+                    e[m] = 0.0;
+                    deflated = true;
+                    break;
+                }
+                s = f / r;
+                c = g / r;
+                g = d[i + 1] - p;
+                r = (d[i] - g) * s + 2.0 * c * b;
+                p = s * r;
+                d[i + 1] = g + p;
+                g = c * r - b;
+            }
+            if (deflated)
+                continue;
+            d[l] -= p;
+            e[l] = g;
+            e[m] = 0.0;
+        }
+    }
+    std::sort(d, d + n);
+    for (int i = 0; i < n; ++i)
+        eigenvalues[i] = d[i];
+    return true;
+}
+
+} // namespace stewart

@@ -1,6 +1,8 @@
 #pragma once
-//! Fast condition numbers of J' for workspace maps and integrals: the same definitions as the core's
-//! evaluatePose (stewart/jacobian.h), specialised for 6×6 matrices and written without heap allocation.
+//! Condition numbers and eigenvalues of 6×6 matrices without heap allocation: the kernels behind evaluatePose
+//! (stewart/jacobian.h) and the workspace maps. Eigen's fixed-size PartialPivLU::inverse() and
+//! SelfAdjointEigenSolver route a 6×6 problem through their blocked general-size code; these loops with
+//! compile-time bounds do the same arithmetic in a fraction of the time.
 //!
 //! - 1/κ_F = 1/(‖A‖_F ‖A⁻¹‖_F) from a Gauss–Jordan inverse with partial pivoting. Its pivots are those of
 //!   the core's PartialPivLU, so the singular test (an exactly zero pivot, or 1/κ_F below
@@ -13,7 +15,7 @@
 
 #include "stewart/types.h"
 
-namespace stewart::workspace {
+namespace stewart {
 
 //! What `frobeniusCondition` finds.
 struct FrobeniusCondition {
@@ -33,4 +35,9 @@ double inverseConditionNumber2(const Matrix6& A, double inverse_condition_froben
 //! triangle is read), relative error ~ ε λ_max/λ_min. first = λ_min, second = λ_max.
 std::pair<double, double> extremeEigenvalues(const Matrix6& symmetric);
 
-} // namespace stewart::workspace
+//! All eigenvalues of a symmetric 6×6 matrix (lower triangle read), ascending: the same Householder
+//! reduction, then the implicit QL algorithm with shifts. False if QL did not converge (callers fall back to
+//! an SVD).
+bool symmetricEigenvalues(const Matrix6& symmetric, Vector6& eigenvalues);
+
+} // namespace stewart
