@@ -203,10 +203,16 @@ QString reasonLabel(Reason reason) {
     return toQString(workspace::reasonName(reason));
 }
 
-QString reasonDescription(Reason reason) {
-    auto limit = [](const char* name) {
+QString reasonDescription(Reason reason, const Design* design) {
+    // "leg_length_max = 400.0 mm" from the parameter table, or the limit's label without a design.
+    auto limit = [design](const char* name) {
         const ParameterSpec* spec = findParameter(name);
-        return spec != nullptr ? toQString(spec->label) : QString::fromLatin1(name);
+        if (spec == nullptr)
+            return QString::fromLatin1(name);
+        if (design == nullptr)
+            return tr("the %1 limit (%2)").arg(toQString(spec->label).toLower(), toQString(spec->name));
+        return QStringLiteral("%1 = %2").arg(toQString(spec->name),
+                                             formatQuantity(spec->get(*design), displayUnit(*spec)));
     };
     switch (reason) {
     case workspace::kReachable:
@@ -214,15 +220,15 @@ QString reasonDescription(Reason reason) {
     case workspace::kInvalidDesign:
         return tr("these parameters make no valid design (coincident joints or limits out of order)");
     case workspace::kLegTooShort:
-        return tr("a leg is shorter than the %1 limit").arg(limit("leg_length_min"));
+        return tr("a leg is shorter than %1").arg(limit("leg_length_min"));
     case workspace::kLegTooLong:
-        return tr("a leg is longer than the %1 limit").arg(limit("leg_length_max"));
+        return tr("a leg is longer than %1").arg(limit("leg_length_max"));
     case workspace::kJointAngle:
-        return tr("a base or platform joint is beyond the %1").arg(limit("joint_angle_max"));
+        return tr("a base or platform joint angle exceeds %1").arg(limit("joint_angle_max"));
     case workspace::kLegInterference:
-        return tr("two legs come closer than the %1").arg(limit("leg_diameter"));
+        return tr("two legs come closer than %1").arg(limit("leg_diameter"));
     case workspace::kSingular:
-        return tr("J′ is singular: the platform loses stiffness in some direction");
+        return tr("J′ is singular (1/κ_F < 1e−10): the platform loses stiffness in some direction");
     }
     return {};
 }

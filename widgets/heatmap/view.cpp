@@ -362,6 +362,10 @@ QString HeatmapView::cellText(int column, int row, bool multiline) const {
     const auto cell = m_result->previewCell(column, row);
     const double value = m_result->previewValue(column, row);
     const ReasonMask mask = m_result->previewReasons(column, row);
+    // The limits of this cell's design (a design-parameter axis may be one of them).
+    Design cellDesign;
+    Pose cellPose;
+    workspace::cellDesignAndPose(spec, column, row, cellDesign, cellPose);
     const QString coordinates =
         QStringLiteral("%1 = %2,  %3 = %4")
             .arg(heatmapAxisLabel(spec.x),
@@ -376,12 +380,13 @@ QString HeatmapView::cellText(int column, int row, bool multiline) const {
     if (mask == workspace::kReachable) {
         state = tr("reachable");
     } else if (mask == workspace::kSingular) {
-        state = tr("singular: %1").arg(reasonDescription(workspace::kSingular));
+        state = tr("singular: %1").arg(reasonDescription(workspace::kSingular, &cellDesign));
     } else {
         QStringList reasons;
         for (Reason r : workspace::kReasons)
             if ((mask & r) != 0)
-                reasons << (multiline ? QStringLiteral("%1 (%2)").arg(reasonLabel(r), reasonDescription(r))
+                reasons << (multiline ? QStringLiteral("%1 (%2)").arg(reasonLabel(r),
+                                                                      reasonDescription(r, &cellDesign))
                                       : reasonLabel(r));
         state = tr("not reachable: %1")
                     .arg(reasons.join(multiline ? QStringLiteral(";\n    ") : QStringLiteral(", ")));

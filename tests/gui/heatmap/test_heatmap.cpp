@@ -702,6 +702,25 @@ void TestHeatmap::screenshot() {
     QVERIFY(panel.grab().save(path));
     qInfo("panel picture: %s", qPrintable(path));
     QVERIFY(panel.exportPng(outputPath(QStringLiteral("heatmap-export.png"))).empty());
+    for (const auto& [col, row] : {std::pair{64, 64}, std::pair{100, 64}, std::pair{5, 5}})
+        qInfo("tooltip at cell (%d, %d):\n%s", col, row,
+              qPrintable(panel.view()->toolTipAt(panel.view()->cellCentre(col, row))));
+
+    // A large map on its way: the preview, the progress bar and Cancel.
+    c.setResolution(2048, 2048);
+    QTRY_VERIFY_WITH_TIMEOUT(panel.progressBar()->isVisible() && c.result() &&
+                                 c.result()->columns() == 2048 && c.shownStride() < 8,
+                             kWait);
+    QVERIFY(panel.cancelButton()->isEnabled());
+    QVERIFY(panel.grab().save(outputPath(QStringLiteral("heatmap-panel-progress.png"))));
+    QSignalSpy finished(&c, &HeatmapController::finished);
+    QTest::mouseClick(panel.cancelButton(), Qt::LeftButton);
+    QVERIFY(finished.wait(kWait));
+    QVERIFY(!panel.progressBar()->isVisible());
+    QVERIFY2(panel.view()->statusText().contains(QStringLiteral("cancelled")),
+             qPrintable(panel.view()->statusText()));
+    c.setResolution(128, 128);
+    QVERIFY(waitIdle(c));
 
     // Narrower, as in a dock; and a map of two design parameters with the pose away from home.
     panel.resize(640, 560);

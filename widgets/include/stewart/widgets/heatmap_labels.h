@@ -53,8 +53,9 @@ QString formatMetricValue(double value, const DisplayUnit& unit,
 
 //! "leg too short", "leg too long", "joint angle", "leg interference", "singular", "invalid design".
 QString reasonLabel(workspace::Reason reason);
-//! One sentence: what the reason means, naming the limit from the parameter table.
-QString reasonDescription(workspace::Reason reason);
+//! What the reason means, naming the limit from the parameter table, with its value in `design` when given
+//! ("a leg is longer than leg_length_max = 400.0 mm").
+QString reasonDescription(workspace::Reason reason, const Design* design = nullptr);
 //! The reasons of `mask` as words, in kReasons order ("leg too long, joint angle"); empty when reachable.
 QString reasonList(workspace::ReasonMask mask);
 
