@@ -207,12 +207,13 @@ private slots:
     void windowLayoutIsRemembered() {
         auto* pose = m_window->findChild<QDockWidget*>(QStringLiteral("poseDock"));
         pose->hide();
-        m_window->resize(1111, 777);
+        const QSize wanted = m_window->minimumSizeHint().expandedTo(QSize(1000, 700)) + QSize(37, 23);
+        m_window->resize(wanted);
         QVERIFY(m_window->close());
         MainWindow next;
         next.show();
         QVERIFY(QTest::qWaitForWindowExposed(&next));
-        QCOMPARE(next.size(), QSize(1111, 777));
+        QCOMPARE(next.size(), wanted);
         QVERIFY(next.findChild<QDockWidget*>(QStringLiteral("poseDock"))->isHidden());
     }
 

@@ -107,7 +107,7 @@ void DesignPanel::build() {
         row->slider->setRange(0, positions);
         row->slider->setPageStep(std::max(1, positions / 20));
         row->slider->setToolTip(tip);
-        row->slider->setMinimumWidth(90);
+        row->slider->setMinimumWidth(60);
 
         row->spin = new QDoubleSpinBox(group);
         row->spin->setObjectName(QStringLiteral("spin_%1").arg(toQString(spec.name)));

@@ -93,7 +93,7 @@ PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent
         row.slider->setRange(-kHalfPositions, kHalfPositions);
         row.slider->setPageStep(kHalfPositions / 10);
         row.slider->setToolTip(tr(tips[k]));
-        row.slider->setMinimumWidth(90);
+        row.slider->setMinimumWidth(60);
         row.spin = new QDoubleSpinBox(this);
         row.spin->setObjectName(
             QStringLiteral("poseSpin_%1").arg(toQString(kPoseCoordinateNames[static_cast<std::size_t>(k)])));

@@ -28,19 +28,22 @@ namespace stewart::widgets {
 
 namespace {
 
+enum class Scroll { No, Vertical, VerticalNoClip };
+
 QDockWidget* makeDock(const QString& title, const QString& objectName, QWidget* content, QMainWindow* window,
-                      bool scroll) {
+                      Scroll scroll) {
     auto* dock = new QDockWidget(title, window);
     dock->setObjectName(objectName);
-    if (scroll) {
+    if (scroll != Scroll::No) {
         auto* area = new QScrollArea(dock);
         area->setWidget(content);
         area->setWidgetResizable(true);
         area->setFrameShape(QFrame::NoFrame);
         area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-        // Never narrower than the content: nothing is clipped at the right edge.
-        area->setMinimumWidth(content->minimumSizeHint().width() +
-                              area->verticalScrollBar()->sizeHint().width() + 2 * area->frameWidth());
+        // Never narrower than the content, so no spin box is cut at the right edge.
+        if (scroll == Scroll::VerticalNoClip)
+            area->setMinimumWidth(content->minimumSizeHint().width() +
+                                  area->verticalScrollBar()->sizeHint().width() + 2 * area->frameWidth());
         dock->setWidget(area);
     } else {
         dock->setWidget(content);
@@ -121,12 +124,13 @@ void MainWindow::createDocks() {
     history->setEmptyLabel(tr("<opened>"));
     history->setObjectName(QStringLiteral("history"));
 
-    auto* designDock = makeDock(tr("Design"), QStringLiteral("designDock"), m_designPanel, this, true);
-    auto* jointsDock = makeDock(tr("Joints"), QStringLiteral("jointsDock"), m_jointsPanel, this, false);
-    auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, this, false);
-    auto* poseDock = makeDock(tr("Pose"), QStringLiteral("poseDock"), m_posePanel, this, false);
+    auto* designDock =
+        makeDock(tr("Design"), QStringLiteral("designDock"), m_designPanel, this, Scroll::VerticalNoClip);
+    auto* jointsDock = makeDock(tr("Joints"), QStringLiteral("jointsDock"), m_jointsPanel, this, Scroll::No);
+    auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, this, Scroll::No);
+    auto* poseDock = makeDock(tr("Pose"), QStringLiteral("poseDock"), m_posePanel, this, Scroll::No);
     auto* readoutsDock =
-        makeDock(tr("Readouts"), QStringLiteral("readoutsDock"), m_readoutsPanel, this, true);
+        makeDock(tr("Readouts"), QStringLiteral("readoutsDock"), m_readoutsPanel, this, Scroll::Vertical);
 
     // Design on the left, readouts on the right, the pose under the 3D view; the bottom-left and
     // bottom-right corners belong to the side docks so they run the full height.
