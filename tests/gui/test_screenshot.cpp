@@ -32,11 +32,13 @@ int distinctColours(const QImage& image, const QRect& rect) {
 }
 
 //! Run the designer; QT_QPA_PLATFORM is removed so that --screenshot must choose offscreen itself.
-int run(const QStringList& arguments, QByteArray* errors, int timeout_ms = 120000) {
+int run(const QStringList& arguments, QByteArray* errors, bool withoutX = false, int timeout_ms = 120000) {
     QProcess process;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove(QStringLiteral("QT_QPA_PLATFORM"));
     env.remove(QStringLiteral("STEWART_RENDER_MODE"));
+    if (withoutX)
+        env.remove(QStringLiteral("DISPLAY"));
     process.setProcessEnvironment(env);
     process.start(designer(), arguments);
     if (!process.waitForFinished(timeout_ms))
@@ -79,6 +81,18 @@ private slots:
         QVERIFY2(colours > 30, qPrintable(QStringLiteral("only %1 colours in the 3D region").arg(colours)));
     }
 
+    void withoutAnXServerEverythingButThreeDWorks() {
+        const QString png = m_dir.filePath(QStringLiteral("no-x.png"));
+        QByteArray errors;
+        const int status =
+            run({QStringLiteral("--screenshot"), png, QStringLiteral("--size"), QStringLiteral("1000x700")},
+                &errors, true);
+        QVERIFY2(status == 0, errors.constData());
+        const QImage image(png);
+        QCOMPARE(image.size(), QSize(1000, 700));
+        QVERIFY(distinctColours(image, image.rect()) > 50);
+    }
+
     void badFileWritesNothing() {
         const QString bad = m_dir.filePath(QStringLiteral("bad.stewart.json"));
         QVERIFY(
@@ -96,6 +110,11 @@ private slots:
                      nullptr),
                  2);
         QCOMPARE(run({QStringLiteral("--no-such-option")}, nullptr), 2);
+        // No display at all: usage errors and an interactive start end cleanly, never in Qt's abort.
+        QCOMPARE(run({QStringLiteral("--no-such-option")}, nullptr, true), 2);
+        QByteArray errors;
+        QCOMPARE(run({}, &errors, true), 1);
+        QVERIFY2(errors.contains("no display"), errors.constData());
     }
 
 private:

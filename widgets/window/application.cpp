@@ -59,7 +59,12 @@ int runStewartDesigner(int argc, char** argv) {
 
     // --screenshot renders off screen: the platform must be chosen before QApplication exists.
     const bool screenshot = hasOption(argc, argv, "--screenshot");
-    if (screenshot && !qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
+    // With no display at all Qt's default platform aborts inside QApplication; start on offscreen instead so
+    // that --help, usage errors, --screenshot and --measure still work, and say why there is no window.
+    const bool platformSet = qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
+    const bool noDisplay = !platformSet && qEnvironmentVariableIsEmpty("DISPLAY") &&
+                           qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+    if ((screenshot || noDisplay) && !platformSet)
         qputenv("QT_QPA_PLATFORM", "offscreen");
     prepareOpenGLDefaults();
 
@@ -118,6 +123,13 @@ int runStewartDesigner(int argc, char** argv) {
     }
     const bool measure = parser.isSet(measureOption);
     const bool scripted = screenshot || measure;
+
+    if (noDisplay && !scripted) {
+        std::fprintf(stderr,
+                     "stewart-designer: no display to show the window on (DISPLAY and WAYLAND_DISPLAY are "
+                     "unset); use --screenshot PNG, or set QT_QPA_PLATFORM\n");
+        return 1;
+    }
 
     MainWindow::Options options;
     options.use_settings = !scripted; // scripted runs are reproducible and leave the user's settings alone
