@@ -3,6 +3,7 @@
 #include "stewart/widgets/heatmap_labels.h"
 #include "stewart/widgets/heatmap_view.h"
 
+#include <QAction>
 #include <QBuffer>
 #include <QCheckBox>
 #include <QComboBox>
@@ -20,6 +21,7 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QTimer>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -85,30 +87,51 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     buildAxisRow(m_x, QStringLiteral("heatmapX"));
     buildAxisRow(m_y, QStringLiteral("heatmapY"));
 
-    m_centre = new QPushButton(tr("Centre"), this);
+    m_centre = new QToolButton(this);
+    m_centre->setText(tr("Centre"));
     m_centre->setObjectName(QStringLiteral("heatmapCentre"));
     m_centre->setToolTip(tr("Centre both ranges on the current pose or design, keeping their spans."));
     m_live = new QCheckBox(tr("Live"), this);
     m_live->setObjectName(QStringLiteral("heatmapLive"));
     m_live->setChecked(true);
     m_live->setToolTip(tr("Recompute the map on every change of the design or the pose."));
-    m_compute = new QPushButton(tr("Compute"), this);
+    m_compute = new QToolButton(this);
+    m_compute->setText(tr("Compute"));
     m_compute->setObjectName(QStringLiteral("heatmapCompute"));
     m_compute->setToolTip(tr("Compute the map now (after Cancel, or with Live off)."));
-    m_exportPng = new QPushButton(tr("Export PNG…"), this);
+    m_export = new QToolButton(this);
+    m_export->setText(tr("Export"));
+    m_export->setPopupMode(QToolButton::InstantPopup);
+    m_export->setObjectName(QStringLiteral("heatmapExport"));
+    auto* exportMenu = new QMenu(m_export);
+    m_exportPng = exportMenu->addAction(tr("PNG image…"));
     m_exportPng->setObjectName(QStringLiteral("heatmapExportPng"));
-    m_exportPng->setToolTip(tr("Export the map with its axes, colour bar and legend as a PNG image."));
-    m_exportCsv = new QPushButton(tr("Export CSV…"), this);
+    m_exportPng->setToolTip(tr("The map with its axes, colour bar and legend."));
+    m_exportCsv = exportMenu->addAction(tr("CSV table…"));
     m_exportCsv->setObjectName(QStringLiteral("heatmapExportCsv"));
-    m_exportCsv->setToolTip(tr("Export the complete map as CSV, as `stewart-cli map --csv` writes it: "
-                               "x,y,metric,reason in SI units."));
+    m_exportCsv->setToolTip(tr("The complete map as `stewart-cli map --csv` writes it: x,y,metric,reason in "
+                               "SI units."));
+    exportMenu->setToolTipsVisible(true);
+    m_export->setMenu(exportMenu);
+    m_export->setToolTip(tr("Export the map as a PNG image or a CSV table."));
+    // Long item texts must not make the panel wide: it often sits in a narrow dock.
+    for (QComboBox* box : {m_metric, m_x.box, m_y.box, m_pose}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(box == m_pose ? 8 : 10);
+    }
 
     auto label = [this](const QString& text) { return new QLabel(text, this); };
-    // Metric    [metric.......................]   Cells [128 × 128]   [x] Live  [Compute]
-    // X  [axis]  [minimum] to [maximum]            At    [pose.....]
-    // Y  [axis]  [minimum] to [maximum]            [Centre]            [PNG…] [CSV…]
+    // Metric [metric ...........................]  Cells [128 × 128]
+    // X      [axis .........] [minimum] to [maximum]
+    // Y      [axis .........] [minimum] to [maximum]
+    // At     [pose ....] [Centre] [x] Live [Compute]        [Export]
     grid->addWidget(label(tr("Metric")), 0, 0);
-    grid->addWidget(m_metric, 0, 1, 1, 4);
+    auto* top = new QHBoxLayout;
+    top->addWidget(m_metric, 1);
+    top->addSpacing(6);
+    top->addWidget(label(tr("Cells")));
+    top->addWidget(m_resolution);
+    grid->addLayout(top, 0, 1, 1, 4);
     for (const auto& [row, r, name] : {std::tuple{&m_x, 1, tr("X")}, std::tuple{&m_y, 2, tr("Y")}}) {
         grid->addWidget(label(name), r, 0);
         grid->addWidget(row->box, r, 1);
@@ -116,24 +139,17 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
         grid->addWidget(label(tr("to")), r, 3);
         grid->addWidget(row->maximum, r, 4);
     }
-    grid->addWidget(label(tr("Cells")), 0, 5);
-    grid->addWidget(m_resolution, 0, 6);
-    grid->addWidget(label(tr("At")), 1, 5);
-    grid->addWidget(m_pose, 1, 6, 1, 2);
-    grid->addWidget(m_centre, 2, 6);
-    auto* run = new QHBoxLayout;
-    run->addWidget(m_live);
-    run->addWidget(m_compute);
-    grid->addLayout(run, 0, 7);
-    auto* exports = new QHBoxLayout;
-    exports->addWidget(m_exportPng);
-    exports->addWidget(m_exportCsv);
-    grid->addLayout(exports, 2, 7);
-    grid->setColumnStretch(1, 3);
-    grid->setColumnStretch(2, 2);
-    grid->setColumnStretch(4, 2);
-    grid->setColumnStretch(6, 2);
-    grid->setColumnMinimumWidth(5, 0);
+    grid->addWidget(label(tr("At")), 3, 0);
+    auto* actions = new QHBoxLayout;
+    m_pose->setMaximumWidth(280);
+    actions->addWidget(m_pose, 1);
+    actions->addWidget(m_centre);
+    actions->addWidget(m_live);
+    actions->addWidget(m_compute);
+    actions->addStretch(1);
+    actions->addWidget(m_export);
+    grid->addLayout(actions, 3, 1, 1, 4);
+    grid->setColumnStretch(1, 1);
     layout->addLayout(grid);
 
     m_view = new HeatmapView(m_controller, this);
@@ -180,13 +196,13 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
         connect(box, &QDoubleSpinBox::valueChanged, this, [this] { rangeEdited(Qt::Horizontal); });
     for (QDoubleSpinBox* box : {m_y.minimum, m_y.maximum})
         connect(box, &QDoubleSpinBox::valueChanged, this, [this] { rangeEdited(Qt::Vertical); });
-    connect(m_centre, &QPushButton::clicked, this, &HeatmapPanel::centreOnCurrent);
+    connect(m_centre, &QToolButton::clicked, this, &HeatmapPanel::centreOnCurrent);
     connect(m_live, &QCheckBox::toggled, this,
             [this](bool live) { m_controller->setLive(live && isVisible()); });
-    connect(m_compute, &QPushButton::clicked, m_controller, &HeatmapController::recompute);
+    connect(m_compute, &QToolButton::clicked, m_controller, &HeatmapController::recompute);
     connect(m_cancel, &QPushButton::clicked, m_controller, &HeatmapController::cancel);
-    connect(m_exportPng, &QPushButton::clicked, this, &HeatmapPanel::exportPngInteractively);
-    connect(m_exportCsv, &QPushButton::clicked, this, &HeatmapPanel::exportCsvInteractively);
+    connect(m_exportPng, &QAction::triggered, this, &HeatmapPanel::exportPngInteractively);
+    connect(m_exportCsv, &QAction::triggered, this, &HeatmapPanel::exportCsvInteractively);
 
     connect(m_controller, &HeatmapController::settingsChanged, this, &HeatmapPanel::syncControls);
     connect(m_controller, &HeatmapController::started, this, [this] {
@@ -235,6 +251,7 @@ void HeatmapPanel::buildAxisRow(AxisRow& row, const QString& objectPrefix) {
         box->setKeyboardTracking(false);
         box->setAccelerated(true);
         box->setAlignment(Qt::AlignRight);
+        box->setMaximumWidth(170);
     }
 }
 
@@ -397,7 +414,15 @@ void HeatmapPanel::updateMessage() {
         text = tr("Cancelled: the cells computed so far are shown. Compute to finish the map.");
     else
         text = tr("Hover over a cell for its values; click it to move the platform there.");
-    m_message->setText(text);
+    m_messageText = text;
+    m_message->setToolTip(text);
+    m_message->setText(
+        m_message->fontMetrics().elidedText(text, Qt::ElideRight, std::max(40, m_message->width())));
+}
+
+void HeatmapPanel::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    updateMessage();
 }
 
 void HeatmapPanel::showEvent(QShowEvent* event) {
@@ -411,7 +436,7 @@ void HeatmapPanel::hideEvent(QHideEvent* event) {
 }
 
 QString HeatmapPanel::messageText() const {
-    return m_message->text();
+    return m_messageText;
 }
 
 void HeatmapPanel::report(const Problems& problems, const QString& what) {

@@ -526,23 +526,23 @@ void HeatmapView::paintEvent(QPaintEvent*) {
     titleFont.setBold(true);
     titleFont.setPointSizeF(titleFont.pointSizeF() * 1.1);
     painter.setPen(palette().color(QPalette::WindowText));
-    painter.setFont(titleFont);
-    painter.drawText(QPointF(layout.figureLeft, layout.titleBaseline), titleText());
-    painter.setFont(font());
+    // Status on the right of the title line; the title gives way when both do not fit.
     const QString status = statusText();
+    const QFontMetricsF fm(font());
+    const double right = std::min(layout.figureRight, width() - kGap);
+    const double statusWidth = status.isEmpty() ? 0.0 : fm.horizontalAdvance(status);
+    painter.setFont(titleFont);
+    painter.drawText(QPointF(layout.figureLeft, layout.titleBaseline),
+                     QFontMetricsF(titleFont).elidedText(titleText(), Qt::ElideRight,
+                                                         right - layout.figureLeft - statusWidth - 12));
+    painter.setFont(font());
     if (!status.isEmpty()) {
-        const QFontMetricsF fm(font());
-        const double x = layout.figureRight - fm.horizontalAdvance(status);
         painter.setPen(palette().color(QPalette::PlaceholderText));
-        painter.drawText(QPointF(std::max(layout.plot.left(), x), layout.titleBaseline), status);
+        painter.drawText(QPointF(right - statusWidth, layout.titleBaseline), status);
     }
-    {
-        const QFontMetricsF fm(font());
-        const double w = width() - layout.figureLeft - kGap;
-        painter.setPen(palette().color(QPalette::PlaceholderText));
-        painter.drawText(QPointF(layout.figureLeft, layout.subtitleBaseline),
-                         fm.elidedText(subtitleText(), Qt::ElideRight, w));
-    }
+    painter.setPen(palette().color(QPalette::PlaceholderText));
+    painter.drawText(QPointF(layout.figureLeft, layout.subtitleBaseline),
+                     fm.elidedText(subtitleText(), Qt::ElideRight, width() - layout.figureLeft - kGap));
 
     if (!m_result) {
         painter.setPen(palette().color(QPalette::WindowText));

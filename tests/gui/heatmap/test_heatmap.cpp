@@ -723,7 +723,9 @@ void TestHeatmap::screenshot() {
     QVERIFY(waitIdle(c));
 
     // Narrower, as in a dock; and a map of two design parameters with the pose away from home.
-    panel.resize(640, 560);
+    qInfo("panel minimum size %d x %d", panel.minimumSizeHint().width(), panel.minimumSizeHint().height());
+    QVERIFY(panel.minimumSizeHint().width() <= 460); // fits a side dock
+    panel.resize(440, 600);
     QTest::qWait(50);
     QVERIFY(panel.grab().save(outputPath(QStringLiteral("heatmap-panel-small.png"))));
     panel.resize(940, 760);

@@ -18,6 +18,7 @@
 
 #include <array>
 
+class QAction;
 class QCheckBox;
 class QComboBox;
 class QDockWidget;
@@ -28,6 +29,7 @@ class QMenu;
 class QProgressBar;
 class QPushButton;
 class QTimer;
+class QToolButton;
 
 namespace stewart::widgets {
 
@@ -85,6 +87,7 @@ protected:
     //! catches up with one computation.
     void showEvent(QShowEvent* event) override;
     void hideEvent(QHideEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     struct AxisRow {
@@ -111,14 +114,16 @@ private:
     AxisRow m_x;
     AxisRow m_y;
     QCheckBox* m_live = nullptr;
-    QPushButton* m_compute = nullptr;
-    QPushButton* m_centre = nullptr;
-    QPushButton* m_exportPng = nullptr;
-    QPushButton* m_exportCsv = nullptr;
+    QToolButton* m_compute = nullptr;
+    QToolButton* m_centre = nullptr;
+    QToolButton* m_export = nullptr;
+    QAction* m_exportPng = nullptr;
+    QAction* m_exportCsv = nullptr;
     QLabel* m_message = nullptr;
     QProgressBar* m_progress = nullptr;
     QPushButton* m_cancel = nullptr;
     QTimer* m_progressTimer = nullptr;
+    QString m_messageText; // m_message shows it elided
     QString m_hoverText;
     QString m_problemText;
 };
