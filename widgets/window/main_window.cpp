@@ -1,6 +1,7 @@
 #include "stewart/widgets/main_window.h"
 
 #include "stewart/widgets/design_panel.h"
+#include "stewart/widgets/heatmap_panel.h"
 #include "stewart/widgets/joints_panel.h"
 #include "stewart/widgets/pose_panel.h"
 #include "stewart/widgets/readouts_panel.h"
@@ -142,6 +143,9 @@ void MainWindow::createDocks() {
     designDock->raise();
     addDockWidget(Qt::RightDockWidgetArea, readoutsDock);
     addDockWidget(Qt::BottomDockWidgetArea, poseDock);
+    // The workspace heat map: a tab beside the readouts (View > Panels shows or hides it like every dock).
+    tabifyDockWidget(readoutsDock, addHeatmapDock(this, m_document));
+    readoutsDock->raise();
     resizeDocks({designDock, readoutsDock}, {370, 420}, Qt::Horizontal);
     connect(m_designPanel, &DesignPanel::problemReported, this,
             [this](const QString& m) { statusBar()->showMessage(m, 10000); });
