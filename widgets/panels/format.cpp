@@ -75,12 +75,10 @@ QString describeViolation(const Violation& violation) {
     QString text;
     switch (violation.kind) {
     case LimitKind::LegLengthMin:
-        text = QCoreApplication::translate("stewart", "ℓ %1 < %2 %3 by %4")
-                   .arg(value, name, bound, excess);
+        text = QCoreApplication::translate("stewart", "ℓ %1 < %2 %3 by %4").arg(value, name, bound, excess);
         break;
     case LimitKind::LegLengthMax:
-        text = QCoreApplication::translate("stewart", "ℓ %1 > %2 %3 by %4")
-                   .arg(value, name, bound, excess);
+        text = QCoreApplication::translate("stewart", "ℓ %1 > %2 %3 by %4").arg(value, name, bound, excess);
         break;
     case LimitKind::BaseJointAngle:
     case LimitKind::PlatformJointAngle:
