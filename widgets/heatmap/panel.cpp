@@ -19,6 +19,7 @@
 #include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QTimer>
 #include <QToolButton>
@@ -75,8 +76,9 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     m_resolution->setObjectName(QStringLiteral("heatmapResolution"));
     for (int n : kResolutions)
         m_resolution->addItem(QStringLiteral("%1 × %1").arg(n), n);
-    m_resolution->setToolTip(tr("Cells along each axis. The map is computed coarse to fine (every 8th cell "
-                                "first), so even a large map shows at once."));
+    m_resolution->setToolTip(
+        tr("Cells of the map along each axis. The map is computed coarse to fine (every 8th cell "
+           "first), so even a large map shows at once."));
     m_pose = new QComboBox(this);
     m_pose->setObjectName(QStringLiteral("heatmapPose"));
     m_pose->addItem(tr("each design's home pose"), true);
@@ -117,38 +119,37 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     // Long item texts must not make the panel wide: it often sits in a narrow dock.
     for (QComboBox* box : {m_metric, m_x.box, m_y.box, m_pose}) {
         box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-        box->setMinimumContentsLength(box == m_pose ? 8 : 10);
+        box->setMinimumContentsLength(box == m_metric ? 10 : 8);
     }
 
     auto label = [this](const QString& text) { return new QLabel(text, this); };
-    // Metric [metric ...........................]  Cells [128 × 128]
-    // X      [axis .........] [minimum] to [maximum]
-    // Y      [axis .........] [minimum] to [maximum]
-    // At     [pose ....] [Centre] [x] Live [Compute]        [Export]
+    // Metric [metric ..........................] [128 × 128]
+    // X      [axis ..........] [minimum] – [maximum]
+    // Y      [axis ..........] [minimum] – [maximum]
+    // [At [pose ....]] [Centre] [x] Live [Compute]   [Export]     ("At" only for design-parameter axes)
     grid->addWidget(label(tr("Metric")), 0, 0);
     auto* top = new QHBoxLayout;
     top->addWidget(m_metric, 1);
-    top->addSpacing(6);
-    top->addWidget(label(tr("Cells")));
     top->addWidget(m_resolution);
     grid->addLayout(top, 0, 1, 1, 4);
     for (const auto& [row, r, name] : {std::tuple{&m_x, 1, tr("X")}, std::tuple{&m_y, 2, tr("Y")}}) {
         grid->addWidget(label(name), r, 0);
         grid->addWidget(row->box, r, 1);
         grid->addWidget(row->minimum, r, 2);
-        grid->addWidget(label(tr("to")), r, 3);
+        grid->addWidget(label(QStringLiteral("–")), r, 3);
         grid->addWidget(row->maximum, r, 4);
     }
-    grid->addWidget(label(tr("At")), 3, 0);
     auto* actions = new QHBoxLayout;
-    m_pose->setMaximumWidth(280);
+    m_poseLabel = label(tr("At"));
+    m_pose->setMaximumWidth(260);
+    actions->addWidget(m_poseLabel);
     actions->addWidget(m_pose, 1);
     actions->addWidget(m_centre);
     actions->addWidget(m_live);
     actions->addWidget(m_compute);
     actions->addStretch(1);
     actions->addWidget(m_export);
-    grid->addLayout(actions, 3, 1, 1, 4);
+    grid->addLayout(actions, 3, 0, 1, 5);
     grid->setColumnStretch(1, 1);
     layout->addLayout(grid);
 
@@ -252,6 +253,7 @@ void HeatmapPanel::buildAxisRow(AxisRow& row, const QString& objectPrefix) {
         box->setAccelerated(true);
         box->setAlignment(Qt::AlignRight);
         box->setMaximumWidth(170);
+        box->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed); // may shrink to its minimum
     }
 }
 
@@ -298,7 +300,8 @@ void HeatmapPanel::syncControls() {
     {
         const QSignalBlocker block(m_pose);
         m_pose->setCurrentIndex(s.at_home_pose ? 0 : 1);
-        m_pose->setEnabled(designAxis);
+        m_pose->setVisible(designAxis);
+        m_poseLabel->setVisible(designAxis);
     }
     for (const auto& [row, axis] : {std::pair{&m_x, &s.x}, std::pair{&m_y, &s.y}}) {
         const QSignalBlocker blockBox(row->box);
@@ -504,7 +507,14 @@ QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, QMenu
                             Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(QMainWindow::tr("Workspace map"), window);
     dock->setObjectName(QStringLiteral("heatmapDock"));
-    dock->setWidget(new HeatmapPanel(document, dock));
+    // In a scroll area, so that the panel's minimum size never widens the window: a dock narrower or lower
+    // than the panel scrolls.
+    auto* scroll = new QScrollArea(dock);
+    scroll->setObjectName(QStringLiteral("heatmapScrollArea"));
+    scroll->setWidget(new HeatmapPanel(document));
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    dock->setWidget(scroll);
     window->addDockWidget(area, dock);
     if (viewMenu != nullptr) {
         QAction* toggle = dock->toggleViewAction();

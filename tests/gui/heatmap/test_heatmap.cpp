@@ -11,12 +11,15 @@
 #include "stewart/widgets/heatmap_labels.h"
 #include "stewart/widgets/heatmap_panel.h"
 #include "stewart/widgets/heatmap_view.h"
+#include "stewart/widgets/main_window.h"
 #include "stewart/workspace/json.h"
 
 #include <QComboBox>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
+#include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -152,6 +155,7 @@ private slots:
     void noNanText();
     void measureLatencyWhileDragging();
     void screenshot();
+    void dockInAMainWindow();
 };
 
 void TestHeatmap::colourMapIsViridis() {
@@ -332,7 +336,7 @@ void TestHeatmap::clickSetsDesignParametersInOneUndoStep() {
     s.metric = MapMetric::InverseConditionNumberFrobenius;
     QVERIFY(applyAndWait(c, s));
     QVERIFY(!c.result()->spec().pose); // each design at its home pose
-    QVERIFY(panel.poseBox()->isEnabled());
+    QVERIFY(panel.poseBox()->isVisible());
 
     const Design before = doc.design();
     const int undoBefore = doc.undoStack()->count();
@@ -724,7 +728,7 @@ void TestHeatmap::screenshot() {
 
     // Narrower, as in a dock; and a map of two design parameters with the pose away from home.
     qInfo("panel minimum size %d x %d", panel.minimumSizeHint().width(), panel.minimumSizeHint().height());
-    QVERIFY(panel.minimumSizeHint().width() <= 460); // fits a side dock
+    QVERIFY(panel.minimumSizeHint().width() <= 400); // fits a side dock
     panel.resize(440, 600);
     QTest::qWait(50);
     QVERIFY(panel.grab().save(outputPath(QStringLiteral("heatmap-panel-small.png"))));
@@ -737,6 +741,40 @@ void TestHeatmap::screenshot() {
     QVERIFY(applyAndWait(c, s));
     QTest::qWait(50);
     QVERIFY(panel.grab().save(outputPath(QStringLiteral("heatmap-panel-design.png"))));
+}
+
+void TestHeatmap::dockInAMainWindow() {
+    // addHeatmapDock on a bare window: the dock, its panel and the View-menu toggle.
+    {
+        QMainWindow window;
+        DesignDocument doc;
+        QMenu menu;
+        QDockWidget* dock = addHeatmapDock(&window, &doc, &menu);
+        QCOMPARE(dock->objectName(), QStringLiteral("heatmapDock"));
+        QCOMPARE(dock->windowTitle(), QStringLiteral("Workspace map"));
+        QVERIFY(dock->findChild<HeatmapPanel*>() != nullptr);
+        QVERIFY(menu.actions().contains(dock->toggleViewAction()));
+    }
+    // The application's main window has it, beside the readouts; shown, it maps the window's document.
+    MainWindow::Options options;
+    options.use_settings = false;
+    options.render_mode = RenderMode::Unavailable;
+    MainWindow window(options);
+    auto* dock = window.findChild<QDockWidget*>(QStringLiteral("heatmapDock"));
+    QVERIFY(dock != nullptr);
+    auto* panel = dock->findChild<HeatmapPanel*>();
+    QVERIFY(panel != nullptr);
+    QCOMPARE(panel->controller()->document(), window.document());
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    dock->raise();
+    QVERIFY(waitIdle(*panel->controller()));
+    QTRY_VERIFY_WITH_TIMEOUT(panel->isVisible(), 5000);
+    window.document()->setPoseCoordinate(2, 0.003);
+    QVERIFY(waitIdle(*panel->controller()));
+    QCOMPARE(panel->controller()->result()->spec().pose->z, window.document()->pose().z);
+    QTest::qWait(50);
+    QVERIFY(window.grabWindowImage().save(outputPath(QStringLiteral("heatmap-main-window.png"))));
 }
 
 QTEST_MAIN(TestHeatmap)

@@ -111,6 +111,7 @@ private:
     QComboBox* m_metric = nullptr;
     QComboBox* m_resolution = nullptr;
     QComboBox* m_pose = nullptr;
+    QLabel* m_poseLabel = nullptr;
     AxisRow m_x;
     AxisRow m_y;
     QCheckBox* m_live = nullptr;
@@ -128,8 +129,9 @@ private:
     QString m_problemText;
 };
 
-//! Put a HeatmapPanel for `document` in a dock "Workspace map" (object name "heatmapDock") in `area` of
-//! `window`, and its show/hide action in `viewMenu` (when given). Returns the dock.
+//! Put a HeatmapPanel for `document` in a dock "Workspace map" (object name "heatmapDock", the panel in a
+//! scroll area so that it never widens the window) in `area` of `window`, and its show/hide action in
+//! `viewMenu` (when given). Returns the dock; `dock->findChild<HeatmapPanel*>()` is the panel.
 QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, QMenu* viewMenu = nullptr,
                             Qt::DockWidgetArea area = Qt::RightDockWidgetArea);
 

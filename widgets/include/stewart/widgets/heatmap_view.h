@@ -26,7 +26,7 @@ public:
     explicit HeatmapView(HeatmapController* controller, QWidget* parent = nullptr);
 
     [[nodiscard]] QSize sizeHint() const override { return {760, 600}; }
-    [[nodiscard]] QSize minimumSizeHint() const override { return {380, 300}; }
+    [[nodiscard]] QSize minimumSizeHint() const override { return {320, 280}; }
 
     //! The area the cells fill, in widget coordinates (empty without a map).
     [[nodiscard]] QRectF plotRect() const;
