@@ -5,6 +5,7 @@
 #include "render_test_support.h"
 #include "stewart/widgets/platform_view.h"
 
+#include <Eigen/Geometry>
 #include <QLabel>
 #include <QPainter>
 #include <QPolygonF>
@@ -302,6 +303,34 @@ private slots:
         const QImage fine = view->renderImage();
         for (int i = 0; i < kLegCount; ++i) {
             QVERIFY(!isRed(medianColour(fine, *view->projectToImage(legMidpoint(d, s.legs, i)))));
+        }
+    }
+
+    void legDiameterIsDrawn() {
+        // limits.leg_diameter (the interference check's) is the body's diameter on screen: 14 mm beside a
+        // leg's axis is leg with a 40 mm leg and background with the default (0 = unset, 9 mm radius here).
+        Design d = tabletopDesign();
+        const State s = stateAt(d, d.homePose());
+        const Vector3 mid = legMidpoint(d, s.legs, 0);
+        const Vector3 n = s.legs.unit_vectors.col(0);
+        const Vector3 side = n.cross(Vector3::UnitZ()).normalized();
+        for (const double diameter : {0.0, 0.04}) {
+            d.limits.leg_diameter = diameter;
+            auto view = makeOffscreenView();
+            view->setCameraPreset(CameraPreset::Top);
+            view->showState(d, s.legs, {});
+            const QImage image = view->renderImage();
+            const QColor axis = medianColour(image, *view->projectToImage(mid), 1);
+            const QColor beside = medianColour(image, *view->projectToImage(mid + 0.014 * side), 1);
+            // The stroke colour at 53 % is teal: green well above red; the plates and grid are grey.
+            const auto teal = [](const QColor& c) { return c.green() - c.red() > 40; };
+            QVERIFY(teal(axis));
+            QVERIFY2(
+                teal(beside) == (diameter > 0),
+                qPrintable(
+                    QString("diameter %1: axis %2, 14 mm beside %3")
+                        .arg(diameter)
+                        .arg(describe(axis), describe(beside))));
         }
     }
 

@@ -2,6 +2,7 @@
 
 #include "interactor_adapter.h"
 #include "scene_interactor_style.h"
+#include "x_display.h"
 
 #include <QPainter>
 #include <vtkCommand.h>
@@ -21,7 +22,11 @@ OffscreenPlatformView::OffscreenPlatformView(QWidget* parent) : ScenePlatformVie
     setMouseTracking(true);
     setAttribute(Qt::WA_OpaquePaintEvent);
 
-    window_ = vtkSmartPointer<vtkRenderWindow>::New(); // vtkXOpenGLRenderWindow: opens its own X connection
+    window_ = vtkSmartPointer<vtkRenderWindow>::New(); // vtkXOpenGLRenderWindow
+    // The process's X connection (createPlatformView checked that it opens); else VTK opens its own.
+    if (void* display = sharedXDisplay()) {
+        window_->SetDisplayId(display);
+    }
     window_->SetOffScreenRendering(1);
     window_->SetMultiSamples(0);
     window_->AddRenderer(scene().renderer());

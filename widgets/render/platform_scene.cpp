@@ -255,11 +255,14 @@ struct PlatformScene::Impl {
     Joints base_joints = Joints::Constant(std::nan(""));
     Joints platform_joints = Joints::Constant(std::nan(""));
     double home_height = std::nan("");
+    double leg_diameter = std::nan("");
 
     double s = 1.0;            // design size [m]
     double base_plate_r = 1.0; // [m]
     double top_plate_r = 1.0;  // [m]
     double body_length = 0.5;  // [m]
+    double body_radius = 0.01; // [m]
+    double rod_radius = 0.005; // [m]
     double frame_radius = 1.0; // radius of the sphere the camera frames [m]
     Eigen::Vector3d frame_centre = Eigen::Vector3d::Zero();
 
@@ -409,6 +412,7 @@ void PlatformScene::Impl::rebuildGeometry(const Design& design) {
     base_joints = design.base_joints;
     platform_joints = design.platform_joints;
     home_height = design.home_height;
+    leg_diameter = design.limits.leg_diameter;
 
     const double rb = jointCircleRadius(base_joints);
     const double ra = jointCircleRadius(platform_joints);
@@ -433,6 +437,10 @@ void PlatformScene::Impl::rebuildGeometry(const Design& design) {
     inverseKinematics(design, design.homePose(), home);
     const double mean_home = home.lengths.allFinite() ? home.lengths.mean() : design.home_height;
     body_length = kBodyFraction * mean_home;
+    // A leg diameter given for the interference check is drawn as the body's: what touches on screen touches.
+    const bool diameter_given = std::isfinite(leg_diameter) && leg_diameter > 0.0;
+    body_radius = diameter_given ? 0.5 * leg_diameter : kBodyRadius * s;
+    rod_radius = body_radius * (kRodRadius / kBodyRadius);
 
     // Base axes lie on the base plate; the platform's reach past its plate's rim so that they show.
     const double axes_length = 0.5 * rb;
@@ -489,8 +497,8 @@ void PlatformScene::Impl::updatePose(const LegState& legs, const Vector6& stroke
     assign(top_circle_matrix, pose * circleMatrix(jointCircleRadius(platform_joints), top_t + lift));
     assign(top_axes_matrix, pose);
 
-    const double body_r = kBodyRadius * s;
-    const double rod_r = kRodRadius * s;
+    const double body_r = body_radius;
+    const double rod_r = rod_radius;
     for (int i = 0; i < kLegCount; ++i) {
         const Eigen::Vector3d b = base_joints.col(i);
         const Eigen::Vector3d p = legs.platform_joints_in_base.col(i);
@@ -559,7 +567,8 @@ void PlatformScene::showState(const Design& design, const LegState& legs,
     }
     const bool geometry_changed = !impl_->has_state || design.base_joints != impl_->base_joints ||
                                   design.platform_joints != impl_->platform_joints ||
-                                  design.home_height != impl_->home_height;
+                                  design.home_height != impl_->home_height ||
+                                  design.limits.leg_diameter != impl_->leg_diameter;
     if (geometry_changed) {
         impl_->rebuildGeometry(design);
     }
@@ -623,6 +632,9 @@ std::optional<Eigen::Vector2d> PlatformScene::worldToDisplay(const Eigen::Vector
 
 double PlatformScene::bodyLength() const {
     return impl_->body_length;
+}
+double PlatformScene::bodyRadius() const {
+    return impl_->body_radius;
 }
 double PlatformScene::size() const {
     return impl_->s;

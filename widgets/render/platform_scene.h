@@ -65,6 +65,8 @@ public:
 
     //! Actuator body length used for the current design [m] (a fixed fraction of the mean home leg length).
     [[nodiscard]] double bodyLength() const;
+    //! Actuator body radius [m]: half of limits.leg_diameter when that is set (> 0), else 0.03 s.
+    [[nodiscard]] double bodyRadius() const;
     //! The design size s = max(r_b, r_a) used for scaling [m].
     [[nodiscard]] double size() const;
 

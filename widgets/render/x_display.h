@@ -1,13 +1,19 @@
 #pragma once
-//! Whether an X display opens. Xlib lives in x_display.cpp alone: its macros (None, Bool, Status, KeyPress,
-//! ...) collide with Qt and VTK names.
+//! The X display. Xlib lives in x_display.cpp alone: its macros (None, Bool, Status, KeyPress, ...) collide
+//! with Qt and VTK names.
 
 #include <string>
 
 namespace stewart::widgets {
 
-//! True when XOpenDisplay(nullptr) succeeds (the connection is closed again). Otherwise false, and `reason`
-//! says why, e.g. `DISPLAY is not set` or `cannot open display ":7"`.
+//! True when the display named by $DISPLAY opens (XOpenDisplay). Otherwise false, and `reason` says why,
+//! e.g. `DISPLAY is not set` or `cannot open display ":7"`. A failed open is retried a few times within
+//! 0.2 s: Xvfb refuses some connections that closely follow others.
 bool canOpenXDisplay(std::string& reason);
+
+//! One X connection to $DISPLAY for the whole process (an `X11 Display*`), opened on first use with the same
+//! retries and never closed; null when it does not open. VTK's off-screen render windows use it instead of
+//! opening their own: fewer connections, and none of VTK's aborts on a refused one.
+void* sharedXDisplay();
 
 } // namespace stewart::widgets
