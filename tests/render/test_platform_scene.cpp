@@ -325,12 +325,10 @@ private slots:
             // The stroke colour at 53 % is teal: green well above red; the plates and grid are grey.
             const auto teal = [](const QColor& c) { return c.green() - c.red() > 40; };
             QVERIFY(teal(axis));
-            QVERIFY2(
-                teal(beside) == (diameter > 0),
-                qPrintable(
-                    QString("diameter %1: axis %2, 14 mm beside %3")
-                        .arg(diameter)
-                        .arg(describe(axis), describe(beside))));
+            QVERIFY2(teal(beside) == (diameter > 0),
+                     qPrintable(QString("diameter %1: axis %2, 14 mm beside %3")
+                                    .arg(diameter)
+                                    .arg(describe(axis), describe(beside))));
         }
     }
 
