@@ -6,10 +6,12 @@
 //! design) there as one undo step; the map exports to PNG (the plot with its colour bar and legend) and CSV
 //! (the CLI's format).
 //!
-//! Adding it to a main window (3 lines; or call addHeatmapDock below):
+//! MainWindow shows it as the dock "Workspace map" beside the readouts. Elsewhere, one line:
+//!     QDockWidget* dock = addHeatmapDock(window, document, viewMenu);
+//! or by hand (a scroll area keeps the panel's minimum size from widening the window):
 //!     auto* dock = new QDockWidget(tr("Workspace map"), this);
-//!     dock->setObjectName("heatmapDock"); dock->setWidget(new HeatmapPanel(m_document, dock));
-//!     addDockWidget(Qt::RightDockWidgetArea, dock); viewMenu->addAction(dock->toggleViewAction());
+//!     auto* scroll = new QScrollArea(dock); scroll->setWidgetResizable(true);
+//!     scroll->setWidget(new HeatmapPanel(document)); dock->setWidget(scroll); addDockWidget(area, dock);
 
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/heatmap_controller.h"
