@@ -142,6 +142,7 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     auto* actions = new QHBoxLayout;
     m_poseLabel = label(tr("At"));
     m_pose->setMaximumWidth(260);
+    actions->setSpacing(6);
     actions->addWidget(m_poseLabel);
     actions->addWidget(m_pose, 1);
     actions->addWidget(m_centre);
