@@ -1,5 +1,6 @@
 // stewart-cli dexterity: dexterity index and global conditioning index (docs/workspace.md).
 #include "commands.h"
+#include "sampling_options.h"
 
 #include "stewart/workspace/json.h"
 
@@ -11,36 +12,6 @@ namespace stewart::cli {
 namespace {
 
 using namespace stewart::workspace;
-
-bool numberOption(const Arguments& args, const std::string& name, double minimum,
-                  std::optional<double>& value, std::ostream& err) {
-    const auto text = args.value(name);
-    if (!text)
-        return true;
-    std::string error;
-    const auto v = parseNumberList(*text, error);
-    if (!v || v->size() != 1 || v->front() < minimum) {
-        err << "--" << name << ": '" << *text << "': expected one number >= " << minimum << "\n";
-        return false;
-    }
-    value = v->front();
-    return true;
-}
-
-bool integerOption(const Arguments& args, const std::string& name, long long minimum,
-                   std::optional<long long>& value, std::ostream& err) {
-    const auto text = args.value(name);
-    if (!text)
-        return true;
-    long long v = 0;
-    const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), v);
-    if (text->empty() || ec != std::errc() || ptr != text->data() + text->size() || v < minimum) {
-        err << "--" << name << ": '" << *text << "': expected an integer >= " << minimum << "\n";
-        return false;
-    }
-    value = v;
-    return true;
-}
 
 void printTable(std::ostream& out, const Design& design, const DexterityResult& d, double seconds) {
     out << "design: " << design.name << "\n";
@@ -117,24 +88,8 @@ int run(const Arguments& args, std::ostream& out, std::ostream& err) {
             ok = false;
         }
     }
-    auto pose = poseArgument(args, design, err);
-    std::optional<double> tolerance;
-    std::optional<long long> seed, max_samples, threads;
-    ok = numberOption(args, "tolerance", 0.0, tolerance, err) && ok;
-    ok = integerOption(args, "seed", 0, seed, err) && ok;
-    ok = integerOption(args, "max-samples", 1024, max_samples, err) && ok;
-    ok = integerOption(args, "threads", 1, threads, err) && ok;
-    if (!pose || !ok)
+    if (!readSamplingOptions(args, design, 1024, options, err) || !ok)
         return kExitInvalid;
-    options.pose = *pose;
-    if (tolerance)
-        options.tolerance = *tolerance;
-    if (seed)
-        options.seed = static_cast<std::uint64_t>(*seed);
-    if (max_samples)
-        options.max_samples = *max_samples;
-    if (threads)
-        options.threads = static_cast<int>(*threads);
     const auto start = std::chrono::steady_clock::now();
     const auto result = dexterity(design, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -28,42 +28,23 @@ Pose Pose::fromVector(const Vector6& q) {
     return Pose{q[0], q[1], q[2], q[3], q[4], q[5]};
 }
 
-double Pose::operator[](int k) const {
-    switch (k) {
-    case 0:
-        return x;
-    case 1:
-        return y;
-    case 2:
-        return z;
-    case 3:
-        return rx;
-    case 4:
-        return ry;
-    case 5:
-        return rz;
-    default:
+namespace {
+//! The coordinate for index k in the order x, y, z, rx, ry, rz.
+double Pose::*coordinate(int k) {
+    static constexpr double Pose::*members[6] = {&Pose::x,  &Pose::y,  &Pose::z,
+                                                 &Pose::rx, &Pose::ry, &Pose::rz};
+    if (k < 0 || k >= 6)
         throw StewartError("pose coordinate index out of range");
-    }
+    return members[k];
+}
+} // namespace
+
+double Pose::operator[](int k) const {
+    return this->*coordinate(k);
 }
 
 double& Pose::operator[](int k) {
-    switch (k) {
-    case 0:
-        return x;
-    case 1:
-        return y;
-    case 2:
-        return z;
-    case 3:
-        return rx;
-    case 4:
-        return ry;
-    case 5:
-        return rz;
-    default:
-        throw StewartError("pose coordinate index out of range");
-    }
+    return this->*coordinate(k);
 }
 
 int poseCoordinateIndex(std::string_view name) {
