@@ -1,7 +1,5 @@
 # Core tests: one QtTest source per core module (label: core).
 foreach(module design kinematics jacobian study sizing design_io parameters)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${module}.cpp)
-    stewart_add_test(NAME test_${module} SOURCES test_${module}.cpp LIBS Stewart::core LABELS core)
-  endif()
+  stewart_add_test(NAME test_${module} SOURCES test_${module}.cpp LIBS Stewart::core LABELS core)
 endforeach()
 include(${CMAKE_CURRENT_SOURCE_DIR}/workspace.cmake OPTIONAL)
