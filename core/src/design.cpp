@@ -8,30 +8,23 @@ namespace stewart {
 
 namespace {
 
-std::string str(double v) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
-}
-
 void requireFinite(Problems& out, const std::string& path, double v) {
     if (!std::isfinite(v))
-        out.push_back({"", path, "must be a finite number, got " + str(v)});
+        out.push_back({"", path, "must be a finite number, got " + formatValue(v)});
 }
 
 void requirePositive(Problems& out, const std::string& path, double v) {
     if (!std::isfinite(v))
         requireFinite(out, path, v);
     else if (v <= 0.0)
-        out.push_back({"", path, "must be > 0, got " + str(v)});
+        out.push_back({"", path, "must be > 0, got " + formatValue(v)});
 }
 
 void requireNonNegative(Problems& out, const std::string& path, double v) {
     if (!std::isfinite(v))
         requireFinite(out, path, v);
     else if (v < 0.0)
-        out.push_back({"", path, "must be >= 0, got " + str(v)});
+        out.push_back({"", path, "must be >= 0, got " + formatValue(v)});
 }
 
 void checkJoints(Problems& out, const std::string& key, const Joints& joints) {
@@ -39,7 +32,7 @@ void checkJoints(Problems& out, const std::string& key, const Joints& joints) {
         for (int k = 0; k < 3; ++k)
             if (!std::isfinite(joints(k, i)))
                 out.push_back({"", key + "[" + std::to_string(i) + "][" + std::to_string(k) + "]",
-                               "must be a finite number, got " + str(joints(k, i))});
+                               "must be a finite number, got " + formatValue(joints(k, i))});
     if (!joints.allFinite())
         return;
     for (int i = 0; i < kLegCount; ++i)
@@ -47,8 +40,9 @@ void checkJoints(Problems& out, const std::string& key, const Joints& joints) {
             if ((joints.col(i) - joints.col(j)).norm() < kCoincidentJointDistance)
                 out.push_back({"", key,
                                "joints " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
-                                   " coincide (distance " + str((joints.col(i) - joints.col(j)).norm()) +
-                                   " m); joints must be at least " + str(kCoincidentJointDistance) +
+                                   " coincide (distance " +
+                                   formatValue((joints.col(i) - joints.col(j)).norm()) +
+                                   " m); joints must be at least " + formatValue(kCoincidentJointDistance) +
                                    " m apart"});
 }
 
@@ -94,7 +88,7 @@ Problems validate(const Design& d) {
         for (auto [path, v] : {std::pair{"geometry.base_half_angle", d.symmetric.base_half_angle},
                                std::pair{"geometry.platform_half_angle", d.symmetric.platform_half_angle}})
             if (std::isfinite(v) && std::abs(v) >= std::numbers::pi / 3.0)
-                out.push_back({"", path, "must be within ±π/3 rad (±60°), got " + str(v)});
+                out.push_back({"", path, "must be within ±π/3 rad (±60°), got " + formatValue(v)});
         if (out.empty()) {
             auto [base, platform] = symmetricJoints(d.symmetric);
             checkJoints(out, "geometry.base_joints", base);
@@ -118,12 +112,12 @@ Problems validate(const Design& d) {
     if (std::isfinite(d.limits.leg_length_min) && std::isfinite(d.limits.leg_length_max) &&
         d.limits.leg_length_min >= d.limits.leg_length_max)
         out.push_back({"", "limits.leg_length_max",
-                       "must be greater than limits.leg_length_min (" + str(d.limits.leg_length_min) +
-                           "), got " + str(d.limits.leg_length_max)});
+                       "must be greater than limits.leg_length_min (" + formatValue(d.limits.leg_length_min) +
+                           "), got " + formatValue(d.limits.leg_length_max)});
     requirePositive(out, "limits.joint_angle_max", d.limits.joint_angle_max);
     if (std::isfinite(d.limits.joint_angle_max) && d.limits.joint_angle_max > std::numbers::pi)
         out.push_back(
-            {"", "limits.joint_angle_max", "must be <= π rad, got " + str(d.limits.joint_angle_max)});
+            {"", "limits.joint_angle_max", "must be <= π rad, got " + formatValue(d.limits.joint_angle_max)});
     requireNonNegative(out, "limits.leg_diameter", d.limits.leg_diameter);
     requirePositive(out, "payload.mass", d.payload.mass);
     for (int k = 0; k < 3; ++k)

@@ -1,6 +1,15 @@
 #include "stewart/diagnostics.h"
 
+#include <sstream>
+
 namespace stewart {
+
+std::string formatValue(double value) {
+    std::ostringstream s;
+    s.precision(10);
+    s << value;
+    return s.str();
+}
 
 std::string formatProblem(const Problem& problem) {
     std::string out = problem.file;

@@ -87,13 +87,6 @@ const std::array kParameters{
 };
 // clang-format on
 
-std::string str(double v) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
-}
-
 } // namespace
 
 std::span<const ParameterSpec> designParameters() {
@@ -110,16 +103,17 @@ const ParameterSpec* findParameter(std::string_view name) {
 std::optional<Problem> checkParameter(const ParameterSpec& spec, double value) {
     const std::string path(spec.json_path);
     if (!std::isfinite(value))
-        return Problem{"", path, "must be a finite number, got " + str(value)};
+        return Problem{"", path, "must be a finite number, got " + formatValue(value)};
     const bool below = spec.minimum_exclusive ? value <= spec.minimum : value < spec.minimum;
     if (below)
         return Problem{"", path,
-                       std::string("must be ") + (spec.minimum_exclusive ? "> " : ">= ") + str(spec.minimum) +
-                           " " + std::string(spec.si_unit) + ", got " + str(value)};
+                       std::string("must be ") + (spec.minimum_exclusive ? "> " : ">= ") +
+                           formatValue(spec.minimum) + " " + std::string(spec.si_unit) + ", got " +
+                           formatValue(value)};
     if (value > spec.maximum)
         return Problem{"", path,
-                       "must be <= " + str(spec.maximum) + " " + std::string(spec.si_unit) + ", got " +
-                           str(value)};
+                       "must be <= " + formatValue(spec.maximum) + " " + std::string(spec.si_unit) +
+                           ", got " + formatValue(value)};
     return std::nullopt;
 }
 

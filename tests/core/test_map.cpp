@@ -3,8 +3,8 @@
 //! a singular design, invalid designs), the design's three-fold and mirror symmetry, progressive delivery,
 //! cancellation and thread-count independence.
 
-#include "stewart/parameters.h"
 #include "stewart/conditioning.h"
+#include "stewart/parameters.h"
 #include "stewart/workspace/interference.h"
 #include "stewart/workspace/map.h"
 

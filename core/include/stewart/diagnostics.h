@@ -30,6 +30,9 @@ using Problems = std::vector<Problem>;
 //! "file:line:column: message" or "file: path: message" (parts omitted when empty), as on stderr.
 std::string formatProblem(const Problem& problem);
 
+//! A number as problems quote it, with up to 10 significant digits ("0.3", "inf", "nan").
+std::string formatValue(double value);
+
 //! Thrown for API misuse and for invalid input passed to functions that cannot report problems.
 class StewartError : public std::runtime_error {
 public:

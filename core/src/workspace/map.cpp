@@ -11,12 +11,6 @@ namespace stewart::workspace {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string str(double v) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
-}
 } // namespace
 
 std::string_view MapAxis::name() const {
@@ -55,19 +49,20 @@ Result<MapAxis> makeMapAxis(std::string_view name, double minimum, double maximu
         return r;
     }
     if (!std::isfinite(minimum) || !std::isfinite(maximum))
-        problem("the range must be finite, got " + str(minimum) + " to " + str(maximum));
+        problem("the range must be finite, got " + formatValue(minimum) + " to " + formatValue(maximum));
     else if (minimum > maximum)
-        problem("the minimum " + str(minimum) + " is greater than the maximum " + str(maximum));
+        problem("the minimum " + formatValue(minimum) + " is greater than the maximum " +
+                formatValue(maximum));
     else if (count > 1 && minimum == maximum)
-        problem("the range is empty (minimum = maximum = " + str(minimum) + ") for " + std::to_string(count) +
-                " values; give a range or a count of 1");
+        problem("the range is empty (minimum = maximum = " + formatValue(minimum) + ") for " +
+                std::to_string(count) + " values; give a range or a count of 1");
     if (count < 1 || count > kMaxMapAxisCount)
         problem("the number of values must be between 1 and " + std::to_string(kMaxMapAxisCount) + ", got " +
                 std::to_string(count));
     if (axis.parameter && r.problems.empty())
         for (double v : {minimum, maximum})
             if (auto p = checkParameter(*axis.parameter, v))
-                problem("value " + str(v) + " out of range: " + p->message);
+                problem("value " + formatValue(v) + " out of range: " + p->message);
     if (!r.problems.empty())
         return r;
     axis.minimum = minimum;
