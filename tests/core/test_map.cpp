@@ -7,6 +7,7 @@
 #include "stewart/parameters.h"
 #include "stewart/workspace/interference.h"
 #include "stewart/workspace/map.h"
+#include "workspace_designs.h"
 
 #include <QtTest/QtTest>
 
@@ -55,6 +56,7 @@ void operator delete(void* p, std::size_t) noexcept {
 
 using namespace stewart;
 using namespace stewart::workspace;
+using namespace stewart::test;
 
 namespace {
 
@@ -68,23 +70,6 @@ Pose randomPose(std::mt19937_64& rng, const Design& d, double scale) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     return Pose{0.05 * scale * u(rng), 0.05 * scale * u(rng), d.home_height + 0.04 * scale * u(rng),
                 0.2 * scale * u(rng),  0.2 * scale * u(rng),  0.3 * scale * u(rng)};
-}
-
-//! A general design whose legs 1 and 2 lie in the plane y = 0 and cross at half height at the home pose.
-Design crossingDesign() {
-    Joints b, a;
-    b.col(0) << -0.05, 0.0, 0.0;
-    b.col(1) << 0.05, 0.0, 0.0;
-    a.col(0) << 0.05, 0.0, 0.0;
-    a.col(1) << -0.05, 0.0, 0.0;
-    const double angles[4] = {2.0, 2.6, 3.8, 4.4};
-    for (int i = 0; i < 4; ++i) {
-        b.col(i + 2) << 0.3 * std::cos(angles[i]), 0.3 * std::sin(angles[i]), 0.0;
-        a.col(i + 2) << 0.15 * std::cos(angles[i] + 0.3), 0.15 * std::sin(angles[i] + 0.3), 0.0;
-    }
-    Design d = *makeGeneralDesign(b, a, 0.25, 0.15).value;
-    d.limits = Limits{0.0, 1.0, std::numbers::pi, 0.01};
-    return d;
 }
 
 //! The legs as segments sampled densely: an upper bound on their distance close to the exact one [m].

@@ -4,6 +4,7 @@
 //! problems and cancellation.
 
 #include "stewart/workspace/reachable.h"
+#include "workspace_designs.h"
 
 #include <QtTest/QtTest>
 
@@ -12,28 +13,9 @@
 
 using namespace stewart;
 using namespace stewart::workspace;
+using namespace stewart::test;
 
 namespace {
-
-constexpr double kLegMin = 0.20, kLegMax = 0.30, kCone = 0.6;
-
-//! Platform joints on the base joints (a regular hexagon): at R = I every leg equals t, so the reachable
-//! positions are kLegMin ≤ |t| ≤ kLegMax within the cone angle(t, z) ≤ kCone (both joint angles equal it),
-//! and every pose is singular (six parallel legs).
-Design shellDesign() {
-    Joints j;
-    for (int i = 0; i < 6; ++i)
-        j.col(i) << 0.1 * std::cos(i * std::numbers::pi / 3), 0.1 * std::sin(i * std::numbers::pi / 3), 0.0;
-    Design d = *makeGeneralDesign(j, j, 0.25, 0.15).value;
-    d.limits = Limits{kLegMin, kLegMax, kCone, 0.0};
-    return d;
-}
-
-//! Volume of the spherical sector shell [m³].
-double shellVolume() {
-    return 2.0 * std::numbers::pi / 3.0 * (1.0 - std::cos(kCone)) *
-           (std::pow(kLegMax, 3) - std::pow(kLegMin, 3));
-}
 
 WorkspaceOptions shellOptions(std::uint64_t seed, std::int64_t samples) {
     WorkspaceOptions o;
@@ -69,16 +51,16 @@ private slots:
         QCOMPARE(v.singular_fraction, 1.0);
         QCOMPARE(v.singular_samples, v.reachable_samples);
         // The bounding box of the sector: |x|, |y| ≤ ℓmax sin θ, ℓmin cos θ ≤ z ≤ ℓmax.
-        const double r_xy = kLegMax * std::sin(kCone);
+        const double r_xy = kShellLegMax * std::sin(kShellCone);
         for (int k = 0; k < 2; ++k) {
             QVERIFY(std::abs(v.bounding_box.minimum[k] + r_xy) < 0.03 * r_xy);
             QVERIFY(std::abs(v.bounding_box.maximum[k] - r_xy) < 0.03 * r_xy);
             QVERIFY(v.sampling_box.minimum[k] <= -r_xy && v.sampling_box.maximum[k] >= r_xy);
         }
-        QVERIFY(std::abs(v.bounding_box.minimum[2] - kLegMin * std::cos(kCone)) < 0.002);
-        QVERIFY(std::abs(v.bounding_box.maximum[2] - kLegMax) < 0.002);
-        QVERIFY(v.sampling_box.minimum[2] <= kLegMin * std::cos(kCone) &&
-                v.sampling_box.maximum[2] >= kLegMax);
+        QVERIFY(std::abs(v.bounding_box.minimum[2] - kShellLegMin * std::cos(kShellCone)) < 0.002);
+        QVERIFY(std::abs(v.bounding_box.maximum[2] - kShellLegMax) < 0.002);
+        QVERIFY(v.sampling_box.minimum[2] <= kShellLegMin * std::cos(kShellCone) &&
+                v.sampling_box.maximum[2] >= kShellLegMax);
     }
 
     void errorEstimateIsCalibrated() {

@@ -96,28 +96,18 @@ Result<DexterityResult> dexterity(const Design& design, const DexterityOptions& 
     auto problem = [&](const std::string& path, const std::string& message) {
         r.problems.push_back(Problem{"", path, message});
     };
-    if (!isFinite(options.pose))
-        problem("pose", "must be finite");
+    detail::checkSamplingOptions(options.pose, options.tolerance, options.replicas, options.min_samples,
+                                 options.max_samples, r.problems);
     for (int k = 0; k < 6; ++k)
         if (!(options.half_ranges[k] >= 0.0) || !std::isfinite(options.half_ranges[k]))
             problem("region", std::string(kPoseCoordinateNames[static_cast<size_t>(k)]) +
-                                  ": a half-range must be finite and >= 0");
-    if (!(options.tolerance >= 0.0))
-        problem("tolerance", "must be >= 0");
-    if (options.replicas < 2)
-        problem("replicas", "must be at least 2");
-    if (options.min_samples < options.replicas || options.max_samples < options.min_samples)
-        problem("samples", "need replicas <= min_samples <= max_samples");
+                                  ": a half-range must be finite and >= 0, got " +
+                                  formatValue(options.half_ranges[k]));
     if (!r.problems.empty())
         return r;
-    std::unique_ptr<WorkerPool> own;
-    if (!pool) {
-        own = std::make_unique<WorkerPool>(options.threads);
-        pool = own.get();
-    }
-    std::vector<CellWorkspace> workspaces(static_cast<size_t>(pool->size()));
-    for (auto& ws : workspaces)
-        prepareDesign(design, ws);
+    detail::Workers workers(design, pool, options.threads);
+    pool = workers.pool;
+    std::vector<CellWorkspace>& workspaces = workers.workspaces;
     const bool two = options.kappa == ConditionKind::Two;
 
     DexterityResult d;

@@ -243,26 +243,15 @@ Result<WorkspaceVolume> reachableWorkspace(const Design& design, const Workspace
     auto problem = [&](const std::string& path, const std::string& message) {
         r.problems.push_back(Problem{"", path, message});
     };
-    if (!isFinite(options.pose))
-        problem("pose", "must be finite");
-    if (!(options.tolerance >= 0.0))
-        problem("tolerance", "must be >= 0");
-    if (options.replicas < 2)
-        problem("replicas", "must be at least 2");
-    if (options.min_samples < options.replicas || options.max_samples < options.min_samples)
-        problem("samples", "need replicas <= min_samples <= max_samples");
+    detail::checkSamplingOptions(options.pose, options.tolerance, options.replicas, options.min_samples,
+                                 options.max_samples, r.problems);
     if (options.face_resolution < 2)
-        problem("face_resolution", "must be at least 2");
+        problem("face_resolution", "must be at least 2, got " + std::to_string(options.face_resolution));
     if (!r.problems.empty())
         return r;
-    std::unique_ptr<WorkerPool> own;
-    if (!pool) {
-        own = std::make_unique<WorkerPool>(options.threads);
-        pool = own.get();
-    }
-    std::vector<CellWorkspace> workspaces(static_cast<size_t>(pool->size()));
-    for (auto& ws : workspaces)
-        prepareDesign(design, ws);
+    detail::Workers workers(design, pool, options.threads);
+    pool = workers.pool;
+    std::vector<CellWorkspace>& workspaces = workers.workspaces;
     const ReasonMask at_pose = evaluateReachability(design, options.pose, workspaces[0]);
     if (!reachableByLimits(at_pose)) {
         problem("pose", "not reachable (" + std::string(reasonName(primaryReason(at_pose))) +

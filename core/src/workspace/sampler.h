@@ -2,15 +2,31 @@
 // Private to the workspace module: randomised-QMC sampling of a box on a WorkerPool, reproducible whatever
 // the number of workers (fixed chunks, reduced in order).
 
+#include "stewart/workspace/cell.h"
 #include "stewart/workspace/parallel.h"
 #include "stewart/workspace/sampling.h"
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <stop_token>
 #include <vector>
 
 namespace stewart::workspace::detail {
+
+//! The workers of one computation: the given pool, or one of `threads` workers owned here, and one
+//! CellWorkspace per worker prepared for `design`.
+struct Workers {
+    Workers(const Design& design, WorkerPool* given, int threads);
+    std::unique_ptr<WorkerPool> own;
+    WorkerPool* pool = nullptr;
+    std::vector<CellWorkspace> workspaces;
+};
+
+//! The checks every sampled integral makes of its options, appended to `out`: a finite pose, tolerance ≥ 0,
+//! at least two replicas, replicas ≤ min_samples ≤ max_samples.
+void checkSamplingOptions(const Pose& pose, double tolerance, int replicas, std::int64_t min_samples,
+                          std::int64_t max_samples, Problems& out);
 
 inline constexpr std::int64_t kChunk = 256;
 

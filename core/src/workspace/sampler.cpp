@@ -1,0 +1,33 @@
+#include "sampler.h"
+
+#include <string>
+
+namespace stewart::workspace::detail {
+
+Workers::Workers(const Design& design, WorkerPool* given, int threads) : pool(given) {
+    if (!pool) {
+        own = std::make_unique<WorkerPool>(threads);
+        pool = own.get();
+    }
+    workspaces.resize(static_cast<size_t>(pool->size()));
+    for (auto& ws : workspaces)
+        prepareDesign(design, ws);
+}
+
+void checkSamplingOptions(const Pose& pose, double tolerance, int replicas, std::int64_t min_samples,
+                          std::int64_t max_samples, Problems& out) {
+    auto problem = [&](const char* path, const std::string& message) {
+        out.push_back(Problem{"", path, message});
+    };
+    if (!isFinite(pose))
+        problem("pose", "must be finite");
+    if (!(tolerance >= 0.0))
+        problem("tolerance", "must be >= 0, got " + formatValue(tolerance));
+    if (replicas < 2)
+        problem("replicas", "must be at least 2, got " + std::to_string(replicas));
+    if (min_samples < replicas || max_samples < min_samples)
+        problem("samples", "need replicas <= min_samples <= max_samples, got " + std::to_string(replicas) +
+                               ", " + std::to_string(min_samples) + ", " + std::to_string(max_samples));
+}
+
+} // namespace stewart::workspace::detail
