@@ -1,5 +1,7 @@
 #include "platform_scene.h"
 
+#include "workspace_actors.h"
+
 #include <Eigen/Dense>
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
@@ -68,6 +70,8 @@ constexpr double kGridHalfExtent = 3.0;
 // Actuator body length as a fraction of the mean leg length at the home pose.
 constexpr double kBodyFraction = 0.55;
 constexpr double kViewAngle = 30.0; // [deg]
+// Opacity of the top plate while the workspace is shown.
+constexpr double kSeeThroughOpacity = 0.3;
 
 // A matrix mapping the unit cylinder of vtkCylinderSource (axis y, height 1, radius 1, centred at the origin)
 // onto the segment from `a` to `b` with radius `r`.
@@ -268,6 +272,8 @@ struct PlatformScene::Impl {
 
     SceneView view = SceneView::Isometric;
 
+    std::unique_ptr<WorkspaceActors> workspace; // after the mechanism's actors: translucent, drawn last
+
     Impl();
     void rebuildGeometry(const Design& design);
     void updatePose(const LegState& legs, const Vector6& stroke, const std::array<bool, 6>& violated);
@@ -403,6 +409,7 @@ PlatformScene::Impl::Impl() {
         text->ItalicOff();
     }
     renderer->AddActor2D(stroke_bar);
+    workspace = std::make_unique<WorkspaceActors>(renderer);
 
     auto* camera = renderer->GetActiveCamera();
     camera->SetViewAngle(kViewAngle);
@@ -628,6 +635,18 @@ std::optional<Eigen::Vector2d> PlatformScene::worldToDisplay(const Eigen::Vector
     renderer->WorldToDisplay();
     const double* display = renderer->GetDisplayPoint();
     return Eigen::Vector2d(display[0], display[1]);
+}
+
+void PlatformScene::showWorkspace(std::shared_ptr<const workspace::WorkspaceGrid> grid,
+                                  WorkspaceDisplay display) {
+    impl_->workspace->show(std::move(grid), display);
+    // The workspace of P's origin lies mostly inside and above the top plate: see it through the plate.
+    const double opacity = impl_->workspace->display() == WorkspaceDisplay::Hidden ? 1.0 : kSeeThroughOpacity;
+    impl_->top_plate->GetProperty()->SetOpacity(opacity);
+}
+
+WorkspaceActors& PlatformScene::workspaceActors() {
+    return *impl_->workspace;
 }
 
 double PlatformScene::bodyLength() const {

@@ -10,6 +10,8 @@
 
 #include "stewart/design.h"
 #include "stewart/kinematics.h"
+#include "stewart/widgets/workspace_display.h"
+#include "stewart/workspace/boundary.h"
 
 #include <Eigen/Core>
 #include <array>
@@ -35,6 +37,8 @@ std::array<double, 3> violationColour();
 double gridSpacing(double size);
 //! `length` [m] in engineering units with the unit, e.g. "50 mm", "200 µm", "2 m".
 std::string formatLength(double length);
+
+class WorkspaceActors;
 
 class PlatformScene {
 public:
@@ -62,6 +66,13 @@ public:
     //! (VTK's convention), x right, y up. Empty when the point is behind the camera or the window has no
     //! size.
     [[nodiscard]] std::optional<Eigen::Vector2d> worldToDisplay(const Eigen::Vector3d& point) const;
+
+    //! Show the constant-orientation workspace `grid` (positions of P's origin in B) as `display`; a null
+    //! grid or Hidden removes it. Independent of showState: the caller recomputes the grid when the design
+    //! or the orientation changes.
+    void showWorkspace(std::shared_ptr<const workspace::WorkspaceGrid> grid, WorkspaceDisplay display);
+    //! The workspace's actors (for tests: the surface and the cloud on show).
+    [[nodiscard]] WorkspaceActors& workspaceActors();
 
     //! Actuator body length used for the current design [m] (a fixed fraction of the mean home leg length).
     [[nodiscard]] double bodyLength() const;

@@ -13,6 +13,12 @@ void ScenePlatformView::showState(const Design& design, const LegState& legs,
     scheduleRender();
 }
 
+void ScenePlatformView::showWorkspace(std::shared_ptr<const workspace::WorkspaceGrid> grid,
+                                      WorkspaceDisplay display) {
+    scene_.showWorkspace(std::move(grid), display);
+    scheduleRender();
+}
+
 void ScenePlatformView::setCameraPreset(CameraPreset preset) {
     syncRenderSize();
     switch (preset) {

@@ -13,6 +13,8 @@ public:
     explicit ScenePlatformView(QWidget* parent);
 
     void showState(const Design& design, const LegState& legs, const std::array<bool, 6>& violated) override;
+    void showWorkspace(std::shared_ptr<const workspace::WorkspaceGrid> grid,
+                       WorkspaceDisplay display) override;
     void setCameraPreset(CameraPreset preset) override;
     void resetCamera() override;
     [[nodiscard]] std::optional<QPointF> projectToImage(const Vector3& point_in_base) const override;

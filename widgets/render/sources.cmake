@@ -4,6 +4,8 @@ target_sources(stewart_widgets PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/../include/stewart/widgets/platform_view.h
   ${CMAKE_CURRENT_LIST_DIR}/platform_scene.h
   ${CMAKE_CURRENT_LIST_DIR}/platform_scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/workspace_actors.h
+  ${CMAKE_CURRENT_LIST_DIR}/workspace_actors.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_interactor_style.h
   ${CMAKE_CURRENT_LIST_DIR}/scene_interactor_style.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtk_gl_interop.h

@@ -5,6 +5,7 @@
 #include "stewart/widgets/main_window.h"
 #include "stewart/widgets/platform_view.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -91,8 +92,14 @@ int runStewartDesigner(int argc, char** argv) {
         QStringLiteral("measure"),
         QStringLiteral(
             "Print the start-up time to the first 3D frame and slider-to-readout times, then exit."));
+    const QCommandLineOption workspaceOption(
+        QStringLiteral("workspace"),
+        QStringLiteral("Draw the workspace at the current orientation in the 3D view: none, surface or "
+                       "points (View > Workspace)."),
+        QStringLiteral("MODE"));
     parser.addOption(screenshotOption);
     parser.addOption(sizeOption);
+    parser.addOption(workspaceOption);
     parser.addOption(measureOption);
     parser.addPositionalArgument(QStringLiteral("FILE"),
                                  QStringLiteral("Design file (*.stewart.json) to open."),
@@ -121,6 +128,14 @@ int runStewartDesigner(int argc, char** argv) {
                      qPrintable(parser.value(sizeOption)));
         return 2;
     }
+    const QString workspaceMode = parser.value(workspaceOption);
+    const QStringList workspaceModes{QStringLiteral("none"), QStringLiteral("surface"),
+                                     QStringLiteral("points")};
+    if (parser.isSet(workspaceOption) && !workspaceModes.contains(workspaceMode)) {
+        std::fprintf(stderr, "stewart-designer: --workspace must be none, surface or points, got %s\n",
+                     qPrintable(workspaceMode));
+        return 2;
+    }
     const bool measure = parser.isSet(measureOption);
     const bool scripted = screenshot || measure;
 
@@ -144,11 +159,20 @@ int runStewartDesigner(int argc, char** argv) {
         }
     }
 
+    if (parser.isSet(workspaceOption)) {
+        const char* names[] = {"actionWorkspaceHidden", "actionWorkspaceSurface", "actionWorkspacePoints"};
+        auto* workspaceAction =
+            window.findChild<QAction*>(QLatin1String(names[workspaceModes.indexOf(workspaceMode)]));
+        if (workspaceAction != nullptr)
+            workspaceAction->trigger();
+    }
+
     if (scripted) {
         window.resize(size);
         window.show();
         if (measure)
             return runMeasurements(window, sinceStart);
+        waitForWorkspace(window, 20000);
         waitForFrame(window, 20000);
         QCoreApplication::processEvents();
         const QImage image = window.grabWindowImage();

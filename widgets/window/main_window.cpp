@@ -5,8 +5,10 @@
 #include "stewart/widgets/joints_panel.h"
 #include "stewart/widgets/pose_panel.h"
 #include "stewart/widgets/readouts_panel.h"
+#include "stewart/widgets/workspace_shape_controller.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -23,6 +25,7 @@
 #include <QStyle>
 #include <QTabWidget>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoView>
 
 namespace stewart::widgets {
@@ -114,6 +117,19 @@ void MainWindow::createViews() {
 
     m_renderModeLabel = new QLabel(renderModeText(m_view->renderMode()), this);
     statusBar()->addPermanentWidget(m_renderModeLabel);
+
+    m_workspace = new WorkspaceShapeController(m_document, this);
+    m_workspaceLabel = new QLabel(this);
+    m_workspaceLabel->setObjectName(QStringLiteral("workspaceSummary"));
+    m_workspaceLabel->hide();
+    statusBar()->addWidget(m_workspaceLabel);
+    connect(m_workspace, &WorkspaceShapeController::shapeChanged, this,
+            [this] { m_view->showWorkspace(m_workspace->grid(), m_workspace->display()); });
+    connect(m_workspace, &WorkspaceShapeController::summaryChanged, this, [this] {
+        const QString text = m_workspace->summary();
+        m_workspaceLabel->setText(text);
+        m_workspaceLabel->setVisible(!text.isEmpty());
+    });
 }
 
 void MainWindow::createDocks() {
@@ -254,6 +270,7 @@ void MainWindow::createActions() {
                                QKeySequence(tr("Ctrl+0")), tr("Fit the platform in the view"));
     connect(resetAction, &QAction::triggered, this, [this] { m_view->resetCamera(); });
     cameraBar->addAction(resetAction);
+    createWorkspaceActions(cameraBar);
     m_viewMenu->addSeparator();
     QMenu* panels = m_viewMenu->addMenu(tr("&Panels"));
     for (QDockWidget* dock : findChildren<QDockWidget*>())
@@ -280,6 +297,53 @@ void MainWindow::updateTitle() {
                        .arg(m_document->displayName(), QString::fromStdString(m_document->design().name)));
     setWindowModified(m_document->isModified());
     setWindowFilePath(m_document->filePath());
+}
+
+void MainWindow::createWorkspaceActions(QToolBar* bar) {
+    // View > Workspace: none, the boundary as a translucent surface, or the reachable grid nodes as points.
+    QMenu* menu = m_viewMenu->addMenu(tr("&Workspace"));
+    menu->setObjectName(QStringLiteral("workspaceMenu"));
+    auto* group = new QActionGroup(this);
+    struct Choice {
+        QString text;
+        const char* name;
+        WorkspaceDisplay display;
+        QString tip;
+    };
+    const Choice choices[] = {
+        {tr("&None"), "actionWorkspaceHidden", WorkspaceDisplay::Hidden, tr("Do not draw the workspace")},
+        {tr("&Surface"), "actionWorkspaceSurface", WorkspaceDisplay::Surface,
+         tr("Draw the positions the platform centre can reach at the current orientation as a translucent "
+            "surface")},
+        {tr("&Points"), "actionWorkspacePoints", WorkspaceDisplay::Points,
+         tr("Draw the reachable positions at the current orientation as a point cloud")},
+    };
+    int saved = 0;
+    if (m_options.use_settings)
+        saved = std::clamp(QSettings().value(QStringLiteral("view/workspace"), 0).toInt(), 0, 2);
+    for (const Choice& c : choices) {
+        auto* action = menu->addAction(c.text);
+        action->setObjectName(QLatin1String(c.name));
+        action->setStatusTip(c.tip);
+        action->setCheckable(true);
+        group->addAction(action);
+        const WorkspaceDisplay display = c.display;
+        action->setChecked(static_cast<int>(display) == saved);
+        connect(action, &QAction::triggered, this, [this, display] {
+            m_workspace->setDisplay(display);
+            if (m_options.use_settings)
+                QSettings().setValue(QStringLiteral("view/workspace"), static_cast<int>(display));
+        });
+    }
+    m_workspace->setDisplay(static_cast<WorkspaceDisplay>(saved));
+    auto* button = new QToolButton(bar);
+    button->setObjectName(QStringLiteral("workspaceButton"));
+    button->setText(tr("Workspace"));
+    button->setToolTip(tr("Show the reachable workspace at the current orientation"));
+    button->setMenu(menu);
+    button->setPopupMode(QToolButton::InstantPopup);
+    bar->addSeparator();
+    bar->addWidget(button);
 }
 
 void MainWindow::updateView() {

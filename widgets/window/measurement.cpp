@@ -3,7 +3,9 @@
 #include "stewart/widgets/design_panel.h"
 #include "stewart/widgets/main_window.h"
 #include "stewart/widgets/pose_panel.h"
+#include "stewart/widgets/workspace_shape_controller.h"
 
+#include <QCoreApplication>
 #include <QEventLoop>
 #include <QFile>
 #include <QGuiApplication>
@@ -94,6 +96,20 @@ void drag(MainWindow& window, QSlider* slider, int steps, const char* what) {
 }
 
 } // namespace
+
+bool waitForWorkspace(MainWindow& window, int timeout_ms) {
+    WorkspaceShapeController* shape = window.workspaceShape();
+    QElapsedTimer timer;
+    timer.start();
+    while (
+        shape->display() != WorkspaceDisplay::Hidden &&
+        (shape->isRunning() || shape->summary().isEmpty() || (!shape->grid() && shape->problems().empty()))) {
+        if (timer.elapsed() > timeout_ms)
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    return true;
+}
 
 bool waitForFrame(MainWindow& window, int timeout_ms) {
     PlatformView* view = window.platformView();

@@ -15,10 +15,12 @@
 class QLabel;
 class QMenu;
 class QTabWidget;
+class QToolBar;
 
 namespace stewart::widgets {
 
 class DesignPanel;
+class WorkspaceShapeController;
 class JointsPanel;
 class PosePanel;
 class ReadoutsPanel;
@@ -45,6 +47,8 @@ public:
     [[nodiscard]] PosePanel* posePanel() const { return m_posePanel; }
     [[nodiscard]] ReadoutsPanel* readoutsPanel() const { return m_readoutsPanel; }
     [[nodiscard]] PlatformView* platformView() const { return m_view; }
+    //! The constant-orientation workspace shown in the 3D view (View > Workspace).
+    [[nodiscard]] WorkspaceShapeController* workspaceShape() const { return m_workspace; }
     [[nodiscard]] QStringList recentFiles() const { return m_recentFiles; }
 
     //! Replace how the window asks questions (tests install one that answers without dialogs).
@@ -75,6 +79,7 @@ private:
     void createViews();
     void createDocks();
     void createActions();
+    void createWorkspaceActions(QToolBar* bar);
     void updateTitle();
     void updateView();
     void updateRecentMenu();
@@ -96,6 +101,8 @@ private:
     QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
     QLabel* m_renderModeLabel = nullptr;
+    WorkspaceShapeController* m_workspace = nullptr;
+    QLabel* m_workspaceLabel = nullptr;
     QStringList m_recentFiles;
 };
 

@@ -16,12 +16,15 @@
 
 #include "stewart/design.h"
 #include "stewart/kinematics.h"
+#include "stewart/widgets/workspace_display.h"
+#include "stewart/workspace/boundary.h"
 
 #include <QImage>
 #include <QPointF>
 #include <QString>
 #include <QWidget>
 #include <array>
+#include <memory>
 #include <optional>
 
 namespace stewart::widgets {
@@ -41,6 +44,13 @@ public:
     //! slider change (updates actor transforms, not the pipeline).
     virtual void showState(const Design& design, const LegState& legs,
                            const std::array<bool, 6>& violated) = 0;
+    //! Show the constant-orientation workspace `grid` (WorkspaceShapeController computes it) as `display`;
+    //! null or Hidden removes it. The unavailable view ignores it.
+    virtual void showWorkspace(std::shared_ptr<const workspace::WorkspaceGrid> grid,
+                               WorkspaceDisplay display) {
+        (void)grid;
+        (void)display;
+    }
     //! Look from a preset direction (Top: down −z, y up; Front: along +y; Side: along −x), framed on the
     //! design.
     virtual void setCameraPreset(CameraPreset preset) = 0;

@@ -1,0 +1,85 @@
+#pragma once
+//! Computes the constant-orientation workspace the 3D view draws (stewart/workspace/boundary.h) off the GUI
+//! thread, for the document's design at its current orientation.
+//!
+//! The grid depends on the design and on the orientation (rx, ry, rz) only: moving the platform does not
+//! recompute it. It is grown from the current position, or from the home position at the current
+//! orientation when the current pose is not reachable. Requests while a computation runs are coalesced:
+//! the running one finishes and is shown, then the newest request starts, so the surface follows a slider
+//! drag a computation behind and never freezes the interface. Nothing is computed while the display is
+//! Hidden.
+
+#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/workspace_display.h"
+#include "stewart/workspace/boundary.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+
+#include <memory>
+#include <stop_token>
+
+namespace stewart::widgets {
+
+class WorkspaceShapeController : public QObject {
+    Q_OBJECT
+public:
+    //! `document` must outlive this.
+    explicit WorkspaceShapeController(DesignDocument* document, QObject* parent = nullptr);
+    //! Stops the running computation and waits for it.
+    ~WorkspaceShapeController() override;
+    WorkspaceShapeController(const WorkspaceShapeController&) = delete;
+    WorkspaceShapeController& operator=(const WorkspaceShapeController&) = delete;
+
+    [[nodiscard]] WorkspaceDisplay display() const { return m_display; }
+    //! Grid nodes along the longest edge of the workspace box (4 .. workspace::kMaxGridResolution).
+    [[nodiscard]] int resolution() const { return m_resolution; }
+    //! The grid on show; null before the first one, while Hidden, or when the latest request had problems.
+    [[nodiscard]] std::shared_ptr<const workspace::WorkspaceGrid> grid() const { return m_grid; }
+    //! Why the latest request made no grid (an unreachable orientation, ...); empty otherwise.
+    [[nodiscard]] const Problems& problems() const { return m_problems; }
+    [[nodiscard]] bool isRunning() const { return m_running; }
+    //! Computations finished so far (for tests: a pure position change starts none).
+    [[nodiscard]] int computations() const { return m_computations; }
+    //! One line for the status bar: what is shown ("Workspace at rx = … : 9 434 reachable nodes, ≈ 421 cm³,
+    //! grid 48 × 48 × 39 at 3.5 mm"), "Workspace: computing…", or why there is none. Empty when Hidden.
+    [[nodiscard]] QString summary() const;
+
+public slots:
+    void setDisplay(stewart::widgets::WorkspaceDisplay display);
+    void setResolution(int resolution);
+
+signals:
+    //! grid() or display() changed: show grid() as display().
+    void shapeChanged();
+    //! summary() changed.
+    void summaryChanged();
+
+private:
+    struct Request {
+        Design design;
+        Pose pose;
+        int resolution = 0;
+    };
+    void documentChanged(bool design_changed);
+    void request();
+    void start();
+    void finished();
+
+    DesignDocument* m_document;
+    WorkspaceDisplay m_display = WorkspaceDisplay::Hidden;
+    int m_resolution = 48;
+    std::shared_ptr<const workspace::WorkspaceGrid> m_grid;
+    Problems m_problems;
+    bool m_running = false;
+    bool m_pending = false; // a request arrived while running
+    bool m_stale = true;    // the grid on show is not that of the current design and orientation
+    int m_computations = 0;
+    Pose m_orientation{}; // of the latest request (rx, ry, rz)
+    std::unique_ptr<workspace::WorkerPool> m_pool;
+    std::stop_source m_stop;
+    QFutureWatcher<Result<workspace::WorkspaceGrid>> m_watcher;
+};
+
+} // namespace stewart::widgets

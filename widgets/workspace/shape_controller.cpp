@@ -1,0 +1,151 @@
+#include "stewart/widgets/workspace_shape_controller.h"
+
+#include "stewart/widgets/format.h"
+
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
+
+namespace stewart::widgets {
+
+namespace {
+
+bool sameOrientation(const Pose& a, const Pose& b) {
+    return a.rx == b.rx && a.ry == b.ry && a.rz == b.rz;
+}
+
+//! The grid grown from `pose`, or from the home position at its orientation when `pose` is not reachable.
+Result<workspace::WorkspaceGrid> computeGrid(const Design& design, const Pose& pose, int resolution,
+                                             const std::stop_token& stop, workspace::WorkerPool* pool) {
+    workspace::WorkspaceGridOptions options;
+    options.resolution = resolution;
+    Result<workspace::WorkspaceGrid> r = workspace::sampleWorkspaceGrid(design, pose, options, stop, pool);
+    if (r.ok() || r.problems.size() != 1 || r.problems.front().path != "pose")
+        return r;
+    Pose home = design.homePose();
+    home.rx = pose.rx, home.ry = pose.ry, home.rz = pose.rz;
+    Result<workspace::WorkspaceGrid> fallback =
+        workspace::sampleWorkspaceGrid(design, home, options, stop, pool);
+    if (!fallback.ok() && !fallback.problems.empty() && fallback.problems.front().path == "pose") {
+        constexpr double deg = 180.0 / 3.14159265358979323846;
+        fallback.problems.front().message =
+            "the home position at orientation (rx, ry, rz) = (" + formatValue(pose.rx * deg) + ", " +
+            formatValue(pose.ry * deg) + ", " + formatValue(pose.rz * deg) +
+            ") deg, like the current pose, is " + fallback.problems.front().message;
+    }
+    return fallback;
+}
+
+} // namespace
+
+WorkspaceShapeController::WorkspaceShapeController(DesignDocument* document, QObject* parent)
+    : QObject(parent), m_document(document), m_pool(std::make_unique<workspace::WorkerPool>()) {
+    connect(document, &DesignDocument::designChanged, this, [this] { documentChanged(true); });
+    connect(document, &DesignDocument::documentReplaced, this, [this] { documentChanged(true); });
+    connect(document, &DesignDocument::poseChanged, this, [this] { documentChanged(false); });
+    connect(&m_watcher, &QFutureWatcher<Result<workspace::WorkspaceGrid>>::finished, this,
+            &WorkspaceShapeController::finished);
+}
+
+WorkspaceShapeController::~WorkspaceShapeController() {
+    m_stop.request_stop();
+    m_watcher.waitForFinished();
+}
+
+void WorkspaceShapeController::setDisplay(WorkspaceDisplay display) {
+    if (display == m_display)
+        return;
+    m_display = display;
+    if (display == WorkspaceDisplay::Hidden) {
+        m_stop.request_stop();
+        m_pending = false;
+    } else if (m_stale || !m_grid) {
+        request();
+    }
+    emit shapeChanged();
+    emit summaryChanged();
+}
+
+void WorkspaceShapeController::setResolution(int resolution) {
+    resolution = std::clamp(resolution, 4, workspace::kMaxGridResolution);
+    if (resolution == m_resolution)
+        return;
+    m_resolution = resolution;
+    m_stale = true;
+    request();
+}
+
+void WorkspaceShapeController::documentChanged(bool design_changed) {
+    // A move at the same orientation keeps the grid, unless the latest request failed: the new position
+    // may be a reachable one to grow it from.
+    if (!design_changed && m_problems.empty() && sameOrientation(m_orientation, m_document->pose()))
+        return;
+    m_stale = true;
+    request();
+}
+
+void WorkspaceShapeController::request() {
+    if (m_display == WorkspaceDisplay::Hidden)
+        return;
+    if (m_running) {
+        m_pending = true; // the running computation finishes and is shown first
+        return;
+    }
+    start();
+}
+
+void WorkspaceShapeController::start() {
+    m_pending = false;
+    m_stale = false;
+    m_running = true;
+    m_stop = std::stop_source();
+    Request r{m_document->design(), m_document->pose(), m_resolution};
+    m_orientation = r.pose;
+    workspace::WorkerPool* pool = m_pool.get();
+    m_watcher.setFuture(QtConcurrent::run([r = std::move(r), token = m_stop.get_token(), pool] {
+        return computeGrid(r.design, r.pose, r.resolution, token, pool);
+    }));
+    emit summaryChanged();
+}
+
+void WorkspaceShapeController::finished() {
+    m_running = false;
+    ++m_computations;
+    Result<workspace::WorkspaceGrid> r = m_watcher.result();
+    if (m_display != WorkspaceDisplay::Hidden && !(r.ok() && r.value->cancelled)) {
+        if (r.ok()) {
+            m_grid = std::make_shared<const workspace::WorkspaceGrid>(std::move(*r.value));
+            m_problems.clear();
+        } else {
+            m_grid.reset();
+            m_problems = std::move(r.problems);
+        }
+        emit shapeChanged();
+    }
+    if (m_pending)
+        start();
+    emit summaryChanged();
+}
+
+QString WorkspaceShapeController::summary() const {
+    if (m_display == WorkspaceDisplay::Hidden)
+        return {};
+    if (!m_problems.empty())
+        return tr("Workspace not drawn: %1").arg(toQString(formatProblem(m_problems.front())));
+    if (!m_grid)
+        return tr("Workspace: computing…");
+    const workspace::WorkspaceGrid& g = *m_grid;
+    const DisplayUnit deg = degrees(2);
+    return tr("Workspace at rx %1, ry %2, rz %3: %4 reachable nodes, ≈ %5 cm³ (grid %6 × %7 × %8, "
+              "spacing %9)%10")
+        .arg(formatQuantity(g.pose.rx, deg), formatQuantity(g.pose.ry, deg), formatQuantity(g.pose.rz, deg))
+        .arg(g.reachable_nodes)
+        .arg(formatNumber(g.nodeVolume() * 1e6, 3))
+        .arg(g.counts[0])
+        .arg(g.counts[1])
+        .arg(g.counts[2])
+        .arg(formatQuantity(g.spacing, millimetres(2)))
+        .arg(m_running ? tr(", updating…") : QString());
+}
+
+} // namespace stewart::widgets
