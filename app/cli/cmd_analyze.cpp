@@ -43,6 +43,11 @@ void printTable(std::ostream& out, const Design& design, const Pose& pose, const
     out << "\nreachable:                    " << (violations.empty() ? "yes" : "no") << "\n";
     for (const auto& v : violations) {
         const bool angle = v.kind == LimitKind::BaseJointAngle || v.kind == LimitKind::PlatformJointAngle;
+        if (v.kind == LimitKind::LegInterference) {
+            out << "  legs " << v.leg << " and " << v.other_leg << ": " << human(v.value, 1e3, "mm")
+                << " apart, closer than leg_diameter " << human(v.bound, 1e3, "mm") << "\n";
+            continue;
+        }
         out << "  leg " << v.leg << ": " << limitName(v.kind);
         if (!limitSide(v.kind).empty())
             out << " (" << limitSide(v.kind) << " joint)";
@@ -76,10 +81,16 @@ int run(const Arguments& args, std::ostream& out, std::ostream& err) {
 
     int status = kExitSuccess;
     for (const auto& v : violations) {
+        status = kExitInvalid;
+        if (v.kind == LimitKind::LegInterference) {
+            err << args.positional.front() << ": --pose: not reachable: legs " << v.leg << " and " << v.other_leg
+                << " are " << std::setprecision(10) << v.value << " m apart, closer than limits.leg_diameter "
+                << v.bound << " m\n";
+            continue;
+        }
         err << args.positional.front() << ": --pose: not reachable: leg " << v.leg << " " << limitName(v.kind)
             << (limitSide(v.kind).empty() ? "" : " (" + std::string(limitSide(v.kind)) + " joint)") << ": "
             << std::setprecision(10) << v.value << " beyond the bound " << v.bound << "\n";
-        status = kExitInvalid;
     }
     if (e.singular) {
         err << args.positional.front()

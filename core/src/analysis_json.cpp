@@ -52,6 +52,8 @@ Json analysisToJson(const Design& design, const Pose& pose, const PoseEvaluation
         o["limit"] = std::string(limitName(x.kind));
         if (!limitSide(x.kind).empty())
             o["joint"] = std::string(limitSide(x.kind));
+        if (x.kind == LimitKind::LegInterference)
+            o["other_leg"] = x.other_leg;
         o["value"] = jsonNumber(x.value);
         o["bound"] = jsonNumber(x.bound);
         o["excess"] = jsonNumber(std::abs(x.value - x.bound));

@@ -1,5 +1,7 @@
 #include "stewart/kinematics.h"
 
+#include "stewart/workspace/interference.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,6 +16,8 @@ std::string_view limitName(LimitKind kind) {
     case LimitKind::BaseJointAngle:
     case LimitKind::PlatformJointAngle:
         return "joint_angle_max";
+    case LimitKind::LegInterference:
+        return "leg_diameter";
     }
     return "";
 }
@@ -82,6 +86,16 @@ template <class Visit> void forEachViolation(const Design& design, const LegStat
             visit(Violation{i + 1, LimitKind::PlatformJointAngle, legs.platform_joint_angles[i],
                             lim.joint_angle_max});
     }
+    if (lim.leg_diameter > 0.0)
+        for (int i = 0; i < kLegCount; ++i)
+            for (int j = i + 1; j < kLegCount; ++j) {
+                const double d = workspace::segmentDistance(design.base_joints.col(i),
+                                                            legs.platform_joints_in_base.col(i),
+                                                            design.base_joints.col(j),
+                                                            legs.platform_joints_in_base.col(j));
+                if (d < lim.leg_diameter)
+                    visit(Violation{i + 1, LimitKind::LegInterference, d, lim.leg_diameter, j + 1});
+            }
 }
 } // namespace
 

@@ -223,6 +223,29 @@ private slots:
         QCOMPARE(r.err.count('\n'), 6);
     }
 
+    void interferingLegs() {
+        // A 10.5 mm leg diameter on the shipped design: its legs come 10 mm close at their joints, six pairs.
+        std::string text = shippedText();
+        const auto at = text.find("\"joint_angle_max\": 0.9");
+        QVERIFY(at != std::string::npos);
+        text.insert(at, "\"leg_diameter\": 0.0105, ");
+        const QString path = writeFile("interfering.stewart.json", text);
+        const auto r = runCli({"analyze", path, "--json"});
+        QCOMPARE(r.exit_code, 3);
+        const auto j = r.json();
+        QCOMPARE(j["reachable"].get<bool>(), false);
+        QCOMPARE(j["violations"].size(), size_t(6));
+        for (const auto& v : j["violations"]) {
+            QCOMPARE(v["limit"].get<std::string>(), std::string("leg_diameter"));
+            QVERIFY(v["other_leg"].get<int>() > v["leg"].get<int>());
+            QVERIFY(std::abs(v["value"].get<double>() - 0.010) < 1e-9);
+            QCOMPARE(v["bound"].get<double>(), 0.0105);
+        }
+        QCOMPARE(r.err.count(QStringLiteral("closer than limits.leg_diameter 0.0105 m")), 6);
+        const auto t = runCli({"analyze", path});
+        QVERIFY2(t.out.contains(QStringLiteral("apart, closer than leg_diameter 10.5")), qPrintable(t.out));
+    }
+
     void singularPose() {
         // Rotating the symmetric platform by 90° about z is a singularity of J (det J' = 0).
         const Design d = shipped();

@@ -1,7 +1,8 @@
 // Benchmarks of the workspace module (docs/workspace.md, "Speed"). Not run by ctest:
-//   build/release/tests/benchmarks/stewart-benchmarks --benchmark_filter='Map|Dexterity|Naive|Cell'
+//   build/release/tests/benchmarks/stewart-benchmarks --benchmark_filter='Map|Dexterity|Naive|Cell|WorkspaceGrid'
 // Pose evaluations per second are reported as items_per_second (one item = one map cell = one pose).
 #include "stewart/jacobian.h"
+#include "stewart/workspace/boundary.h"
 #include "stewart/workspace/dexterity.h"
 #include "stewart/workspace/map.h"
 
@@ -177,5 +178,25 @@ void BM_DexterityToOnePercentLarge(benchmark::State& s) {
 }
 BENCHMARK(BM_DexterityToOnePercent)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DexterityToOnePercentLarge)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The constant-orientation workspace grid the 3D view draws (View > Workspace): the box search and the
+// limit margin at every node, shipped design at its home pose, all cores (persistent pool, as the GUI's).
+void BM_WorkspaceGrid(benchmark::State& state) {
+    const Design d = tabletopDesign();
+    WorkerPool pool;
+    WorkspaceGridOptions o;
+    o.resolution = static_cast<int>(state.range(0));
+    std::int64_t nodes = 0, evaluations = 0;
+    for (auto _ : state) {
+        const auto g = sampleWorkspaceGrid(d, d.homePose(), o, {}, &pool);
+        nodes = static_cast<std::int64_t>(g.value->margin.size());
+        evaluations = g.value->evaluations;
+        benchmark::DoNotOptimize(g.value->reachable_nodes);
+    }
+    state.counters["nodes"] = static_cast<double>(nodes);
+    state.counters["evaluations"] = static_cast<double>(evaluations);
+    state.counters["threads"] = pool.size();
+}
+BENCHMARK(BM_WorkspaceGrid)->Arg(48)->Arg(96)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 } // namespace

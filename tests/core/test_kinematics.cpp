@@ -2,6 +2,7 @@
 //! joint i ↦ i+2, mirror with joint i ↦ 7−i), joint angles, limits and the Pose type.
 
 #include "stewart/kinematics.h"
+#include "workspace_designs.h"
 
 #include <QtTest/QtTest>
 
@@ -76,6 +77,7 @@ private slots:
     void zeroLengthLegHasZeroUnitVector();
     void violationsInOrder();
     void strokeFraction();
+    void legInterference();
 };
 
 void TestKinematics::poseType() {
@@ -303,6 +305,54 @@ void TestKinematics::violationsInOrder() {
     QCOMPARE(limitSide(LimitKind::BaseJointAngle), std::string_view("base"));
     QCOMPARE(limitSide(LimitKind::PlatformJointAngle), std::string_view("platform"));
     QVERIFY(limitSide(LimitKind::LegLengthMin).empty());
+    QCOMPARE(limitName(LimitKind::LegInterference), std::string_view("leg_diameter"));
+    QVERIFY(limitSide(LimitKind::LegInterference).empty());
+}
+
+void TestKinematics::legInterference() {
+    // The shipped design's neighbouring joints are 10 mm apart on both plates (docs/design-study-notes.md)
+    // and its legs diverge from them, so at the home pose exactly six pairs of legs come 10 mm close (at
+    // their joints): with a 10.5 mm leg diameter each leg interferes with its base neighbour and its
+    // platform neighbour, and with 9.5 mm no pair does.
+    Design d = tabletopDesign();
+    LegState legs;
+    inverseKinematics(d, d.homePose(), legs);
+    std::vector<Violation> out;
+    d.limits.leg_diameter = 0.0105;
+    collectViolations(d, legs, out);
+    QCOMPARE(static_cast<int>(out.size()), 6);
+    std::array<int, 6> pairs{};
+    for (const Violation& v : out) {
+        QCOMPARE(v.kind, LimitKind::LegInterference);
+        QVERIFY(v.leg < v.other_leg);
+        QVERIFY2(std::abs(v.value - 0.010) < 1e-9, qPrintable(QString::number(v.value, 'g', 12)));
+        QCOMPARE(v.bound, 0.0105);
+        ++pairs[static_cast<size_t>(v.leg - 1)];
+        ++pairs[static_cast<size_t>(v.other_leg - 1)];
+    }
+    for (int n : pairs)
+        QCOMPARE(n, 2);
+    QCOMPARE(countViolations(d, legs), 6);
+    d.limits.leg_diameter = 0.0095;
+    QCOMPARE(countViolations(d, legs), 0);
+
+    // Two legs that cross: distance 0, reported after every leg's own limits.
+    Design c = test::crossingDesign();
+    inverseKinematics(c, c.homePose(), legs);
+    c.limits.leg_length_max = legs.lengths[5] - 0.001; // leg 6 too long as well
+    out.clear();
+    collectViolations(c, legs, out);
+    QVERIFY(!out.empty());
+    QCOMPARE(out.back().kind, LimitKind::LegInterference);
+    QCOMPARE(out.back().leg, 1);
+    QCOMPARE(out.back().other_leg, 2);
+    QVERIFY(out.back().value < 1e-12);
+    QCOMPARE(out.front().kind, LimitKind::LegLengthMax);
+    c.limits.leg_diameter = 0.0; // not checked
+    out.clear();
+    collectViolations(c, legs, out);
+    for (const Violation& v : out)
+        QVERIFY(v.kind != LimitKind::LegInterference);
 }
 
 void TestKinematics::strokeFraction() {

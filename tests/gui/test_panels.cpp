@@ -246,6 +246,26 @@ private slots:
         verifyReadoutsMatchCore(*m_doc, *m_readouts);
     }
 
+    void interferingLegsAreNamedAndRed() {
+        // The shipped design's neighbouring legs are 10 mm apart at their joints: a 10.5 mm leg diameter
+        // makes every leg interfere with two others, which the readouts name and the 3D view marks red.
+        const ParameterSpec* diameter = findParameter("leg_diameter");
+        QVERIFY(diameter != nullptr);
+        QVERIFY(!m_doc->setParameter(*diameter, 0.0105));
+        QCOMPARE(m_doc->violations().size(), size_t(6));
+        QVERIFY(m_readouts->reachabilityText().startsWith(QStringLiteral("Not reachable")));
+        const QString text = m_readouts->violationsText();
+        const Violation& v = m_doc->violations().front();
+        QVERIFY2(text.contains(QStringLiteral("Legs %1 and %2").arg(v.leg).arg(v.other_leg)), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("leg_diameter")), qPrintable(text));
+        QVERIFY2(text.contains(formatQuantity(0.0005, millimetres(3))), qPrintable(text)); // 10.5 − 10 mm
+        for (bool red : m_doc->violatedLegs())
+            QVERIFY(red);
+        verifyNoNonFiniteText(m_readouts);
+        QVERIFY(!m_doc->setParameter(*diameter, 0.0));
+        QVERIFY(m_doc->violations().empty());
+    }
+
     void singularPoseSaysSo() {
         // All legs in the base plane: J' has no z column, the pose is singular.
         m_doc->setPoseCoordinate(2, -m_doc->design().home_height);

@@ -30,6 +30,8 @@ inline State stateAt(const Design& design, const Pose& pose) {
     collectViolations(design, s.legs, violations);
     for (const auto& v : violations) {
         s.violated[static_cast<std::size_t>(v.leg - 1)] = true;
+        if (v.other_leg > 0)
+            s.violated[static_cast<std::size_t>(v.other_leg - 1)] = true;
     }
     return s;
 }

@@ -50,8 +50,9 @@ Pose DesignDocument::pose() const {
 std::array<bool, 6> DesignDocument::violatedLegs() const {
     std::array<bool, 6> violated{};
     for (const Violation& v : m_violations)
-        if (v.leg >= 1 && v.leg <= kLegCount)
-            violated[static_cast<std::size_t>(v.leg - 1)] = true;
+        for (int leg : {v.leg, v.other_leg})
+            if (leg >= 1 && leg <= kLegCount)
+                violated[static_cast<std::size_t>(leg - 1)] = true;
     return violated;
 }
 

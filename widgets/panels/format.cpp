@@ -85,6 +85,11 @@ QString describeViolation(const Violation& violation) {
         text = QCoreApplication::translate("stewart", "%1 joint %2 > %3 %4 by %5")
                    .arg(toQString(limitSide(violation.kind)), value, name, bound, excess);
         break;
+    case LimitKind::LegInterference:
+        return QCoreApplication::translate("stewart", "Legs %1 and %2: %3 apart < %4 %5 by %6")
+            .arg(violation.leg)
+            .arg(violation.other_leg)
+            .arg(value, name, bound, excess);
     }
     return QCoreApplication::translate("stewart", "Leg %1: %2").arg(violation.leg).arg(text);
 }

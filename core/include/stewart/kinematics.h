@@ -12,9 +12,11 @@
 namespace stewart {
 
 //! Which limit a leg violates. Names (`limitName`) are those of the design file's `limits` keys.
-enum class LimitKind { LegLengthMin, LegLengthMax, BaseJointAngle, PlatformJointAngle };
+//! LegInterference: two legs (segments from joint centre to joint centre) closer than limits.leg_diameter.
+enum class LimitKind { LegLengthMin, LegLengthMax, BaseJointAngle, PlatformJointAngle, LegInterference };
 
-//! `leg_length_min`, `leg_length_max`, `joint_angle_max` (base) or `joint_angle_max` (platform).
+//! `leg_length_min`, `leg_length_max`, `joint_angle_max` (base), `joint_angle_max` (platform) or
+//! `leg_diameter`.
 std::string_view limitName(LimitKind kind);
 //! `base` / `platform` for joint angle limits, empty otherwise.
 std::string_view limitSide(LimitKind kind);
@@ -23,8 +25,9 @@ std::string_view limitSide(LimitKind kind);
 struct Violation {
     int leg = 0;        //!< leg number 1..6 (the study's numbering)
     LimitKind kind{};   //!< which limit
-    double value = 0.0; //!< the leg length [m] or joint angle [rad]
+    double value = 0.0; //!< the leg length [m], joint angle [rad] or, for interference, the legs' distance [m]
     double bound = 0.0; //!< the limit it crosses [m or rad]
+    int other_leg = 0;  //!< LegInterference: the second leg (leg < other_leg); 0 otherwise
 };
 
 //! State of the six legs at one pose.
@@ -51,7 +54,8 @@ void legVectors(const Design& design, const Matrix3& R, const Vector3& t, LegSta
 //! Leg lengths only [m].
 Vector6 legLengths(const Design& design, const Pose& pose);
 
-//! Append every limit `legs` violates to `out` (legs in order 1..6; per leg: min, max, base, platform).
+//! Append every limit `legs` violates to `out` (legs in order 1..6; per leg: min, max, base, platform),
+//! then, when limits.leg_diameter > 0, every pair of legs closer than it (pairs in order (1,2), (1,3), ...).
 void collectViolations(const Design& design, const LegState& legs, std::vector<Violation>& out);
 
 //! Number of limits violated (no allocation); 0 means reachable.

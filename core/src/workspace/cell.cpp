@@ -125,6 +125,9 @@ ReasonMask limitReasons(const Design& design, const Pose& pose, const Matrix3& R
         case LimitKind::PlatformJointAngle:
             mask |= kJointAngle;
             break;
+        case LimitKind::LegInterference:
+            mask |= kLegInterference; // also found by evaluateCommon for every cell
+            break;
         }
     }
     return mask;
