@@ -43,7 +43,8 @@ QDockWidget* makeDock(const QString& title, const QString& objectName, QWidget* 
         area->setWidget(content);
         area->setWidgetResizable(true);
         area->setFrameShape(QFrame::NoFrame);
-        area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+        // A dock made narrower than its content scrolls rather than cutting the content off.
+        area->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
         // Never narrower than the content, so no spin box is cut at the right edge.
         if (scroll == Scroll::VerticalNoClip)
             area->setMinimumWidth(content->minimumSizeHint().width() +
