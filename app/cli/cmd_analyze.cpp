@@ -83,9 +83,9 @@ int run(const Arguments& args, std::ostream& out, std::ostream& err) {
     for (const auto& v : violations) {
         status = kExitInvalid;
         if (v.kind == LimitKind::LegInterference) {
-            err << args.positional.front() << ": --pose: not reachable: legs " << v.leg << " and " << v.other_leg
-                << " are " << std::setprecision(10) << v.value << " m apart, closer than limits.leg_diameter "
-                << v.bound << " m\n";
+            err << args.positional.front() << ": --pose: not reachable: legs " << v.leg << " and "
+                << v.other_leg << " are " << std::setprecision(10) << v.value
+                << " m apart, closer than limits.leg_diameter " << v.bound << " m\n";
             continue;
         }
         err << args.positional.front() << ": --pose: not reachable: leg " << v.leg << " " << limitName(v.kind)
@@ -111,7 +111,9 @@ const CommandRegistration registration{Command{
     "det_weighted_jacobian (|det J'|), singular_values (of J'), condition_number_2 (σmax/σmin of J'),\n"
     "condition_number_frobenius (‖J'‖F ‖J'⁻¹‖F), singular, reachable, violations [{leg, limit, joint, "
     "value,\n"
-    "bound, excess}]. A value that does not exist (κ at a singular pose) is null.\n\n"
+    "bound, excess}] (limit leg_diameter: two legs closer than limits.leg_diameter, with other_leg and "
+    "value\n"
+    "their distance [m]). A value that does not exist (κ at a singular pose) is null.\n\n"
     "exit status: 0 reachable, non-singular pose; 2 bad usage; 3 invalid design file or --pose, or a pose "
     "that\n"
     "is not reachable or singular (the analysis is still printed; stderr names each violated limit).\n",

@@ -143,40 +143,6 @@ private slots:
         QVERIFY(std::abs(limitMargin(d, legs) - std::min(others, (c - 0.01) / 0.01)) < 1e-15);
     }
 
-private:
-    static std::optional<ReasonMask> checkSigns(const Design& d, const Pose& pose) {
-        const WorkspaceGrid g = *sampleWorkspaceGrid(d, pose).value;
-        CellWorkspace ws;
-        prepareDesign(d, ws);
-        ReasonMask seen = 0;
-        std::int64_t reachable = 0, compared = 0, total = 0;
-        for (int k = 0; k < g.counts[2]; ++k)
-            for (int j = 0; j < g.counts[1]; ++j)
-                for (int i = 0; i < g.counts[0]; ++i) {
-                    Pose p = pose;
-                    const Vector3 t = g.position(i, j, k);
-                    p.x = t.x(), p.y = t.y(), p.z = t.z();
-                    const ReasonMask mask = evaluateReachability(d, p, ws);
-                    const float m = g.margin[g.index(i, j, k)];
-                    reachable += m >= 0.0f;
-                    ++total;
-                    seen |= mask;
-                    if (std::abs(m) < 1e-6f)
-                        continue; // on a limit: float rounding may take either side
-                    ++compared;
-                    if ((m > 0.0f) != reachableByLimits(mask)) {
-                        qWarning("node %d %d %d: margin %g, reasons %d", i, j, k, double(m), int(mask));
-                        return std::nullopt;
-                    }
-                }
-        if (reachable != g.reachable_nodes || compared < total * 99 / 100) {
-            qWarning("reachable %lld of %lld, compared %lld of %lld", (long long)reachable,
-                     (long long)g.reachable_nodes, (long long)compared, (long long)total);
-            return std::nullopt;
-        }
-        return seen;
-    }
-
     void marginHasThreeFoldSymmetry() {
         // A turn of 120° about z maps the symmetric layout onto itself (legs renumbered), so the margin at
         // the home orientation is the same at t and Rz(120°) t.
@@ -220,6 +186,40 @@ private:
         const auto cancelled = sampleWorkspaceGrid(d, d.homePose(), {}, stop.get_token());
         QVERIFY(cancelled.ok());
         QVERIFY(cancelled.value->cancelled);
+    }
+
+private:
+    static std::optional<ReasonMask> checkSigns(const Design& d, const Pose& pose) {
+        const WorkspaceGrid g = *sampleWorkspaceGrid(d, pose).value;
+        CellWorkspace ws;
+        prepareDesign(d, ws);
+        ReasonMask seen = 0;
+        std::int64_t reachable = 0, compared = 0, total = 0;
+        for (int k = 0; k < g.counts[2]; ++k)
+            for (int j = 0; j < g.counts[1]; ++j)
+                for (int i = 0; i < g.counts[0]; ++i) {
+                    Pose p = pose;
+                    const Vector3 t = g.position(i, j, k);
+                    p.x = t.x(), p.y = t.y(), p.z = t.z();
+                    const ReasonMask mask = evaluateReachability(d, p, ws);
+                    const float m = g.margin[g.index(i, j, k)];
+                    reachable += m >= 0.0f;
+                    ++total;
+                    seen |= mask;
+                    if (std::abs(m) < 1e-6f)
+                        continue; // on a limit: float rounding may take either side
+                    ++compared;
+                    if ((m > 0.0f) != reachableByLimits(mask)) {
+                        qWarning("node %d %d %d: margin %g, reasons %d", i, j, k, double(m), int(mask));
+                        return std::nullopt;
+                    }
+                }
+        if (reachable != g.reachable_nodes || compared < total * 99 / 100) {
+            qWarning("reachable %lld of %lld, compared %lld of %lld", (long long)reachable,
+                     (long long)g.reachable_nodes, (long long)compared, (long long)total);
+            return std::nullopt;
+        }
+        return seen;
     }
 };
 

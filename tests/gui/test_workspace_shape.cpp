@@ -68,6 +68,7 @@ private slots:
         const int before = c.computations();
         doc.setPoseCoordinate(0, 0.01);
         doc.setPoseCoordinate(2, -0.005);
+        QVERIFY(!c.isRunning()); // a computation would have started at once
         QTest::qWait(100);
         QCOMPARE(c.computations(), before);
         QCOMPARE(c.grid(), kept);
@@ -131,15 +132,34 @@ private slots:
         QVERIFY(settle(c));
         QVERIFY(QTest::qWaitFor([&] { return !c.isRunning() && c.grid()->pose.rz == 0.05; }, 20000));
         QTest::qWait(50);
-        QVERIFY2(c.computations() <= 3, qPrintable(QString::number(c.computations())));
+        // The first request and the newest one; the eight in between were never started.
+        QCOMPARE(c.computations(), 2);
         QCOMPARE(c.grid()->reachable_nodes, direct(doc.design(), doc.pose(), 64).reachable_nodes);
         // Hiding stops and clears the summary; showing again needs no new computation.
         const int done = c.computations();
         c.setDisplay(WorkspaceDisplay::Hidden);
         QVERIFY(c.summary().isEmpty());
         c.setDisplay(WorkspaceDisplay::Points);
+        QVERIFY(!c.isRunning());
         QTest::qWait(50);
         QCOMPARE(c.computations(), done);
+    }
+
+    void hidingDuringAComputationDoesNotLeaveAStaleGrid() {
+        DesignDocument doc;
+        WorkspaceShapeController c(&doc);
+        c.setResolution(64);
+        c.setDisplay(WorkspaceDisplay::Surface);
+        QVERIFY(settle(c));
+        // Turn, and hide before the new grid is in: it is dropped. Shown again, the grid is recomputed for
+        // the new orientation rather than the old one shown.
+        doc.setPoseCoordinate(5, 0.04);
+        QVERIFY(c.isRunning());
+        c.setDisplay(WorkspaceDisplay::Hidden);
+        c.setDisplay(WorkspaceDisplay::Points);
+        QVERIFY(
+            QTest::qWaitFor([&] { return !c.isRunning() && c.grid() && c.grid()->pose.rz == 0.04; }, 20000));
+        QCOMPARE(c.grid()->reachable_nodes, direct(doc.design(), doc.pose(), 64).reachable_nodes);
     }
 
     void mainWindowMenuAndStatus() {

@@ -172,7 +172,10 @@ int runStewartDesigner(int argc, char** argv) {
         window.show();
         if (measure)
             return runMeasurements(window, sinceStart);
-        waitForWorkspace(window, 20000);
+        if (!waitForWorkspace(window, 60000))
+            std::fprintf(stderr,
+                         "stewart-designer: the workspace was not computed within 60 s; the screenshot "
+                         "shows the 3D view without it\n");
         waitForFrame(window, 20000);
         QCoreApplication::processEvents();
         const QImage image = window.grabWindowImage();

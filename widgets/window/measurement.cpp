@@ -101,9 +101,8 @@ bool waitForWorkspace(MainWindow& window, int timeout_ms) {
     WorkspaceShapeController* shape = window.workspaceShape();
     QElapsedTimer timer;
     timer.start();
-    while (
-        shape->display() != WorkspaceDisplay::Hidden &&
-        (shape->isRunning() || shape->summary().isEmpty() || (!shape->grid() && shape->problems().empty()))) {
+    while (shape->display() != WorkspaceDisplay::Hidden &&
+           (shape->isRunning() || (!shape->grid() && shape->problems().empty()))) {
         if (timer.elapsed() > timeout_ms)
             return false;
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);

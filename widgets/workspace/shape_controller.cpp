@@ -5,6 +5,8 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
+#include <exception>
+#include <string>
 
 namespace stewart::widgets {
 
@@ -59,6 +61,8 @@ void WorkspaceShapeController::setDisplay(WorkspaceDisplay display) {
     if (display == WorkspaceDisplay::Hidden) {
         m_stop.request_stop();
         m_pending = false;
+        if (m_running)
+            m_stale = true; // its result will be dropped: the grid kept is not the current one
     } else if (m_stale || !m_grid) {
         request();
     }
@@ -103,7 +107,14 @@ void WorkspaceShapeController::start() {
     m_orientation = r.pose;
     workspace::WorkerPool* pool = m_pool.get();
     m_watcher.setFuture(QtConcurrent::run([r = std::move(r), token = m_stop.get_token(), pool] {
-        return computeGrid(r.design, r.pose, r.resolution, token, pool);
+        // Nothing may escape into the GUI thread's slot (QFuture::result rethrows): problems instead.
+        try {
+            return computeGrid(r.design, r.pose, r.resolution, token, pool);
+        } catch (const std::exception& e) {
+            Result<workspace::WorkspaceGrid> failed;
+            failed.problems.push_back(Problem{"", "workspace", std::string("not computed: ") + e.what()});
+            return failed;
+        }
     }));
     emit summaryChanged();
 }
@@ -112,7 +123,10 @@ void WorkspaceShapeController::finished() {
     m_running = false;
     ++m_computations;
     Result<workspace::WorkspaceGrid> r = m_watcher.result();
-    if (m_display != WorkspaceDisplay::Hidden && !(r.ok() && r.value->cancelled)) {
+    const bool used = m_display != WorkspaceDisplay::Hidden && !(r.ok() && r.value->cancelled);
+    if (!used)
+        m_stale = true; // the grid on show (if any) is not that of the request just dropped
+    if (used) {
         if (r.ok()) {
             m_grid = std::make_shared<const workspace::WorkspaceGrid>(std::move(*r.value));
             m_problems.clear();

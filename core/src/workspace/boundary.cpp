@@ -64,6 +64,12 @@ Result<WorkspaceGrid> sampleWorkspaceGrid(const Design& design, const Pose& pose
     double longest = 0.0;
     for (int k = 0; k < 3; ++k)
         longest = std::max(longest, box.maximum[k] - box.minimum[k]);
+    if (!(longest > 0.0) || !std::isfinite(longest)) {
+        r.problems.push_back(Problem{"", "pose",
+                                     "the workspace at this orientation has no extent (box edge " +
+                                         formatValue(longest) + " m)"});
+        return r;
+    }
     // resolution nodes along the longest edge, one of them outside the box on either side.
     g.spacing = longest / (options.resolution - 3);
     for (int k = 0; k < 3; ++k) {

@@ -79,7 +79,8 @@ Reason primaryReason(ReasonMask mask) {
 }
 
 CellWorkspace::CellWorkspace() {
-    violations.reserve(4 * kLegCount); // at most four limits per leg: no allocation per cell
+    // At most four limits per leg and one per pair of legs (interference): no allocation per cell.
+    violations.reserve(4 * kLegCount + kLegCount * (kLegCount - 1) / 2);
 }
 
 void prepareDesign(const Design& design, CellWorkspace& ws) {
@@ -151,8 +152,14 @@ ReasonMask evaluateCommon(const Design& design, const Pose& pose, CellWorkspace&
         mask |= kSingular;
     if (need_clearance || design.limits.leg_diameter > 0.0) {
         ws.leg_clearance = legClearance(design, e.legs).distance;
-        if (ws.leg_clearance < design.limits.leg_diameter)
+        if (ws.leg_clearance < design.limits.leg_diameter) {
             mask |= kLegInterference;
+            if (ws.violations.empty()) { // screened as reachable above: count as evaluatePose does
+                inverseKinematics(design, pose, e.legs);
+                collectViolations(design, e.legs, ws.violations);
+                e.violation_count = static_cast<int>(ws.violations.size());
+            }
+        }
     }
     return mask;
 }

@@ -35,15 +35,17 @@ public:
     [[nodiscard]] WorkspaceDisplay display() const { return m_display; }
     //! Grid nodes along the longest edge of the workspace box (4 .. workspace::kMaxGridResolution).
     [[nodiscard]] int resolution() const { return m_resolution; }
-    //! The grid on show; null before the first one, while Hidden, or when the latest request had problems.
+    //! The latest grid computed; null before the first one or when the latest request had problems. It is
+    //! kept while the display is Hidden, so showing it again needs no computation when nothing changed.
     [[nodiscard]] std::shared_ptr<const workspace::WorkspaceGrid> grid() const { return m_grid; }
     //! Why the latest request made no grid (an unreachable orientation, ...); empty otherwise.
     [[nodiscard]] const Problems& problems() const { return m_problems; }
     [[nodiscard]] bool isRunning() const { return m_running; }
     //! Computations finished so far (for tests: a pure position change starts none).
     [[nodiscard]] int computations() const { return m_computations; }
-    //! One line for the status bar: what is shown ("Workspace at rx = … : 9 434 reachable nodes, ≈ 421 cm³,
-    //! grid 48 × 48 × 39 at 3.5 mm"), "Workspace: computing…", or why there is none. Empty when Hidden.
+    //! One line for the status bar: what is shown ("Workspace at rx 0.00 deg, ry 0.00 deg, rz 0.00 deg: 9434
+    //! reachable nodes, ≈ 421 cm³ (grid 48 × 48 × 39, spacing 3.55 mm)"), "Workspace: computing…", or why
+    //! there is none ("Workspace not drawn: pose: …"). Empty when Hidden.
     [[nodiscard]] QString summary() const;
 
 public slots:
