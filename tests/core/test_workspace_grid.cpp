@@ -2,11 +2,12 @@
 //! closed form on the spherical-shell design at every node, its sign against the core's reachability test
 //! (lengths, joint angles, interference) on the shipped design, the three-fold symmetry of the margin, a
 //! grid that closes (every outer node outside), the node volume against the exact volume, problems and
-//! cancellation.
+//! cancellation, and agreement with the sampled volume of reachable.h on the shipped design.
 
 #include "stewart/workspace/boundary.h"
 #include "stewart/workspace/cell.h"
 #include "stewart/workspace/interference.h"
+#include "stewart/workspace/reachable.h"
 #include "workspace_designs.h"
 
 #include <QtTest/QtTest>
@@ -87,6 +88,24 @@ private slots:
                 QVERIFY2(error < 0.01 * exact,
                          qPrintable(QString("%1 vs %2").arg(g.nodeVolume()).arg(exact)));
         }
+    }
+
+    void agreesWithTheSampledVolumeOnTheShippedDesign() {
+        // Two independent estimates of the shipped design's constant-orientation workspace: the node count
+        // of the grid and the randomised-QMC volume of reachable.h (423.5 ± 2.8 cm³ at 1 %).
+        const Design d = tabletopDesign();
+        WorkspaceOptions o;
+        o.pose = d.homePose();
+        o.tolerance = 0.005;
+        const WorkspaceVolume v = *reachableWorkspace(d, o).value;
+        WorkspaceGridOptions g;
+        g.resolution = 96;
+        const WorkspaceGrid grid = *sampleWorkspaceGrid(d, d.homePose(), g).value;
+        QVERIFY2(std::abs(grid.nodeVolume() - v.volume) < 0.01 * v.volume + 3.0 * v.volume_error,
+                 qPrintable(QString("grid %1 vs sampled %2 ± %3")
+                                .arg(grid.nodeVolume())
+                                .arg(v.volume)
+                                .arg(v.volume_error)));
     }
 
     void gridCloses() {
