@@ -2,8 +2,8 @@
 // nothing).
 //
 //   xvfb-run -a -s "-screen 0 1600x1000x24" env LIBGL_ALWAYS_SOFTWARE=1
-//       build/render/tests/render/stewart-render-bench [--mode interactive|offscreen] [--frames N] [--size
-//       WxH]
+//       build/render/tests/render/stewart-render-bench [--mode interactive|offscreen|offscreen-window]
+//       [--frames N] [--size WxH]
 //       [--save last-frame.png]   (one command line)
 //
 // Per frame: a new pose (a sweep of x, z and rz), inverse kinematics, showState (scene update), then
@@ -70,13 +70,17 @@ int main(int argc, char** argv) {
             ++i;
         } else {
             std::fprintf(stderr,
-                         "usage: %s [--mode interactive|offscreen] [--frames N] [--size WxH] [--save PNG]\n",
+                         "usage: %s [--mode interactive|offscreen|offscreen-window] [--frames N] [--size "
+                         "WxH] [--save PNG]\n",
                          argv[0]);
             return 2;
         }
     }
-    const RenderMode wanted = mode_name == "offscreen" ? RenderMode::Offscreen : RenderMode::Interactive;
-    if (wanted == RenderMode::Offscreen) {
+    // offscreen-window: the off-screen view painted into a window of the xcb platform (what a desktop
+    // without hardware OpenGL could use instead of the bridge); timed through repaint() like interactive.
+    const bool in_window = mode_name != "offscreen";
+    const RenderMode wanted = mode_name == "interactive" ? RenderMode::Interactive : RenderMode::Offscreen;
+    if (!in_window) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     prepareOpenGLDefaults();
@@ -127,7 +131,7 @@ int main(int argc, char** argv) {
         }
         view->showState(design, legs, violated);
         const double updated = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
-        if (wanted == RenderMode::Interactive) {
+        if (in_window) {
             view->repaint();
         } else {
             (void)view->renderImage();

@@ -49,7 +49,19 @@ class TestBridgeWidget : public QObject {
 private slots:
     void initTestCase() {
         QCOMPARE(QGuiApplication::platformName(), QStringLiteral("xcb"));
+        // CTest sets LIBGL_ALWAYS_SOFTWARE=1: on llvmpipe the automatic choice is the faster off-screen
+        // path, and asking for the OpenGL widget still gets it.
+        const RenderSupport automatic = detectRenderSupport();
+        QCOMPARE(automatic.mode, RenderMode::Offscreen);
+        QVERIFY2(automatic.reason.contains(QStringLiteral("software-rendered (llvmpipe")),
+                 qPrintable(automatic.reason));
+        qputenv("STEWART_RENDER_MODE", "interactive");
         QCOMPARE(detectRenderMode(), RenderMode::Interactive);
+        qunsetenv("STEWART_RENDER_MODE");
+        QVERIFY(isSoftwareRenderer(QStringLiteral("llvmpipe (LLVM 15.0.6, 256 bits)")));
+        QVERIFY(!isSoftwareRenderer(QStringLiteral("NVIDIA GeForce RTX 3060/PCIe/SSE2")));
+        QVERIFY(
+            !isSoftwareRenderer(QStringLiteral("AMD Radeon RX 6600 (navy_flounder, LLVM 15.0.6, DRM 3.49)")));
     }
 
     void rendersLikeTheOffscreenPathAndSurvivesReparenting() {

@@ -1,7 +1,8 @@
 #pragma once
-//! The 3D view for Qt platforms without OpenGL widgets (`offscreen`, `minimal`): VTK renders the scene into
-//! an off-screen render window of its own (GLX, so an X server is still needed: Debian's VTK has neither EGL
-//! nor OSMesa), the image is read back and painted as a QImage. Mouse and wheel events still reach VTK's
+//! The 3D view for Qt platforms without OpenGL widgets (`offscreen`, `minimal`), and the faster one where
+//! OpenGL is software-rendered (llvmpipe; see render_mode.cpp and docs/rendering.md): VTK renders the scene
+//! into an off-screen render window of its own (GLX, so an X server is still needed: Debian's VTK has neither
+//! EGL nor OSMesa), the image is read back and painted as a QImage. Mouse and wheel events still reach VTK's
 //! interactor, so rotating and zooming work.
 
 #include "scene_view.h"
@@ -15,6 +16,11 @@ class vtkRenderWindow;
 namespace stewart::widgets {
 
 class InteractorAdapter;
+
+//! The GL_RENDERER of an off-screen VTK render window on the process's X connection ("llvmpipe (LLVM 15.0.6,
+//! 256 bits)"), asked once and remembered; empty when it cannot be told. Touches neither Qt's OpenGL state
+//! nor any window on screen. Call only when an X display opens (canOpenXDisplay).
+QString offscreenRendererName();
 
 class OffscreenPlatformView final : public ScenePlatformView {
     Q_OBJECT

@@ -12,6 +12,13 @@
 
 namespace stewart::widgets {
 
+bool isSoftwareRenderer(const QString& renderer) {
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer", "SwiftShader"})
+        if (renderer.contains(QLatin1String(name), Qt::CaseInsensitive))
+            return true;
+    return false;
+}
+
 namespace {
 
 // Qt platforms that cannot host a QOpenGLWidget (Qt 6.4's offscreen crashes inside Qt, see docs/qt6-vtk.md).
@@ -49,7 +56,22 @@ RenderSupport support(std::optional<RenderMode> requested) {
                 QStringLiteral("Qt platform \"%1\" could not create an OpenGL context; rendering off screen")
                     .arg(platform)};
     }
-    return {RenderMode::Interactive, QStringLiteral("OpenGL on Qt platform \"%1\"").arg(platform)};
+    if (requested)
+        return {RenderMode::Interactive,
+                QStringLiteral("OpenGL widget requested on Qt platform \"%1\"").arg(platform)};
+    // Asked of VTK's own off-screen window, not through a Qt context made current on a QOffscreenSurface:
+    // that probe left the later QOpenGLWidget rendering out of step with repaint() here.
+    const QString renderer = offscreenRendererName();
+    if (isSoftwareRenderer(renderer)) {
+        // Measured with stewart-render-bench (docs/rendering.md): on llvmpipe Qt's composition of a
+        // QOpenGLWidget costs more than VTK's render; the off-screen view painted as an image is 4x faster.
+        return {RenderMode::Offscreen,
+                QStringLiteral("OpenGL is software-rendered (%1): the off-screen path is faster; "
+                               "STEWART_RENDER_MODE=interactive uses the OpenGL widget")
+                    .arg(renderer)};
+    }
+    return {RenderMode::Interactive, QStringLiteral("OpenGL (%1) on Qt platform \"%2\"")
+                                         .arg(renderer.isEmpty() ? QStringLiteral("?") : renderer, platform)};
 }
 
 std::optional<RenderMode> requestedByEnvironment() {

@@ -1,6 +1,7 @@
 #pragma once
 //! The 3D view of plates and legs. `createPlatformView` picks how to show the VTK scene:
-//!   - a GL-capable Qt platform with an X server: the interactive Qt6 OpenGL bridge widget;
+//!   - a GL-capable Qt platform with an X server and hardware OpenGL: the interactive Qt6 OpenGL bridge
+//!     widget (with software OpenGL, llvmpipe, the off-screen view below, which is faster there);
 //!   - Qt's `offscreen` platform (CI, --screenshot) with an X server: the same scene rendered off screen by
 //!   VTK
 //!     and shown as an image (mouse still rotates/zooms via the interactor);
@@ -81,14 +82,18 @@ struct RenderSupport {
     QString reason;
 };
 
-//! What this process can do: Interactive when the Qt platform supports OpenGL and an X display opens,
-//! Offscreen when only the X display opens (e.g. QT_QPA_PLATFORM=offscreen under Xvfb), else Unavailable.
+//! What this process can do: Interactive when the Qt platform supports OpenGL in hardware and an X display
+//! opens; Offscreen when only the X display opens (e.g. QT_QPA_PLATFORM=offscreen under Xvfb) or when OpenGL
+//! is software-rendered (llvmpipe: there the off-screen view draws a frame about 4x faster than the OpenGL
+//! widget, whose composition by Qt dominates); else Unavailable.
 //! STEWART_RENDER_MODE=interactive|offscreen|unavailable overrides (for tests), but never into a mode that
 //! would crash: without an X display the result is Unavailable, and on Qt's offscreen/minimal platforms
 //! Interactive becomes Offscreen. Needs a QGuiApplication.
 RenderMode detectRenderMode();
 //! detectRenderMode() with its reason.
 RenderSupport detectRenderSupport();
+//! True for the GL_RENDERER strings of software rasterisers (llvmpipe, softpipe, swrast, SwiftShader).
+bool isSoftwareRenderer(const QString& renderer);
 //! "interactive", "offscreen" or "unavailable".
 QString renderModeName(RenderMode mode);
 
