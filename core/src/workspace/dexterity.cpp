@@ -92,12 +92,11 @@ RatioEstimate gciEstimate(const std::vector<Acc>& total) {
 Result<DexterityResult> dexterity(const Design& design, const DexterityOptions& options, std::stop_token stop,
                                   WorkerPool* pool) {
     Result<DexterityResult> r;
-    r.problems = validate(design);
+    r.problems = detail::samplingProblems(design, options.pose, options.tolerance, options.replicas,
+                                          options.min_samples, options.max_samples);
     auto problem = [&](const std::string& path, const std::string& message) {
         r.problems.push_back(Problem{"", path, message});
     };
-    detail::checkSamplingOptions(options.pose, options.tolerance, options.replicas, options.min_samples,
-                                 options.max_samples, r.problems);
     for (int k = 0; k < 6; ++k)
         if (!(options.half_ranges[k] >= 0.0) || !std::isfinite(options.half_ranges[k]))
             problem("region", std::string(kPoseCoordinateNames[static_cast<size_t>(k)]) +

@@ -239,12 +239,11 @@ CoordinateBox findWorkspaceBox(const Design& design, WorkspaceKind kind, const P
 Result<WorkspaceVolume> reachableWorkspace(const Design& design, const WorkspaceOptions& options,
                                            std::stop_token stop, WorkerPool* pool) {
     Result<WorkspaceVolume> r;
-    r.problems = validate(design);
+    r.problems = detail::samplingProblems(design, options.pose, options.tolerance, options.replicas,
+                                          options.min_samples, options.max_samples);
     auto problem = [&](const std::string& path, const std::string& message) {
         r.problems.push_back(Problem{"", path, message});
     };
-    detail::checkSamplingOptions(options.pose, options.tolerance, options.replicas, options.min_samples,
-                                 options.max_samples, r.problems);
     if (options.face_resolution < 2)
         problem("face_resolution", "must be at least 2, got " + std::to_string(options.face_resolution));
     if (!r.problems.empty())

@@ -14,8 +14,9 @@ Workers::Workers(const Design& design, WorkerPool* given, int threads) : pool(gi
         prepareDesign(design, ws);
 }
 
-void checkSamplingOptions(const Pose& pose, double tolerance, int replicas, std::int64_t min_samples,
-                          std::int64_t max_samples, Problems& out) {
+Problems samplingProblems(const Design& design, const Pose& pose, double tolerance, int replicas,
+                          std::int64_t min_samples, std::int64_t max_samples) {
+    Problems out = validate(design);
     auto problem = [&](const char* path, const std::string& message) {
         out.push_back(Problem{"", path, message});
     };
@@ -28,6 +29,7 @@ void checkSamplingOptions(const Pose& pose, double tolerance, int replicas, std:
     if (min_samples < replicas || max_samples < min_samples)
         problem("samples", "need replicas <= min_samples <= max_samples, got " + std::to_string(replicas) +
                                ", " + std::to_string(min_samples) + ", " + std::to_string(max_samples));
+    return out;
 }
 
 } // namespace stewart::workspace::detail

@@ -23,10 +23,10 @@ struct Workers {
     std::vector<CellWorkspace> workspaces;
 };
 
-//! The checks every sampled integral makes of its options, appended to `out`: a finite pose, tolerance ≥ 0,
-//! at least two replicas, replicas ≤ min_samples ≤ max_samples.
-void checkSamplingOptions(const Pose& pose, double tolerance, int replicas, std::int64_t min_samples,
-                          std::int64_t max_samples, Problems& out);
+//! The checks every sampled integral makes: the design's (validate), then a finite pose, tolerance ≥ 0, at
+//! least two replicas, replicas ≤ min_samples ≤ max_samples.
+Problems samplingProblems(const Design& design, const Pose& pose, double tolerance, int replicas,
+                          std::int64_t min_samples, std::int64_t max_samples);
 
 inline constexpr std::int64_t kChunk = 256;
 
