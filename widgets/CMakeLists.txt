@@ -10,6 +10,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingUI InteractionStyle
   FiltersSources FiltersCore FiltersGeneral RenderingAnnotation RenderingFreeType IOImage)
 find_package(X11 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS GLX)
 
 add_library(stewart_widgets STATIC)
 add_library(Stewart::widgets ALIAS stewart_widgets)
@@ -18,7 +19,7 @@ target_include_directories(stewart_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(stewart_widgets
   PUBLIC Stewart::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
          Qt6::Svg Qt6::PrintSupport Qt6::Charts
-  PRIVATE ${VTK_LIBRARIES} X11::X11)
+  PRIVATE ${VTK_LIBRARIES} X11::X11 OpenGL::GLX)
 stewart_set_warnings(stewart_widgets)
 foreach(part render document panels window heatmap workspace)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${part}/sources.cmake OPTIONAL)

@@ -49,12 +49,16 @@ class TestBridgeWidget : public QObject {
 private slots:
     void initTestCase() {
         QCOMPARE(QGuiApplication::platformName(), QStringLiteral("xcb"));
-        // CTest sets LIBGL_ALWAYS_SOFTWARE=1: on llvmpipe the automatic choice is the faster off-screen
-        // path, and asking for the OpenGL widget still gets it.
+        // CTest sets LIBGL_ALWAYS_SOFTWARE=1: on a software rasteriser (llvmpipe, or softpipe on a Mesa
+        // without LLVM) the automatic choice is the faster off-screen path, and asking for the OpenGL widget
+        // still gets it. (The hardware branch cannot run here.)
         const RenderSupport automatic = detectRenderSupport();
         QCOMPARE(automatic.mode, RenderMode::Offscreen);
-        QVERIFY2(automatic.reason.contains(QStringLiteral("software-rendered (llvmpipe")),
+        QVERIFY2(automatic.reason.contains(QStringLiteral("software-rendered (")),
                  qPrintable(automatic.reason));
+        std::unique_ptr<PlatformView> chosen(createPlatformView(nullptr));
+        QCOMPARE(chosen->renderMode(), RenderMode::Offscreen);
+        QCOMPARE(chosen->renderReason(), automatic.reason);
         qputenv("STEWART_RENDER_MODE", "interactive");
         QCOMPARE(detectRenderMode(), RenderMode::Interactive);
         qunsetenv("STEWART_RENDER_MODE");

@@ -17,27 +17,6 @@
 
 namespace stewart::widgets {
 
-QString offscreenRendererName() {
-    static const QString name = [] {
-        vtkSmartPointer<vtkRenderWindow> window = vtkSmartPointer<vtkRenderWindow>::New();
-        if (void* display = sharedXDisplay())
-            window->SetDisplayId(display);
-        window->SetOffScreenRendering(1);
-        window->SetSize(8, 8);
-        window->Start(); // creates the GL context (no renderer: nothing is drawn)
-        // "OpenGL vendor string: ...\nOpenGL renderer string: ...\n..."
-        const QString report = QString::fromLatin1(window->ReportCapabilities());
-        window->Finalize();
-        const QString key = QStringLiteral("OpenGL renderer string:");
-        const qsizetype at = report.indexOf(key);
-        if (at < 0)
-            return QString();
-        const qsizetype end = report.indexOf(QLatin1Char('\n'), at);
-        return report.mid(at + key.size(), end < 0 ? -1 : end - at - key.size()).trimmed();
-    }();
-    return name;
-}
-
 OffscreenPlatformView::OffscreenPlatformView(QWidget* parent) : ScenePlatformView(parent) {
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);

@@ -17,11 +17,6 @@ namespace stewart::widgets {
 
 class InteractorAdapter;
 
-//! The GL_RENDERER of an off-screen VTK render window on the process's X connection ("llvmpipe (LLVM 15.0.6,
-//! 256 bits)"), asked once and remembered; empty when it cannot be told. Touches neither Qt's OpenGL state
-//! nor any window on screen. Call only when an X display opens (canOpenXDisplay).
-QString offscreenRendererName();
-
 class OffscreenPlatformView final : public ScenePlatformView {
     Q_OBJECT
 public:

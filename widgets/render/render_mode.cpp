@@ -13,7 +13,8 @@
 namespace stewart::widgets {
 
 bool isSoftwareRenderer(const QString& renderer) {
-    for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer", "SwiftShader"})
+    for (const char* name :
+         {"llvmpipe", "softpipe", "swrast", "Software Rasterizer", "SwiftShader", "Basic Render Driver"})
         if (renderer.contains(QLatin1String(name), Qt::CaseInsensitive))
             return true;
     return false;
@@ -59,9 +60,9 @@ RenderSupport support(std::optional<RenderMode> requested) {
     if (requested)
         return {RenderMode::Interactive,
                 QStringLiteral("OpenGL widget requested on Qt platform \"%1\"").arg(platform)};
-    // Asked of VTK's own off-screen window, not through a Qt context made current on a QOffscreenSurface:
-    // that probe left the later QOpenGLWidget rendering out of step with repaint() here.
-    const QString renderer = offscreenRendererName();
+    // Asked through raw GLX (x_display.cpp): neither VTK nor GLEW is initialised by the probe, so an EGL
+    // context of Qt's still works for the bridge afterwards. Asked once per process.
+    static const QString renderer = QString::fromStdString(glxRendererName());
     if (isSoftwareRenderer(renderer)) {
         // Measured with stewart-render-bench (docs/rendering.md): on llvmpipe Qt's composition of a
         // QOpenGLWidget costs more than VTK's render; the off-screen view painted as an image is 4x faster.
@@ -115,21 +116,31 @@ RenderMode detectRenderMode() {
     return detectRenderSupport().mode;
 }
 
-PlatformView* createPlatformView(QWidget* parent, RenderMode mode) {
-    const RenderSupport s = support(mode);
+namespace {
+PlatformView* viewFor(const RenderSupport& s, QWidget* parent) {
+    PlatformView* view = nullptr;
     switch (s.mode) {
     case RenderMode::Interactive:
-        return new InteractivePlatformView(parent);
+        view = new InteractivePlatformView(parent);
+        break;
     case RenderMode::Offscreen:
-        return new OffscreenPlatformView(parent);
+        view = new OffscreenPlatformView(parent);
+        break;
     case RenderMode::Unavailable:
+        view = new UnavailableView(s.reason, parent);
         break;
     }
-    return new UnavailableView(s.reason, parent);
+    view->setRenderReason(s.reason);
+    return view;
+}
+} // namespace
+
+PlatformView* createPlatformView(QWidget* parent, RenderMode mode) {
+    return viewFor(support(mode), parent);
 }
 
 PlatformView* createPlatformView(QWidget* parent) {
-    return createPlatformView(parent, detectRenderMode());
+    return viewFor(detectRenderSupport(), parent);
 }
 
 void prepareOpenGLDefaults() {

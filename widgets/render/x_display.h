@@ -16,4 +16,11 @@ bool canOpenXDisplay(std::string& reason);
 //! opening their own: fewer connections, and none of VTK's aborts on a refused one.
 void* sharedXDisplay();
 
+//! GL_RENDERER of a throw-away GLX context on a 1 × 1 pbuffer of the shared connection, e.g. "llvmpipe (LLVM
+//! 15.0.6, 256 bits)"; empty when the display has no usable GLX (never aborts: X errors are caught, and
+//! neither VTK nor GLEW is touched, so an EGL context of Qt's later in the process is unaffected). The
+//! previously current GLX context, if any, is made current again. GUI thread only (Xlib is not initialised
+//! for threads).
+std::string glxRendererName();
+
 } // namespace stewart::widgets

@@ -118,8 +118,7 @@ void MainWindow::createViews() {
 
     m_renderModeLabel = new QLabel(renderModeText(m_view->renderMode()), this);
     m_renderModeLabel->setObjectName(QStringLiteral("renderModeLabel"));
-    if (!m_options.render_mode)
-        m_renderModeLabel->setToolTip(detectRenderSupport().reason); // why this mode
+    m_renderModeLabel->setToolTip(m_view->renderReason()); // why this mode
     statusBar()->addPermanentWidget(m_renderModeLabel);
 
     m_workspace = new WorkspaceShapeController(m_document, this);

@@ -62,6 +62,10 @@ public:
     //! then).
     virtual QImage renderImage() = 0;
     [[nodiscard]] virtual RenderMode renderMode() const = 0;
+    //! Why createPlatformView chose this mode (detectRenderSupport's reason, or the lowering of the mode
+    //! asked for), e.g. "OpenGL is software-rendered (llvmpipe ...): the off-screen path is faster; ...".
+    [[nodiscard]] const QString& renderReason() const { return m_renderReason; }
+    void setRenderReason(const QString& reason) { m_renderReason = reason; }
 
     //! Where `point_in_base` (a point in the base frame B [m]) appears in renderImage(): pixel coordinates
     //! with the origin at the top-left corner, in device pixels. Empty when unavailable or behind the camera.
@@ -73,6 +77,9 @@ public:
 signals:
     //! Emitted after each rendered frame.
     void frameRendered();
+
+private:
+    QString m_renderReason;
 };
 
 //! What this process can do and why.
