@@ -13,6 +13,8 @@
 #include <QLabel>
 #include <QtTest/QtTest>
 
+#include <algorithm>
+
 using namespace stewart;
 using namespace stewart::widgets;
 
@@ -178,6 +180,20 @@ private slots:
         QVERIFY(settle(*window.workspaceShape()));
         QVERIFY(label->isVisible());
         QVERIFY2(label->text().contains(QStringLiteral("reachable nodes")), qPrintable(label->text()));
+        // View > Workspace > Fine grid: 96 nodes along the longest edge, recomputed at once.
+        auto* fine = window.findChild<QAction*>(QStringLiteral("actionWorkspaceFine"));
+        QVERIFY(fine != nullptr);
+        QVERIFY(window.findChild<QAction*>(QStringLiteral("actionWorkspaceNormal"))->isChecked());
+        fine->trigger();
+        QCOMPARE(window.workspaceShape()->resolution(), 96);
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                const auto g = window.workspaceShape()->grid();
+                return !window.workspaceShape()->isRunning() && g &&
+                       std::max({g->counts[0], g->counts[1], g->counts[2]}) == 96;
+            },
+            20000));
+        QVERIFY(label->text().contains(QStringLiteral("96")));
         hidden->trigger();
         QVERIFY(!label->isVisible());
     }

@@ -338,6 +338,39 @@ void MainWindow::createWorkspaceActions(QToolBar* bar) {
                 QSettings().setValue(QStringLiteral("view/workspace"), static_cast<int>(display));
         });
     }
+    // Grid resolution: nodes along the workspace box's longest edge (docs/workspace.md; 26 ms at 48 and
+    // 171 ms at 96 on the shipped design).
+    menu->addSeparator();
+    auto* resolutions = new QActionGroup(this);
+    struct Resolution {
+        QString text;
+        const char* name;
+        int nodes;
+    };
+    const Resolution levels[] = {
+        {tr("&Coarse grid (32 nodes)"), "actionWorkspaceCoarse", 32},
+        {tr("&Normal grid (48 nodes)"), "actionWorkspaceNormal", 48},
+        {tr("&Fine grid (96 nodes)"), "actionWorkspaceFine", 96},
+    };
+    int saved_nodes = m_workspace->resolution();
+    if (m_options.use_settings)
+        saved_nodes = QSettings().value(QStringLiteral("view/workspaceNodes"), saved_nodes).toInt();
+    for (const Resolution& level : levels) {
+        auto* action = menu->addAction(level.text);
+        action->setObjectName(QLatin1String(level.name));
+        action->setStatusTip(
+            tr("Sample the workspace with %1 grid nodes along its longest edge").arg(level.nodes));
+        action->setCheckable(true);
+        resolutions->addAction(action);
+        const int nodes = level.nodes;
+        action->setChecked(nodes == saved_nodes);
+        connect(action, &QAction::triggered, this, [this, nodes] {
+            m_workspace->setResolution(nodes);
+            if (m_options.use_settings)
+                QSettings().setValue(QStringLiteral("view/workspaceNodes"), nodes);
+        });
+    }
+    m_workspace->setResolution(saved_nodes);
     m_workspace->setDisplay(static_cast<WorkspaceDisplay>(saved));
     auto* button = new QToolButton(bar);
     button->setObjectName(QStringLiteral("workspaceButton"));
