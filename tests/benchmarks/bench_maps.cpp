@@ -1,5 +1,6 @@
 // Benchmarks of the workspace module (docs/workspace.md, "Speed"). Not run by ctest:
-//   build/release/tests/benchmarks/stewart-benchmarks --benchmark_filter='Map|Dexterity|Naive|Cell|WorkspaceGrid'
+//   build/release/tests/benchmarks/stewart-benchmarks
+//   --benchmark_filter='Map|Dexterity|Naive|Cell|WorkspaceGrid'
 // Pose evaluations per second are reported as items_per_second (one item = one map cell = one pose).
 #include "stewart/jacobian.h"
 #include "stewart/workspace/boundary.h"

@@ -3,6 +3,7 @@
 //! a singular design, invalid designs), the design's three-fold and mirror symmetry, progressive delivery,
 //! cancellation and thread-count independence.
 
+#include "map_oracle.h"
 #include "stewart/conditioning.h"
 #include "stewart/parameters.h"
 #include "stewart/workspace/interference.h"
@@ -106,30 +107,6 @@ ReasonMask coreReasons(const Design& d, const PoseEvaluation& e) {
     if (e.singular)
         m |= kSingular;
     return m;
-}
-
-//! The metric straight from the core (evaluatePose with both condition numbers, sizing, stroke).
-double coreMetric(const Design& d, const PoseEvaluation& e, MapMetric metric) {
-    switch (metric) {
-    case MapMetric::InverseConditionNumber2:
-        return e.inverse_condition_number_2;
-    case MapMetric::InverseConditionNumberFrobenius:
-        return e.inverse_condition_number_frobenius;
-    case MapMetric::DetWeightedJacobian:
-        return std::abs(e.det_weighted_jacobian);
-    case MapMetric::ActuatorForceBox:
-    case MapMetric::ActuatorForceBall: {
-        const auto peak = actuatorForcePeak(e.jacobian, wrenchRequirement(d.payload, d.requirements));
-        if (e.singular || !peak)
-            return NAN;
-        return metric == MapMetric::ActuatorForceBox ? peak->combined_box : peak->combined_ball;
-    }
-    case MapMetric::StrokeUsed:
-        return strokeFraction(d, e.legs).maxCoeff();
-    case MapMetric::LegClearance:
-        return legClearance(d, e.legs).distance;
-    }
-    return NAN;
 }
 
 //! Bilinear interpolation of a complete map at (x, y) [SI].

@@ -256,7 +256,8 @@ private slots:
         QVERIFY(m_readouts->reachabilityText().startsWith(QStringLiteral("Not reachable")));
         const QString text = m_readouts->violationsText();
         const Violation& v = m_doc->violations().front();
-        QVERIFY2(text.contains(QStringLiteral("Legs %1 and %2").arg(v.leg).arg(v.other_leg)), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("Legs %1 and %2").arg(v.leg).arg(v.other_leg)),
+                 qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("leg_diameter")), qPrintable(text));
         QVERIFY2(text.contains(formatQuantity(0.0005, millimetres(3))), qPrintable(text)); // 10.5 − 10 mm
         for (bool red : m_doc->violatedLegs())

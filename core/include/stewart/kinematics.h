@@ -23,9 +23,10 @@ std::string_view limitSide(LimitKind kind);
 
 //! One violated limit.
 struct Violation {
-    int leg = 0;        //!< leg number 1..6 (the study's numbering)
-    LimitKind kind{};   //!< which limit
-    double value = 0.0; //!< the leg length [m], joint angle [rad] or, for interference, the legs' distance [m]
+    int leg = 0;      //!< leg number 1..6 (the study's numbering)
+    LimitKind kind{}; //!< which limit
+    double value =
+        0.0; //!< the leg length [m], joint angle [rad] or, for interference, the legs' distance [m]
     double bound = 0.0; //!< the limit it crosses [m or rad]
     int other_leg = 0;  //!< LegInterference: the second leg (leg < other_leg); 0 otherwise
 };

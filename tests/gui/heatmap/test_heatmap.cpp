@@ -5,6 +5,7 @@
 // "nan"/"inf", and the colour map is viridis. Also measures the latency while dragging (printed, not
 // asserted) and writes a picture of the panel to the build folder (heatmap-panel.png).
 
+#include "../../core/map_oracle.h"
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/heatmap_colormap.h"
 #include "stewart/widgets/heatmap_controller.h"
@@ -33,6 +34,7 @@
 
 using namespace stewart;
 using namespace stewart::widgets;
+using stewart::test::coreMetric;
 using workspace::MapAxis;
 using workspace::MapMetric;
 
@@ -74,22 +76,6 @@ bool waitIdle(HeatmapController& c) {
         QTest::qWait(5);
     }
     return true;
-}
-
-//! The metric the core's evaluatePose gives at a pose.
-double coreMetric(const Design& design, const Pose& pose, MapMetric metric) {
-    PoseEvaluation e;
-    evaluatePose(design, pose, e, ConditionMetric::Both);
-    switch (metric) {
-    case MapMetric::InverseConditionNumber2:
-        return e.inverse_condition_number_2;
-    case MapMetric::InverseConditionNumberFrobenius:
-        return e.inverse_condition_number_frobenius;
-    case MapMetric::DetWeightedJacobian:
-        return std::abs(e.det_weighted_jacobian);
-    default:
-        return std::nan("");
-    }
 }
 
 //! A few cells of the map on show against evaluatePose at the cell's pose (pose axes only).

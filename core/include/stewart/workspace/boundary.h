@@ -65,7 +65,8 @@ struct WorkspaceGrid {
 
 //! The grid of the constant-orientation workspace of `design` at the orientation of `pose`, grown from the
 //! position of `pose`. Problems: an invalid design, a non-finite or unreachable pose, a resolution outside
-//! 4 .. kMaxGridResolution. Multi-threaded on `pool` (or its own pool); checks `stop` before each row of nodes.
+//! 4 .. kMaxGridResolution. Multi-threaded on `pool` (or its own pool); checks `stop` before each row of
+//! nodes.
 Result<WorkspaceGrid> sampleWorkspaceGrid(const Design& design, const Pose& pose,
                                           const WorkspaceGridOptions& options = {}, std::stop_token stop = {},
                                           WorkerPool* pool = nullptr);
