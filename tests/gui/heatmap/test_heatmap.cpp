@@ -57,6 +57,13 @@ MapAxis axis(std::string_view name, double minimum, double maximum, int count) {
 }
 
 //! Change the settings and wait until the map of the new settings is complete.
+//! Resize `panel` to `width` × `height`, show it and wait until it is exposed.
+bool showAt(QWidget& panel, int width, int height) {
+    panel.resize(width, height);
+    panel.show();
+    return QTest::qWaitForWindowExposed(&panel);
+}
+
 bool applyAndWait(HeatmapController& c, const HeatmapSettings& s) {
     QSignalSpy finished(&c, &HeatmapController::finished);
     c.setSettings(s);
@@ -281,9 +288,7 @@ void TestHeatmap::clickMovesPose() {
     DesignDocument doc;
     loadTabletop(doc);
     HeatmapPanel panel(&doc);
-    panel.resize(900, 720);
-    panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(showAt(panel, 900, 720));
     HeatmapController& c = *panel.controller();
     HeatmapSettings s = c.settings();
     s.x = axis("x", -0.04, 0.04, 64);
@@ -312,9 +317,7 @@ void TestHeatmap::clickSetsDesignParametersInOneUndoStep() {
     DesignDocument doc;
     loadTabletop(doc);
     HeatmapPanel panel(&doc);
-    panel.resize(900, 720);
-    panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(showAt(panel, 900, 720));
     HeatmapController& c = *panel.controller();
     HeatmapSettings s = c.settings();
     s.x = axis("base_radius", 0.25, 0.35, 21);
@@ -388,9 +391,7 @@ void TestHeatmap::burstOfChangesNeverBlocks() {
     DesignDocument doc;
     loadTabletop(doc);
     HeatmapPanel panel(&doc);
-    panel.resize(900, 720);
-    panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(showAt(panel, 900, 720));
     HeatmapController& c = *panel.controller();
     QVERIFY(waitIdle(c));
 
@@ -509,9 +510,7 @@ void TestHeatmap::pngExportWritesTheView() {
     DesignDocument doc;
     loadTabletop(doc);
     HeatmapPanel panel(&doc);
-    panel.resize(800, 640);
-    panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(showAt(panel, 800, 640));
     QVERIFY(waitIdle(*panel.controller()));
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("map.png"));
@@ -547,9 +546,7 @@ void TestHeatmap::noNanText() {
     DesignDocument doc;
     loadTabletop(doc);
     HeatmapPanel panel(&doc);
-    panel.resize(820, 660);
-    panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(showAt(panel, 820, 660));
     HeatmapController& c = *panel.controller();
     HeatmapView* view = panel.view();
 
@@ -595,9 +592,7 @@ void TestHeatmap::measureLatencyWhileDragging() {
     DesignDocument doc;
     loadTabletop(doc);
     HeatmapPanel panel(&doc);
-    panel.resize(900, 720);
-    panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(showAt(panel, 900, 720));
     HeatmapController& c = *panel.controller();
     QVERIFY(waitIdle(c)); // the default: x–y, ±100 mm, 128 × 128, inverse_condition_number_2
     QCOMPARE(c.settings().x.count, 128);
@@ -678,9 +673,7 @@ void TestHeatmap::screenshot() {
     DesignDocument doc;
     loadTabletop(doc);
     HeatmapPanel panel(&doc);
-    panel.resize(940, 760);
-    panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(showAt(panel, 940, 760));
     HeatmapController& c = *panel.controller();
     HeatmapSettings s = c.settings();
     s.x = axis("x", -0.1, 0.1, 128);
