@@ -59,9 +59,6 @@ constexpr std::array<double, 3> kGridColour{0.52, 0.56, 0.62};
 constexpr std::array<double, 3> kTextColour{0.08, 0.09, 0.12};
 
 // Fractions of the design size s (see the header).
-constexpr double kBasePlateThickness = 0.05;
-constexpr double kTopPlateThickness = 0.04;
-constexpr double kPlateMargin = 0.07; // plate radius = joint circle radius + this · s
 constexpr double kJointRadius = 0.032;
 constexpr double kBodyRadius = 0.030;
 constexpr double kRodRadius = 0.015;
@@ -264,6 +261,7 @@ struct PlatformScene::Impl {
     double s = 1.0;            // design size [m]
     double base_plate_r = 1.0; // [m]
     double top_plate_r = 1.0;  // [m]
+    double top_plate_t = 0.01; // thickness of the top plate [m]
     double body_length = 0.5;  // [m]
     double body_radius = 0.01; // [m]
     double rod_radius = 0.005; // [m]
@@ -424,10 +422,11 @@ void PlatformScene::Impl::rebuildGeometry(const Design& design) {
     const double rb = jointCircleRadius(base_joints);
     const double ra = jointCircleRadius(platform_joints);
     s = std::max({rb, ra, 1e-9});
-    base_plate_r = rb + kPlateMargin * s;
-    top_plate_r = ra + kPlateMargin * s;
-    const double base_t = kBasePlateThickness * s;
-    const double top_t = kTopPlateThickness * s;
+    base_plate_r = plateRadius(design.plates.base, base_joints);
+    top_plate_r = plateRadius(design.plates.platform, platform_joints);
+    const double base_t = design.plates.base.thickness;
+    top_plate_t = design.plates.platform.thickness;
+    const double top_t = top_plate_t;
     const double lift = 0.002 * s; // keeps circles and grid off the faces they lie on
 
     // The joints lie on the base plate's top face and on the top plate's bottom face.
@@ -498,7 +497,7 @@ void PlatformScene::Impl::updatePose(const LegState& legs, const Vector6& stroke
     pose.block<3, 3>(0, 0) = r;
     pose.block<3, 1>(0, 3) = t;
 
-    const double top_t = kTopPlateThickness * s;
+    const double top_t = top_plate_t;
     const double lift = 0.002 * s;
     assign(top_plate_matrix, pose * plateMatrix(top_plate_r, top_t, 0.5 * top_t));
     assign(top_circle_matrix, pose * circleMatrix(jointCircleRadius(platform_joints), top_t + lift));

@@ -4,9 +4,9 @@
 //! it.
 //!
 //! Everything is built once; `showState` only rewrites actor matrices and colours, so it is cheap enough for
-//! every slider move. Sizes (plate thickness, joint and leg radii, axes, grid spacing) scale with the
-//! design's size `s = max(r_b, r_a)` (joint circle radii), so a 1 mm and a 10 m design look alike. World
-//! coordinates are the base frame B [m].
+//! every slider move. Plate radii and thicknesses come from the design (`plates`); other sizes (joint and leg
+//! radii, axes, grid spacing) scale with the design's size `s = max(r_b, r_a)` (joint circle radii), so a 1
+//! mm and a 10 m design look alike. World coordinates are the base frame B [m].
 
 #include "stewart/kinematics/limits.h"
 #include "stewart/model/design.h"

@@ -1,10 +1,18 @@
 #include "stewart/model/design.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
 namespace stewart {
+
+double plateRadius(const Plate& plate, const Joints& joints) {
+    double r = 0.0;
+    for (int i = 0; i < joints.cols(); ++i)
+        r = std::max(r, std::hypot(joints(0, i), joints(1, i)));
+    return r + plate.rim;
+}
 
 double platformJointAngle(int i, double platform_half_angle) {
     const double sign = (i % 2 == 0) ? 1.0 : -1.0; // (−1)^i

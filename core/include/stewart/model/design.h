@@ -127,6 +127,20 @@ struct Controller {
     bool gravity_feedforward = false;  //!< add the leg forces that hold the body still at the reference pose
 };
 
+//! One plate of the mechanism: a disc whose outline is the circle through its outermost joint centre plus a
+//! rim. The joints lie on its inner face (the base plate's top face, the top plate's bottom face).
+struct Plate {
+    double thickness = 0.015; //!< t, plate thickness [m]
+    double rim = 0.02;        //!< radial distance from the outermost joint centre to the plate's edge [m]
+};
+
+//! The two plates: their size sets the drawing, the exported solids, the manufacturing sheets and (with a
+//! material) the plate's mass in the dynamics.
+struct Plates {
+    Plate base{0.015, 0.02};     //!< the fixed plate B
+    Plate platform{0.012, 0.02}; //!< the moving plate P
+};
+
 //! The study's Table 1 requirements.
 struct Requirements {
     double linear_travel_pp = 40e-6; //!< Δx_pp, peak-to-peak linear travel on each axis [m]
@@ -153,12 +167,17 @@ struct Design {
     Struts struts;
     Sensors sensors;
     Controller control;
+    Plates plates;
 
     //! The home pose (0, 0, h, 0, 0, 0).
     [[nodiscard]] Pose homePose() const { return Pose{0, 0, home_height, 0, 0, 0}; }
     //! Recompute base_joints and platform_joints from `symmetric` (no-op for a general design).
     void updateJoints();
 };
+
+//! Outline radius of a plate whose joints are the columns of `joints` [m]: the largest distance of a joint
+//! from the plate's z axis plus `plate.rim`.
+double plateRadius(const Plate& plate, const Joints& joints);
 
 //! The study's γ_i^a for i = 1..6 [rad].
 double platformJointAngle(int i, double platform_half_angle);
