@@ -123,16 +123,20 @@ private slots:
 void TestLayers::documentNamesTheBuiltLayers() {
     const auto order = documentedOrder();
     QVERIFY2(order.size() >= 7, "docs/architecture.md must have a line 'Layer order: `support` → ...'");
-    // The layers CMake builds (core/CMakeLists.txt, STEWART_CORE_LAYERS, comma-separated here) are the
-    // documented ones, in order.
+    // The layers CMake builds (core/CMakeLists.txt, STEWART_CORE_LAYERS, comma-separated here) are
+    // documented ones, in the documented order; a documented layer that has not landed yet may be missing
+    // (branches add `catalogue` and `optimisation` independently).
     std::vector<std::string> built;
     std::stringstream list(STEWART_CORE_LAYERS);
     for (std::string layer; std::getline(list, layer, ',');)
         built.push_back(layer);
     QVERIFY(!built.empty());
-    for (size_t i = 0; i < built.size(); ++i) {
-        QVERIFY2(i < order.size(), built[i].c_str());
-        QCOMPARE(QString::fromStdString(built[i]), QString::fromStdString(order[i]));
+    QCOMPARE(QString::fromStdString(built.front()), QString::fromStdString(order.front()));
+    auto next = order.begin();
+    for (const std::string& layer : built) {
+        next = std::find(next, order.end(), layer);
+        QVERIFY2(next != order.end(), (layer + " is not documented, or out of the documented order").c_str());
+        ++next;
     }
     // Folders may exist only for documented layers.
     for (const auto& entry : fs::directory_iterator(kSource / "core/include/stewart"))

@@ -7,7 +7,8 @@ add_library(stewart_test_support STATIC
   random_designs.cpp
   include/stewart/test/random_designs.h
   include/stewart/test/map_oracle.h
-  include/stewart/test/workspace_designs.h)
+  include/stewart/test/workspace_designs.h
+  include/stewart/test/optimisation_problems.h)
 target_include_directories(stewart_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stewart_test_support PUBLIC Stewart::core Qt6::Test)
 stewart_set_warnings(stewart_test_support)
