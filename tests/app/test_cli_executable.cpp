@@ -30,6 +30,8 @@ QList<QStringList> runs() {
         {"modes", design, "--json"},
         {"response", design, "--points", "50", "--json"},
         {"tune", design, "--bandwidth", "10", "--json"},
+        {"optimize", design, "--vary", "base_radius,base_half_angle", "--objective", "det_weighted_jacobian",
+         "--budget", "0", "--evaluations", "300", "--json"},
     };
 }
 

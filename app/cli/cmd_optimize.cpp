@@ -1,0 +1,334 @@
+// stewart-cli optimize: the general geometry optimiser (core/optimisation) on a design file.
+#include "command.h"
+#include "options.h"
+#include "output.h"
+
+#include "stewart/optimisation/optimiser.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+namespace stewart::cli {
+namespace {
+
+using namespace stewart::optimisation;
+
+//! `text` split at `separator`.
+std::vector<std::string> split(std::string_view text, char separator) {
+    std::vector<std::string> out;
+    size_t start = 0;
+    while (true) {
+        const size_t at = text.find(separator, start);
+        out.emplace_back(
+            text.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
+        if (at == std::string_view::npos)
+            return out;
+        start = at + 1;
+    }
+}
+
+//! One number of an item, or nullopt with `why` set.
+std::optional<double> number(const std::string& text, std::string& why) {
+    std::string error;
+    const auto v = parseNumberList(text, error);
+    if (!v || v->size() != 1) {
+        why = error.empty() ? "'" + text + "' is not one number" : error;
+        return std::nullopt;
+    }
+    return v->front();
+}
+
+//! --vary NAME[:MIN:MAX],...
+std::optional<std::vector<Variable>> readVariables(OptionReader& read, const Arguments& args,
+                                                   const Design& design, bool keep_symmetry) {
+    std::vector<Variable> out;
+    bool ok = true;
+    for (const std::string& item : split(*args.value("vary"), ',')) {
+        const auto parts = split(item, ':');
+        std::optional<double> lo, hi;
+        std::string why;
+        if (parts.size() == 3) {
+            lo = number(parts[1], why);
+            if (lo)
+                hi = number(parts[2], why);
+            if (!lo || !hi) {
+                read.invalid("vary", item + ": " + why);
+                ok = false;
+                continue;
+            }
+        } else if (parts.size() != 1) {
+            read.invalid("vary", item + ": expected NAME or NAME:MIN:MAX (SI units)");
+            ok = false;
+            continue;
+        }
+        const auto v = makeVariable(design, parts[0], lo, hi, keep_symmetry);
+        if (!v.ok()) {
+            read.invalid("vary", item + ": " + v.problems.front().path + " " + v.problems.front().message);
+            ok = false;
+            continue;
+        }
+        out.push_back(*v.value);
+    }
+    if (!ok)
+        return std::nullopt;
+    return out;
+}
+
+//! --objective NAME[*WEIGHT],...
+std::optional<std::vector<ObjectiveTerm>> readObjectives(OptionReader& read, const Arguments& args) {
+    std::vector<ObjectiveTerm> out;
+    bool ok = true;
+    for (const std::string& item : split(*args.value("objective"), ',')) {
+        const auto parts = split(item, '*');
+        const auto kind = enumFromName<ObjectiveKind>(parts[0]);
+        std::string why;
+        std::optional<double> weight = 1.0;
+        if (parts.size() == 2)
+            weight = number(parts[1], why);
+        if (!kind || parts.size() > 2 || !weight || !(*weight > 0.0)) {
+            read.invalid("objective", item + ": expected NAME[*WEIGHT], WEIGHT > 0, NAME one of " +
+                                          enumNameList<ObjectiveKind>(", ", " or "));
+            ok = false;
+            continue;
+        }
+        out.push_back({*kind, *weight});
+    }
+    if (!ok)
+        return std::nullopt;
+    return out;
+}
+
+//! --constraint NAME[:VALUE],...
+std::optional<std::vector<Constraint>> readConstraints(OptionReader& read, const Arguments& args) {
+    std::vector<Constraint> out;
+    const auto text = args.value("constraint");
+    if (!text)
+        return out;
+    bool ok = true;
+    for (const std::string& item : split(*text, ',')) {
+        const auto parts = split(item, ':');
+        const auto kind = enumFromName<ConstraintKind>(parts[0]);
+        std::string why;
+        std::optional<double> value = kind ? defaultConstraintParameter(*kind) : 0.0;
+        if (parts.size() == 2)
+            value = number(parts[1], why);
+        if (!kind || parts.size() > 2 || !value) {
+            read.invalid("constraint", item + ": expected NAME[:VALUE], NAME one of " +
+                                           enumNameList<ConstraintKind>(", ", " or "));
+            ok = false;
+            continue;
+        }
+        out.push_back({*kind, *value});
+    }
+    if (!ok)
+        return std::nullopt;
+    return out;
+}
+
+std::string pad(std::string s, size_t width) {
+    if (s.size() < width)
+        s += std::string(width - s.size(), ' ');
+    return s + " ";
+}
+
+nlohmann::ordered_json constraintJson(const ConstraintResult& c) {
+    nlohmann::ordered_json j;
+    j["name"] = c.final.name;
+    j["unit"] = c.final.unit;
+    j["bound"] = c.final.bound;
+    j["initial_value"] = c.initial.value;
+    j["value"] = c.final.value;
+    j["initial_margin"] = c.initial.margin;
+    j["margin"] = c.final.margin;
+    j["met"] = c.met;
+    j["active"] = c.active;
+    return j;
+}
+
+void printHuman(std::ostream& out, const Design& start, const OptimisationResult& r,
+                const OptimisationOptions& o, bool constrained) {
+    out << "design: " << start.name << "\n\n";
+    out << pad("variable", 26) << pad("initial", 16) << pad("final", 16) << "bounds\n";
+    for (const VariableResult& v : r.variables) {
+        const std::string unit(v.variable.unit());
+        out << pad(v.variable.name, 26) << pad(humanSi(v.initial, unit), 16)
+            << pad(humanSi(v.final, unit), 16) << "[" << humanSi(v.variable.minimum, unit) << ", "
+            << humanSi(v.variable.maximum, unit) << "]\n";
+    }
+    out << "\n" << pad("objective", 40) << pad("weight", 8) << pad("initial", 16) << "final\n";
+    for (const ObjectiveResult& ob : r.objectives) {
+        const std::string unit(objectiveUnit(ob.term.kind));
+        out << pad(std::string(enumName(ob.term.kind)) + (maximised(ob.term.kind) ? " (max)" : " (min)"), 40)
+            << pad(human(ob.term.weight, 1.0, "", 4), 8) << pad(human(ob.initial, 1.0, unit), 16)
+            << human(ob.final, 1.0, unit) << "\n";
+    }
+    out << "score (weighted sum relative to the start): " << human(r.initial_score, 1.0, "") << " -> "
+        << human(r.score, 1.0, "") << "\n";
+    if (!r.constraints.empty()) {
+        out << "\n"
+            << pad("constraint", 26) << pad("value", 14) << pad("bound", 14) << pad("margin", 24)
+            << "initial margin\n";
+        for (const ConstraintResult& c : r.constraints) {
+            const std::string status = !c.met     ? "VIOLATED " + human(c.final.margin, 1.0, "", 3)
+                                       : c.active ? "active (" + human(c.final.margin, 1.0, "", 3) + ")"
+                                                  : "met by " + human(c.final.margin, 1.0, "", 3);
+            out << pad(c.final.name, 26) << pad(human(c.final.value, 1.0, c.final.unit, 5), 14)
+                << pad(human(c.final.bound, 1.0, c.final.unit, 5), 14) << pad(status, 24)
+                << human(c.initial.margin, 1.0, "", 3) << "\n";
+        }
+        out << "(margins are normalised: travel in fractions of each limit's range, the others relative to "
+               "their bound)\n";
+    }
+    out << "\n" << (r.feasible ? "feasible" : "INFEASIBLE: " + r.infeasible_message) << "\n";
+    out << "evaluations: " << r.evaluations << " (" << r.global_evaluations << " global GN_ISRES, "
+        << r.evaluations - r.global_evaluations << " local " << (constrained ? "LN_COBYLA" : "LN_BOBYQA")
+        << "), refused " << r.refused_evaluations << "; seed " << o.seed << "; " << milliseconds(r.seconds)
+        << (r.cancelled ? "; cancelled" : "") << "\n";
+}
+
+int run(const Invocation& in) {
+    const Design& design = in.file.design;
+    OptionReader read(in.args, in.err);
+    OptimisationProblem problem;
+    problem.design = design;
+    problem.keep_symmetry = in.args.flag("symmetric");
+    OptimisationOptions options;
+    read.number("budget", 0.0, options.time_budget);
+    read.integer("evaluations", 0, options.max_evaluations);
+    read.integer("seed", 0, options.seed);
+    const auto variables = readVariables(read, in.args, design, problem.keep_symmetry);
+    const auto objectives = readObjectives(read, in.args);
+    const auto constraints = readConstraints(read, in.args);
+    if (!read.ok() || !variables || !objectives || !constraints)
+        return kExitInvalid;
+    problem.variables = *variables;
+    problem.objectives = *objectives;
+    problem.constraints = *constraints;
+    const Problems problems = validateProblem(problem);
+    if (!problems.empty()) {
+        printOptionProblems(in.err, in.design_path, problems, "vary");
+        return kExitInvalid;
+    }
+    const auto write = in.args.value("write");
+    const bool force = in.args.flag("force");
+    if (write && !force) {
+        std::error_code ec;
+        if (std::filesystem::exists(*write, ec)) {
+            in.err << "--write: " << *write << ": exists already; not overwritten (add --force)\n";
+            return kExitInvalid;
+        }
+    }
+    const OptimisationResult r = optimise(problem, options);
+    if (write && r.feasible) {
+        DesignFile file = in.file;
+        file.design = r.design;
+        const Problems wp = writeDesignFile(*write, file, force);
+        printProblems(in.err, wp, "--write: ");
+        if (!wp.empty())
+            return kExitInvalid;
+    }
+    if (in.args.flag("json")) {
+        nlohmann::ordered_json j;
+        auto vars = nlohmann::ordered_json::array();
+        for (const VariableResult& v : r.variables)
+            vars.push_back({{"name", v.variable.name},
+                            {"unit", std::string(v.variable.unit())},
+                            {"minimum", v.variable.minimum},
+                            {"maximum", v.variable.maximum},
+                            {"initial", v.initial},
+                            {"final", v.final}});
+        j["variables"] = vars;
+        auto obs = nlohmann::ordered_json::array();
+        for (const ObjectiveResult& ob : r.objectives)
+            obs.push_back({{"name", std::string(enumName(ob.term.kind))},
+                           {"sense", maximised(ob.term.kind) ? "maximise" : "minimise"},
+                           {"unit", std::string(objectiveUnit(ob.term.kind))},
+                           {"weight", ob.term.weight},
+                           {"initial", ob.initial},
+                           {"final", ob.final}});
+        j["objectives"] = obs;
+        j["initial_score"] = r.initial_score;
+        j["score"] = r.score;
+        auto cs = nlohmann::ordered_json::array();
+        for (const ConstraintResult& c : r.constraints)
+            cs.push_back(constraintJson(c));
+        j["constraints"] = cs;
+        j["feasible"] = r.feasible;
+        if (!r.feasible) {
+            j["infeasible_constraint"] = r.infeasible_constraint;
+            j["infeasible_message"] = r.infeasible_message;
+        }
+        j["global_algorithm"] = "GN_ISRES";
+        j["local_algorithm"] = problem.constraints.empty() ? "LN_BOBYQA" : "LN_COBYLA";
+        j["seed"] = options.seed;
+        j["evaluations"] = r.evaluations;
+        j["global_evaluations"] = r.global_evaluations;
+        j["refused_evaluations"] = r.refused_evaluations;
+        j["written"] = write && r.feasible ? nlohmann::ordered_json(*write) : nlohmann::ordered_json(nullptr);
+        in.out << j.dump(2) << "\n";
+    } else {
+        printHuman(in.out, design, r, options, !problem.constraints.empty());
+        if (write)
+            in.out << (r.feasible ? "wrote " + *write : "not written (infeasible): " + *write) << "\n";
+    }
+    if (!r.feasible) {
+        in.err << in.design_path << ": " << r.infeasible_message << "\n";
+        return kExitInvalid;
+    }
+    return kExitSuccess;
+}
+
+constexpr const char* kDetails =
+    R"(NAME of --vary: a real design parameter (the names of `stewart-cli map`; docs/design-file.md) or, for a
+general design, a joint coordinate base_joint_I_C / platform_joint_I_C (I = 1..6, C = x, y, z); MIN:MAX in SI
+units (default: the parameter's slider range, or ± max(50 mm, half the plate's radius) for a joint). With
+--symmetric a plate's joints 3..6 follow joints 1 and 2 by 120° turns.
+--objective NAME[*WEIGHT],...: det_weighted_jacobian, min_/mean_inverse_condition_number_2,
+min_/mean_inverse_condition_number_frobenius (over the travel box), dexterity_index, global_conditioning_index,
+lowest_natural_frequency (maximised), actuator_force_box, leg_stroke (minimised); the weighted sum of each
+relative to its value at the start is maximised.
+--constraint NAME[:VALUE],...: travel[:MARGIN] (the requirement travel box 77 points inside every limit by
+MARGIN, default 0), joint_spacing[:METRES] (default 0.01), actuator_force (peak <= struts.force_max),
+lowest_mode[:MULTIPLE] (lowest natural frequency >= MULTIPLE x requirements.bandwidth, default 2).
+Algorithms: GN_ISRES (global, seeded), then LN_COBYLA (constraints) or LN_BOBYQA (none); docs/optimisation.md.
+
+output (--json keys): variables (name, unit, minimum, maximum, initial, final), objectives (name, sense, unit,
+weight, initial, final), initial_score, score, constraints (name, unit, bound, initial_value, value,
+initial_margin, margin, met, active), feasible, infeasible_constraint, infeasible_message, global_algorithm,
+local_algorithm, seed, evaluations, global_evaluations, refused_evaluations, written (the JSON
+has no time, so a run with --budget 0 is reproducible byte for byte; the table prints it). --write
+NEW.stewart.json: the optimised design, when feasible (never over an existing file unless --force).
+
+exit status: 0 success; 2 bad usage; 3 invalid design file, bad option value, or an infeasible problem (stderr
+names the constraint that cannot be met).
+)";
+
+} // namespace
+
+Command optimizeCommand() {
+    return {
+        .name = "optimize",
+        .synopsis =
+            "DESIGN --vary NAME[:MIN:MAX],... --objective NAME[*W],... [--constraint NAME[:VALUE],...] "
+            "[--budget S] [--evaluations N] [--seed N] [--symmetric] [--json] [--write NEW.stewart.json "
+            "[--force]]",
+        .summary =
+            "Optimise the geometry: NLopt's ISRES then COBYLA over chosen parameters under constraints.",
+        .details = kDetails,
+        .options = {{"vary", "NAME[:MIN:MAX],...", "the variables and their bounds [SI]", true},
+                    {"objective", "NAME[*W],...", "the objective, or a weighted sum", true},
+                    {"constraint", "NAME[:VALUE],...", "travel, joint_spacing, actuator_force, lowest_mode"},
+                    {"budget", "S", "wall-clock budget [s] (default 20; 0 = none)"},
+                    {"evaluations", "N", "evaluation budget (default 20000; 0 = none)"},
+                    {"seed", "N", "seed of the global stage (default 1)"},
+                    {"symmetric", "", "keep the three-fold symmetry of varied joints"},
+                    {"write", "FILE", "write the optimised design to FILE"},
+                    {"force", "", "replace an existing --write FILE"},
+                    jsonOption()},
+        .run = run,
+    };
+}
+
+} // namespace stewart::cli
