@@ -1,7 +1,8 @@
 # Google Benchmark target; built, not run by ctest. Run: build/release/tests/benchmarks/stewart-benchmarks
 find_package(benchmark REQUIRED)
-add_executable(stewart-benchmarks bench_pose_evaluation.cpp bench_maps.cpp bench_forward.cpp bench_dynamics.cpp)
-target_link_libraries(stewart-benchmarks PRIVATE Stewart::core benchmark::benchmark)
+add_executable(stewart-benchmarks bench_pose_evaluation.cpp bench_maps.cpp bench_forward.cpp bench_dynamics.cpp
+  bench_optimisation.cpp)
+target_link_libraries(stewart-benchmarks PRIVATE Stewart::core stewart_test_support benchmark::benchmark)
 stewart_set_warnings(stewart-benchmarks)
 
 # The GUI's heat-map latency (docs/heatmap.md); offscreen Qt, no X server needed. Built, not run by ctest:
