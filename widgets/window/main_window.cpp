@@ -1,4 +1,5 @@
 #include "stewart/widgets/main_window.h"
+#include "stewart/widgets/optimise_dialog.h"
 
 #include "stewart/widgets/analysis_panel.h"
 #include "stewart/widgets/autosave.h"
@@ -359,6 +360,16 @@ void MainWindow::createActions() {
     QAction* homeAction = add(edit, tr("&Home pose"), QStringLiteral("actionHome"),
                               QKeySequence(tr("Ctrl+H")), tr("Return the platform to its home pose"));
     connect(homeAction, &QAction::triggered, m_posePanel, &PosePanel::goHome);
+    QAction* optimiseAction =
+        add(edit, tr("&Optimise geometry…"), QStringLiteral("actionOptimise"), QKeySequence(),
+            tr("Optimise chosen design parameters for an objective under constraints (NLopt)"));
+    connect(optimiseAction, &QAction::triggered, this, [this] {
+        auto* dialog = findChild<OptimiseDialog*>();
+        if (!dialog)
+            dialog = new OptimiseDialog(m_document, this);
+        dialog->show();
+        dialog->raise();
+    });
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     QToolBar* fileBar = addToolBar(tr("File"));
