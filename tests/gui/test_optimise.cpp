@@ -1,0 +1,138 @@
+// The Optimise geometry dialog (widgets/optimise): its rows are the core's variable names; a run off the GUI
+// thread gives the core's own result (optimise called directly with the same problem is the oracle), plots
+// the best score live, can be cancelled keeping the best design so far, refuses bad bounds naming them, and
+// Apply replaces the design as ONE undo step that Undo reverts; the main window's Edit menu opens it.
+
+#include "stewart/test/gui_support.h"
+
+#include "stewart/optimisation/optimiser.h"
+#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/main_window.h"
+#include "stewart/widgets/optimise_dialog.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace stewart;
+using namespace stewart::optimisation;
+using namespace stewart::widgets;
+
+class TestOptimiseDialog : public QObject {
+    Q_OBJECT
+private slots:
+    void init() {
+        m_doc = new DesignDocument;
+        m_dialog = new OptimiseDialog(m_doc);
+    }
+    void cleanup() {
+        delete m_dialog;
+        delete m_doc;
+    }
+
+    void rowsAreTheCoresVariables() {
+        const auto names = variableNames(m_doc->design(), false);
+        auto* table = m_dialog->findChild<QTableWidget*>(QStringLiteral("optimiseVariables"));
+        QVERIFY(table);
+        QCOMPARE(table->rowCount(), int(names.size()));
+        QCOMPARE(table->item(0, 0)->text().toStdString(), names.front());
+        QVERIFY(!m_dialog->setVariable(QStringLiteral("no_such_parameter"), true));
+    }
+
+    void badBoundsAreRefusedNamingThem() {
+        QVERIFY(m_dialog->setVariable(QStringLiteral("base_radius"), true, -1.0, 0.5));
+        m_dialog->setObjective(ObjectiveKind::DetWeightedJacobian, 1.0);
+        const auto p = m_dialog->problem();
+        QVERIFY(!p.ok());
+        QCOMPARE(p.problems.front().path, std::string("base_radius"));
+        m_dialog->runButton()->click();
+        QVERIFY(!m_dialog->isRunning());
+        QVERIFY2(m_dialog->statusLabel()->text().contains(QStringLiteral("minimum -1 m")),
+                 qPrintable(m_dialog->statusLabel()->text()));
+    }
+
+    void runGivesTheCoresResultAndApplyIsOneUndoStep() {
+        // The study's problem at the shipped height: r_b = 2 r_a, α_a + α_b = 0.
+        QVERIFY(m_dialog->setVariable(QStringLiteral("base_radius"), true, 0.02, 2.0));
+        QVERIFY(m_dialog->setVariable(QStringLiteral("base_half_angle"), true, -0.9, 0.9));
+        m_dialog->setObjective(ObjectiveKind::DetWeightedJacobian, 1.0);
+        m_dialog->setConstraint(ConstraintKind::Travel, true, 0.05);
+        m_dialog->budgetBox()->setValue(0.0); // evaluation budget only: the same run as below
+        m_dialog->evaluationsBox()->setValue(2000);
+        const auto p = m_dialog->problem();
+        QVERIFY(p.ok());
+        QSignalSpy finished(m_dialog, &OptimiseDialog::runFinished);
+        const Design before = m_doc->design();
+        m_dialog->runButton()->click();
+        QVERIFY(m_dialog->cancelButton()->isEnabled());
+        QVERIFY(finished.wait(300000));
+        QVERIFY(m_dialog->result().has_value());
+        OptimisationOptions o;
+        o.time_budget = 0.0;
+        o.max_evaluations = 2000;
+        const OptimisationResult direct = optimise(*p.value, o);
+        const OptimisationResult& shown = *m_dialog->result();
+        QCOMPARE(shown.score, direct.score);
+        QCOMPARE(shown.design.symmetric.base_radius, direct.design.symmetric.base_radius);
+        QVERIFY(shown.feasible);
+        QVERIFY(m_dialog->plottedPoints() > 1);
+        QVERIFY(m_dialog->comparisonTable()->rowCount() >= int(std::size(kObjectiveKindNames)));
+        QVERIFY(m_dialog->applyButton()->isEnabled());
+        QCOMPARE(m_doc->undoStack()->count(), 0);
+        m_dialog->applyButton()->click();
+        QCOMPARE(m_doc->undoStack()->count(), 1); // ONE step for every parameter changed
+        QCOMPARE(m_doc->design().symmetric.base_radius, shown.design.symmetric.base_radius);
+        QCOMPARE(m_doc->design().symmetric.base_half_angle, shown.design.symmetric.base_half_angle);
+        QVERIFY(m_doc->design().symmetric.base_radius != before.symmetric.base_radius);
+        m_doc->undoStack()->undo();
+        QCOMPARE(m_doc->design().symmetric.base_radius, before.symmetric.base_radius);
+        QCOMPARE(m_doc->design().symmetric.base_half_angle, before.symmetric.base_half_angle);
+    }
+
+    void cancelKeepsTheBestSoFar() {
+        QVERIFY(m_dialog->setVariable(QStringLiteral("base_radius"), true, 0.15, 0.45));
+        QVERIFY(m_dialog->setVariable(QStringLiteral("platform_radius"), true, 0.08, 0.25));
+        QVERIFY(m_dialog->setVariable(QStringLiteral("home_height"), true, 0.15, 0.40));
+        m_dialog->setObjective(ObjectiveKind::GlobalConditioningIndex, 1.0);
+        m_dialog->setConstraint(ConstraintKind::Travel, true, 0.05);
+        m_dialog->budgetBox()->setValue(0.0);
+        m_dialog->evaluationsBox()->setValue(1000000); // far more than the test waits for
+        QSignalSpy finished(m_dialog, &OptimiseDialog::runFinished);
+        m_dialog->runButton()->click();
+        QTRY_VERIFY_WITH_TIMEOUT(m_dialog->plottedPoints() >= 3, 300000);
+        m_dialog->cancelButton()->click();
+        QVERIFY(finished.wait(300000));
+        QVERIFY(m_dialog->result().has_value());
+        const OptimisationResult& r = *m_dialog->result();
+        QVERIFY(r.cancelled);
+        QVERIFY(r.evaluations < 1000000);
+        QVERIFY(r.score >= r.initial_score); // the start was feasible: the best so far is at least as good
+        QVERIFY(m_dialog->statusLabel()->text().contains(QStringLiteral("cancelled")));
+        QVERIFY(!m_dialog->isRunning());
+    }
+
+    void editMenuOpensTheDialog() {
+        QTemporaryDir settings;
+        stewart::widgets::testing::useTemporarySettings(settings);
+        MainWindow window;
+        auto* action = window.findChild<QAction*>(QStringLiteral("actionOptimise"));
+        QVERIFY(action);
+        action->trigger();
+        auto* dialog = window.findChild<OptimiseDialog*>();
+        QVERIFY(dialog && dialog->isVisible());
+        action->trigger();
+        QCOMPARE(window.findChildren<OptimiseDialog*>().size(), 1); // the same dialog again
+    }
+
+private:
+    DesignDocument* m_doc = nullptr;
+    OptimiseDialog* m_dialog = nullptr;
+};
+
+QTEST_MAIN(TestOptimiseDialog)
+#include "test_optimise.moc"
