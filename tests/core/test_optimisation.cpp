@@ -49,6 +49,7 @@ private slots:
     void badVariablesAreRefused();
     void refusedCandidatesAreNeverNaN();
     void threeFoldSymmetryIsKept();
+    void jointCoordinatesOfAGeneralDesign();
     void travelPoints();
 };
 
@@ -97,8 +98,8 @@ void TestOptimisation::realisticProblemMeetsItsConstraints() {
               c.active ? " active" : "");
     for (const ObjectiveResult& ob : r.objectives)
         qInfo("%s: %g -> %g", std::string(enumName(ob.term.kind)).c_str(), ob.initial, ob.final);
-    qInfo("score %g -> %g, %d evaluations (%d global, %d refused), %.2f s", r.initial_score, r.score, r.evaluations,
-          r.global_evaluations, r.refused_evaluations, r.seconds);
+    qInfo("score %g -> %g, %d evaluations (%d global, %d refused), %.2f s", r.initial_score, r.score,
+          r.evaluations, r.global_evaluations, r.refused_evaluations, r.seconds);
     QVERIFY2(r.feasible, r.infeasible_message.c_str());
     QVERIFY(r.score > r.initial_score);
     const Design& d = r.design;
@@ -262,6 +263,37 @@ void TestOptimisation::threeFoldSymmetryIsKept() {
         QVERIFY((d.platform_joints.col((j + 2) % 6) - R * d.platform_joints.col(j)).norm() < 1e-12);
     QCOMPARE(d.base_joints, start.base_joints);
     QCOMPARE(d.platform_joints(0, 0), vars[0].get(start) + 0.01);
+}
+
+void TestOptimisation::jointCoordinatesOfAGeneralDesign() {
+    // The shipped joints as a general design at h = √3 r_a; base joints 1 and 2 free in the plane (x, y),
+    // the three-fold symmetry kept. That family holds the study's (r_b, α_b) layouts, so the optimum is at
+    // least the closed form's 27/4 and is three-fold symmetric.
+    const Design t = tabletopDesign();
+    OptimisationProblem p;
+    p.design = *makeGeneralDesign(t.base_joints, t.platform_joints, t.home_height, t.weighting_length).value;
+    p.keep_symmetry = true;
+    for (const char* name : {"base_joint_1_x", "base_joint_1_y", "base_joint_2_x", "base_joint_2_y"}) {
+        const auto v = makeVariable(p.design, name, std::nullopt, std::nullopt, true);
+        QVERIFY2(v.ok(), name);
+        p.variables.push_back(*v.value);
+    }
+    p.objectives = {{ObjectiveKind::DetWeightedJacobian, 1.0}};
+    OptimisationOptions o;
+    o.time_budget = 0.0;
+    const OptimisationResult r = optimise(p, o);
+    QVERIFY(r.feasible);
+    const double ra = t.symmetric.platform_radius;
+    const study::Optimum best = study::optimum(std::sqrt(3.0));
+    const double closed = study::detWeightedJacobian(ra, best.base_radius * ra, best.half_angle_sum,
+                                                     t.home_height, t.weighting_length);
+    qInfo("general base joints: |det J'| %.9f (study's symmetric optimum %.9f), %d evaluations",
+          r.objectives[0].final, closed, r.evaluations);
+    QVERIFY(r.objectives[0].final >= closed * (1 - 1e-9));
+    const Eigen::Matrix3d R(Eigen::AngleAxisd(2.0 * std::numbers::pi / 3.0, Eigen::Vector3d::UnitZ()));
+    for (int j = 0; j < 6; ++j)
+        QVERIFY((r.design.base_joints.col((j + 2) % 6) - R * r.design.base_joints.col(j)).norm() < 1e-12);
+    QCOMPARE(r.design.platform_joints, p.design.platform_joints);
 }
 
 void TestOptimisation::travelPoints() {
