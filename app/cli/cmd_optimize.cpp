@@ -65,7 +65,8 @@ std::optional<std::vector<Variable>> readVariables(OptionReader& read, const Arg
         }
         const auto v = makeVariable(design, parts[0], lo, hi, keep_symmetry);
         if (!v.ok()) {
-            read.invalid("vary", item + ": " + v.problems.front().path + " " + v.problems.front().message);
+            const Problem& q = v.problems.front();
+            read.invalid("vary", (item == q.path ? "" : item + ": ") + q.path + " " + q.message);
             ok = false;
             continue;
         }
@@ -287,10 +288,10 @@ units (default: the parameter's slider range, or ± max(50 mm, half the plate's 
 --symmetric a plate's joints 3..6 follow joints 1 and 2 by 120° turns.
 --objective NAME[*WEIGHT],...: det_weighted_jacobian, min_/mean_inverse_condition_number_2,
 min_/mean_inverse_condition_number_frobenius (over the travel box), dexterity_index, global_conditioning_index,
-lowest_natural_frequency (maximised), actuator_force_box, leg_stroke (minimised); the weighted sum of each
-relative to its value at the start is maximised.
---constraint NAME[:VALUE],...: travel[:MARGIN] (the requirement travel box 77 points inside every limit by
-MARGIN, default 0), joint_spacing[:METRES] (default 0.01), actuator_force (peak <= struts.force_max),
+lowest_natural_frequency (maximised), actuator_force_box, actuator_force_ball, leg_stroke (minimised); the
+weighted sum of each relative to its value at the start is maximised.
+--constraint NAME[:VALUE],...: travel[:MARGIN] (the requirement travel box's 77 points inside every limit
+by MARGIN, default 0), joint_spacing[:METRES] (default 0.01), actuator_force (peak <= struts.force_max),
 lowest_mode[:MULTIPLE] (lowest natural frequency >= MULTIPLE x requirements.bandwidth, default 2).
 Algorithms: GN_ISRES (global, seeded), then LN_COBYLA (constraints) or LN_BOBYQA (none); docs/optimisation.md.
 

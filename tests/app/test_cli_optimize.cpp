@@ -93,7 +93,7 @@ private slots:
     void badVaryIsRefusedNamingTheValue() {
         auto r = runCli({"optimize", shippedDesign(), "--vary", "base_radus", "--objective", "leg_stroke"});
         QCOMPARE(r.exit_code, 3);
-        QVERIFY2(r.err.contains("base_radus") && r.err.contains("is not a design parameter"),
+        QVERIFY2(r.err.contains("base_radus") && r.err.contains("base_radus is not a real design parameter"),
                  qPrintable(r.err));
         r = runCli({"optimize", shippedDesign(), "--vary", "base_radius:-1:1", "--objective", "leg_stroke"});
         QCOMPARE(r.exit_code, 3);

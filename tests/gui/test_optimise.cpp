@@ -5,6 +5,7 @@
 
 #include "stewart/test/gui_support.h"
 
+#include "stewart/model/parameters.h"
 #include "stewart/optimisation/optimiser.h"
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/main_window.h"
@@ -92,6 +93,22 @@ private slots:
         m_doc->undoStack()->undo();
         QCOMPARE(m_doc->design().symmetric.base_radius, before.symmetric.base_radius);
         QCOMPARE(m_doc->design().symmetric.base_half_angle, before.symmetric.base_half_angle);
+    }
+
+    void applyRefusesAfterAnEdit() {
+        QVERIFY(m_dialog->setVariable(QStringLiteral("base_radius"), true, 0.02, 2.0));
+        m_dialog->setObjective(ObjectiveKind::DetWeightedJacobian, 1.0);
+        m_dialog->budgetBox()->setValue(0.0);
+        m_dialog->evaluationsBox()->setValue(300);
+        QSignalSpy finished(m_dialog, &OptimiseDialog::runFinished);
+        m_dialog->runButton()->click();
+        QVERIFY(finished.wait(300000));
+        QVERIFY(!m_doc->setParameter(*findParameter("payload_mass"), 6.0)); // an edit after the run started
+        const Design edited = m_doc->design();
+        m_dialog->applyButton()->click();
+        QCOMPARE(m_doc->undoStack()->count(), 1); // only the edit
+        QCOMPARE(m_doc->design().symmetric.base_radius, edited.symmetric.base_radius);
+        QVERIFY(m_dialog->statusLabel()->text().contains(QStringLiteral("edited after the run started")));
     }
 
     void cancelKeepsTheBestSoFar() {

@@ -168,6 +168,7 @@ OptimiseDialog::OptimiseDialog(DesignDocument* document, QWidget* parent)
     connect(m_cancel, &QPushButton::clicked, this, &OptimiseDialog::cancel);
     connect(m_apply, &QPushButton::clicked, this, &OptimiseDialog::apply);
     connect(m_document, &DesignDocument::documentReplaced, this, &OptimiseDialog::buildTables);
+    connect(m_document, &DesignDocument::designChanged, this, [this] { ++m_designGeneration; });
     buildTables();
     setBusy(false);
     resize(1000, 760);
@@ -318,6 +319,7 @@ void OptimiseDialog::run() {
     options.max_evaluations = m_evaluations->value();
     options.seed = static_cast<std::uint64_t>(m_seed->value());
     m_start = p.value->design;
+    m_runGeneration = m_designGeneration;
     m_result.reset();
     m_series->clear();
     setBusy(true);
@@ -365,6 +367,11 @@ void OptimiseDialog::cancel() {
 void OptimiseDialog::apply() {
     if (!m_result || !m_result->feasible)
         return;
+    if (m_designGeneration != m_runGeneration) {
+        m_status->setText(tr("Not applied: the design was edited after the run started; run again."));
+        m_apply->setEnabled(false);
+        return;
+    }
     const Problems refused = m_document->setDesign(m_result->design, tr("Optimise geometry"));
     m_status->setText(refused.empty() ? tr("Applied: the design is the optimised one (Undo restores it).")
                                       : tr("Not applied: %1").arg(toQString(formatProblem(refused.front()))));

@@ -43,12 +43,14 @@ double closestJoints(const Joints& joints) {
 } // namespace
 
 bool maximised(ObjectiveKind kind) {
-    return kind != ObjectiveKind::ActuatorForceBox && kind != ObjectiveKind::LegStroke;
+    return kind != ObjectiveKind::ActuatorForceBox && kind != ObjectiveKind::ActuatorForceBall &&
+           kind != ObjectiveKind::LegStroke;
 }
 
 std::string_view objectiveUnit(ObjectiveKind kind) {
     switch (kind) {
     case ObjectiveKind::ActuatorForceBox:
+    case ObjectiveKind::ActuatorForceBall:
         return "N";
     case ObjectiveKind::LegStroke:
         return "m";
@@ -219,9 +221,11 @@ CandidateEvaluation evaluateCandidate(const Design& design, const std::vector<Ob
             break;
         }
         case ObjectiveKind::ActuatorForceBox:
+        case ObjectiveKind::ActuatorForceBall:
             if (!sized().actuator_force_peak)
                 return refuse("J' is singular at the home pose (no actuator forces)");
-            v = sized().actuator_force_peak->combined_box;
+            v = t.kind == ObjectiveKind::ActuatorForceBox ? sized().actuator_force_peak->combined_box
+                                                          : sized().actuator_force_peak->combined_ball;
             break;
         case ObjectiveKind::LegStroke:
             v = sized().leg_stroke;

@@ -111,8 +111,8 @@ Result<Variable> makeVariable(const Design& design, std::string_view name, std::
         lo = v.get(design) - half;
         hi = v.get(design) + half;
     } else {
-        r.problems.push_back(problem(name, "is not a design parameter or joint coordinate (`stewart-cli "
-                                           "optimize --help` lists the names)"));
+        r.problems.push_back(problem(name, "is not a real design parameter (docs/design-file.md) or a joint "
+                                           "coordinate base_joint_I_C / platform_joint_I_C"));
         return r;
     }
     for (const auto& [bound, label] : {std::pair{minimum, "minimum"}, std::pair{maximum, "maximum"}})

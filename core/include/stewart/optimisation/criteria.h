@@ -16,6 +16,7 @@
 //!   global_conditioning_index          GCI over the reachable part of V* (maximise; unitless)
 //!   actuator_force_box                 peak actuator force at home, force and torque requirement at once,
 //!                                      box model (statics/sizing.h; minimise; N)
+//!   actuator_force_ball                the same, ball model (minimise; N)
 //!   leg_stroke                         largest leg-length change over the travel box's corners (minimise; m)
 //!   lowest_natural_frequency           the lowest open-loop mode at home (dynamics/modes.h; maximise; Hz)
 //! DI and GCI use a fixed randomised-QMC sample of 512 poses with a fixed seed (the same sample for every
@@ -49,6 +50,7 @@ enum class ObjectiveKind {
     DexterityIndex,
     GlobalConditioningIndex,
     ActuatorForceBox,
+    ActuatorForceBall,
     LegStroke,
     LowestNaturalFrequency,
 };
@@ -61,6 +63,7 @@ inline constexpr EnumName<ObjectiveKind> kObjectiveKindNames[]{
     {ObjectiveKind::DexterityIndex, "dexterity_index"},
     {ObjectiveKind::GlobalConditioningIndex, "global_conditioning_index"},
     {ObjectiveKind::ActuatorForceBox, "actuator_force_box"},
+    {ObjectiveKind::ActuatorForceBall, "actuator_force_ball"},
     {ObjectiveKind::LegStroke, "leg_stroke"},
     {ObjectiveKind::LowestNaturalFrequency, "lowest_natural_frequency"},
 };

@@ -63,7 +63,8 @@ public:
 public slots:
     void run();
     void cancel();
-    //! Apply the last result to the document (one undo step). No-op without a result.
+    //! Apply the last result to the document (one undo step). No-op without a feasible result; refused
+    //! (the status says why) when the design was edited after the run started.
     void apply();
 
 signals:
@@ -89,8 +90,10 @@ private:
     QChartView* m_chart = nullptr;
     QLineSeries* m_series = nullptr;
     std::optional<optimisation::OptimisationResult> m_result;
-    Design m_start;     //!< the design the last run started from
-    JobRunner m_runner; // last: destroyed (stopped, joined) first
+    Design m_start;                 //!< the design the last run started from
+    quint64 m_designGeneration = 0; //!< counts the document's designChanged
+    quint64 m_runGeneration = 0;    //!< m_designGeneration when the last run started
+    JobRunner m_runner;             // last: destroyed (stopped, joined) first
 };
 
 } // namespace stewart::widgets
