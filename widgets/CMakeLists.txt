@@ -26,3 +26,6 @@ foreach(part jobs render document panels window heatmap workspace dynamics)
   add_subdirectory(${part})
 endforeach()
 vtk_module_autoinit(TARGETS stewart_widgets MODULES ${VTK_LIBRARIES})
+# The report's PDF renderer: its own small library (Qt Gui only), which stewart-cli links too.
+add_subdirectory(report_pdf)
+target_link_libraries(stewart_widgets PUBLIC stewart_report_pdf)

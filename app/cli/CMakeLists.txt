@@ -17,12 +17,18 @@ add_library(stewart_cli STATIC
   cmd_modes.cpp
   cmd_response.cpp
   cmd_tune.cpp
+  cmd_report.cpp
   dynamics_output.cpp
 )
 add_library(Stewart::cli ALIAS stewart_cli)
 target_include_directories(stewart_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stewart_cli PUBLIC Stewart::core)
 stewart_set_warnings(stewart_cli)
+# report --pdf draws through Qt (widgets/report_pdf, Qt Gui only); a build without Qt writes HTML only.
+if(TARGET stewart_report_pdf)
+  target_link_libraries(stewart_cli PRIVATE stewart_report_pdf)
+  target_compile_definitions(stewart_cli PRIVATE STEWART_CLI_PDF=1)
+endif()
 
 add_executable(stewart-cli main.cpp)
 target_link_libraries(stewart-cli PRIVATE stewart_cli)

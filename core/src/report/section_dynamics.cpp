@@ -1,0 +1,112 @@
+// Dynamics: the open-loop modes, the closed-loop poles, the step response and the Bode plots, and the
+// bandwidth against requirements.bandwidth (dynamics/modes.h, control/).
+#include "stewart/control/simulation.h"
+#include "stewart/model/pose.h"
+#include "stewart/report/closed_loop.h"
+#include "stewart/report/format.h"
+#include "stewart/report/plot.h"
+#include "stewart/report/sections.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace stewart::report {
+namespace {
+
+constexpr Colour kAxisColours[6]{{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
+                                 {214, 39, 40},  {148, 103, 189}, {140, 86, 75}};
+
+Block stepBlock(const Design& design, const ReportOptions& o) {
+    control::Reference reference{.start = design.homePose(), .axis = 2, .amplitude = o.step_amplitude};
+    const auto run = control::simulate(design, reference, {.duration = o.step_duration, .output_rate = 20000});
+    if (!run.ok())
+        return Paragraph{"The step response cannot be simulated: " + run.problems.front().message};
+    const auto& r = *run.value;
+    PlotSeries z{.label = "z − h", .colour = kAxisColours[2]};
+    PlotSeries ref{.label = "reference", .colour = {120, 120, 120}};
+    for (const auto& s : r.samples) {
+        z.x.push_back(s.time * 1e3);
+        z.y.push_back((s.pose.z - design.home_height) * 1e6);
+        ref.x.push_back(s.time * 1e3);
+        ref.y.push_back((s.pose_reference.z - design.home_height) * 1e6);
+    }
+    LinePlot plot{.x_label = "time [ms]", .y_label = "z − h [µm]", .series = {ref, z}};
+    std::string caption = "Step of " + formatNumber(o.step_amplitude * 1e6) + " µm on z from home, simulated for " +
+                          formatNumber(o.step_duration * 1e3) + " ms (" +
+                          std::string(enumName(r.status)) + "): rise time " +
+                          formatNumber(r.summary.rise_time ? std::optional(*r.summary.rise_time * 1e3) : std::nullopt) +
+                          " ms, overshoot " +
+                          formatNumber(r.summary.overshoot ? std::optional(*r.summary.overshoot * 100) : std::nullopt, 3) +
+                          " %, peak actuator force " + formatNumber(r.summary.peak_actuator_force, 4) + " N.";
+    return linePlotFigure(plot, 440, 260, caption);
+}
+
+} // namespace
+
+Section dynamicsSection(const ReportInput& input) {
+    const Design& design = input.design;
+    Section section;
+    const ClosedLoopAtHome loop = closedLoopAtHome(design, input.options.response_points);
+    if (!loop.model) {
+        section.blocks.push_back(Paragraph{"The dynamics cannot be computed: " + loop.why + "."});
+        return section;
+    }
+    const dynamics::Modes modes = dynamics::naturalModes(*loop.model);
+    Table m{.header = {"mode", "frequency", "damping ratio", "largest component"},
+            .caption = "Open-loop modes at home (the struts' springs and dampers, no control)"};
+    for (int k = 0; k < 6; ++k) {
+        int largest = 0;
+        modes.shapes.col(k).cwiseAbs().maxCoeff(&largest);
+        m.rows.push_back({textCell(std::to_string(k + 1)), numberCell(modes.frequencies[k], 1.0, "Hz"),
+                          numberCell(modes.damping_ratios[k], 1.0, "", 4),
+                          textCell(std::string(kPoseCoordinates[static_cast<size_t>(largest)].name))});
+    }
+    section.blocks.push_back(std::move(m));
+    if (!loop.response) {
+        section.blocks.push_back(Paragraph{"No closed-loop response: " + loop.why + "."});
+        return section;
+    }
+    Table poles{.header = {"pole", "frequency", "damping ratio"},
+                .caption = "Closed-loop poles (one per complex pair), lowest 8 by frequency"};
+    for (size_t k = 0; k < std::min<size_t>(8, loop.poles.size()); ++k)
+        poles.rows.push_back({textCell(std::to_string(k + 1)), numberCell(loop.poles[k].frequency, 1.0, "Hz"),
+                              numberCell(loop.poles[k].damping_ratio, 1.0, "", 4)});
+    section.blocks.push_back(std::move(poles));
+    section.blocks.push_back(stepBlock(design, input.options));
+
+    const auto& r = *loop.response;
+    LinePlot magnitude{.x_label = "frequency [Hz]", .y_label = "|T_kk| [dB]", .log_x = true,
+                       .y_markers = {-3.0}, .x_markers = {design.requirements.bandwidth}};
+    LinePlot phase{.x_label = "frequency [Hz]", .y_label = "arg T_kk [deg]", .log_x = true};
+    for (int a = 0; a < 6; ++a) {
+        PlotSeries mag{.label = std::string(kPoseCoordinates[static_cast<size_t>(a)].name), .colour = kAxisColours[a]};
+        PlotSeries ph = mag;
+        for (size_t i = 0; i < r.frequency.size(); ++i) {
+            mag.x.push_back(r.frequency[i]);
+            mag.y.push_back(20 * std::log10(r.magnitude[i][a]));
+            ph.x.push_back(r.frequency[i]);
+            ph.y.push_back(r.phase[i][a] * 180 / std::numbers::pi);
+        }
+        magnitude.series.push_back(std::move(mag));
+        phase.series.push_back(std::move(ph));
+    }
+    const std::string points = std::to_string(r.frequency.size()) + " frequencies from " +
+                               formatNumber(kResponseFrom) + " Hz to " + formatNumber(kResponseTo) + " Hz";
+    section.blocks.push_back(linePlotFigure(magnitude, 440, 260,
+                                            "Bode magnitude of reference → pose, each axis (" + points +
+                                                "); dashed: −3 dB and the required bandwidth."));
+    section.blocks.push_back(linePlotFigure(phase, 440, 220, "Bode phase of reference → pose, each axis."));
+    Table bw{.header = {"axis", "−3 dB bandwidth", "required", "verdict"},
+             .caption = "Bandwidth of the linearised closed loop against requirements.bandwidth"};
+    for (int a = 0; a < 6; ++a) {
+        const auto& b = r.bandwidth[static_cast<size_t>(a)];
+        const bool pass = !b || *b >= design.requirements.bandwidth; // none in range: above kResponseTo
+        bw.rows.push_back({textCell(std::string(kPoseCoordinates[static_cast<size_t>(a)].name)),
+                           b ? numberCell(*b, 1.0, "Hz", 5) : textCell("> " + formatNumber(kResponseTo) + " Hz"),
+                           numberCell(design.requirements.bandwidth, 1.0, "Hz"), verdictCell(pass)});
+    }
+    section.blocks.push_back(std::move(bw));
+    return section;
+}
+
+} // namespace stewart::report

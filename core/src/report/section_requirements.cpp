@@ -1,0 +1,91 @@
+// Every requirement in one pass/fail table, with its margin (positive: met with room to spare).
+#include "stewart/kinematics/jacobian.h"
+#include "stewart/report/closed_loop.h"
+#include "stewart/report/format.h"
+#include "stewart/report/sections.h"
+#include "stewart/statics/sizing.h"
+#include "stewart/workspace/margin.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace stewart::report {
+namespace {
+
+//! The smallest normalised limit margin over the 64 corners of the travel box about home [unitless].
+double travelBoxMargin(const Design& design) {
+    const auto& q = design.requirements;
+    const Vector6 home = design.homePose().vector();
+    double margin = std::numeric_limits<double>::infinity();
+    PoseEvaluation e;
+    for (int corner = 0; corner < 64; ++corner) {
+        Vector6 p = home;
+        for (int a = 0; a < 6; ++a)
+            p[a] += ((corner >> a) & 1 ? 0.5 : -0.5) * (a < 3 ? q.linear_travel_pp : q.angular_travel_pp);
+        evaluatePose(design, Pose::fromVector(p), e, ConditionMetric::Frobenius);
+        margin = std::min(margin, workspace::limitMargin(design, e.legs));
+    }
+    return margin;
+}
+
+} // namespace
+
+Section requirementsSection(const ReportInput& input) {
+    const Design& design = input.design;
+    Section section;
+    Table t{.header = {"requirement", "value", "bound", "margin", "verdict"},
+            .caption = "Every requirement at home; margin = how far inside the bound (negative: violated)"};
+    PoseEvaluation e;
+    evaluatePose(design, design.homePose(), e, ConditionMetric::Both);
+    const double home_margin = workspace::limitMargin(design, e.legs);
+    t.rows.push_back({textCell("home pose inside every limit (normalised margin)"), numberCell(home_margin, 1.0, ""),
+                      textCell("≥ 0"), numberCell(home_margin, 1.0, "", 4), verdictCell(home_margin >= 0)});
+    const double inverse_kappa = e.inverse_condition_number_frobenius;
+    t.rows.push_back({textCell("home pose not singular (1/κ_F of J')"), numberCell(inverse_kappa, 1.0, ""),
+                      textCell("> 1e-10"), numberCell(inverse_kappa - kSingularReciprocalCondition, 1.0, "", 4),
+                      verdictCell(!e.singular)});
+    const double box_margin = travelBoxMargin(design);
+    t.rows.push_back({textCell("travel box ±Δx_pp/2, ±Δφ_pp/2 reachable (normalised margin)"),
+                      numberCell(box_margin, 1.0, ""), textCell("≥ 0"), numberCell(box_margin, 1.0, "", 4),
+                      verdictCell(box_margin >= 0)});
+    const SizingReport sizing = sizeActuators(design, design.homePose());
+    const double force_max = design.struts.force_max;
+    if (sizing.actuator_force_peak) {
+        const double need = sizing.actuator_force_peak->combined_box;
+        t.rows.push_back({textCell("peak actuator force, force and torque at once (box) ≤ struts.force_max"),
+                          numberCell(need, 1.0, "N"), numberCell(force_max, 1.0, "N"),
+                          numberCell(force_max - need, 1.0, "N"), verdictCell(need <= force_max)});
+    } else {
+        t.rows.push_back({textCell("peak actuator force ≤ struts.force_max"), textCell("n/a (singular home pose)"),
+                          numberCell(force_max, 1.0, "N"), textCell("n/a"), verdictCell(false)});
+    }
+    const ClosedLoopAtHome loop = closedLoopAtHome(design, input.options.response_points);
+    const double f = design.requirements.bandwidth;
+    if (!loop.poles.empty()) {
+        double damping = std::numeric_limits<double>::infinity();
+        for (const auto& p : loop.poles)
+            damping = std::min(damping, p.damping_ratio);
+        t.rows.push_back({textCell("closed loop stable (smallest pole damping ratio)"), numberCell(damping, 1.0, "", 4),
+                          textCell("> 0"), numberCell(damping, 1.0, "", 4), verdictCell(damping > 0)});
+    }
+    if (loop.response) {
+        const auto smallest = smallestBandwidth(*loop.response);
+        const bool pass = loop.response->meets_bandwidth_requirement;
+        t.rows.push_back({textCell("−3 dB bandwidth, smallest axis ≥ requirements.bandwidth"),
+                          smallest ? numberCell(*smallest, 1.0, "Hz", 5)
+                                   : textCell("> " + formatNumber(kResponseTo) + " Hz"),
+                          numberCell(f, 1.0, "Hz"), smallest ? numberCell(*smallest - f, 1.0, "Hz", 5) : textCell("n/a"),
+                          verdictCell(pass)});
+    } else {
+        t.rows.push_back({textCell("−3 dB bandwidth ≥ requirements.bandwidth"), textCell("n/a"),
+                          numberCell(f, 1.0, "Hz"), textCell("n/a"), verdictCell(false, "not shown")});
+        section.blocks.push_back(std::move(t));
+        section.blocks.push_back(Paragraph{"The bandwidth cannot be checked: " + loop.why + "."});
+        return section;
+    }
+    section.blocks.push_back(std::move(t));
+    return section;
+}
+
+} // namespace stewart::report

@@ -1,0 +1,264 @@
+#include "stewart/report_pdf/report_pdf.h"
+
+#include <QBuffer>
+#include <QFont>
+#include <QFontMetricsF>
+#include <QGuiApplication>
+#include <QImage>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPdfWriter>
+
+#include <algorithm>
+#include <memory>
+
+namespace stewart::report {
+namespace {
+
+constexpr double kPageWidth = 595.0;  // A4 [pt]
+constexpr double kPageHeight = 842.0; // [pt]
+constexpr double kMargin = 50.0;      // [pt]
+constexpr double kContentWidth = kPageWidth - 2 * kMargin;
+const char* const kFamily = "DejaVu Sans";
+
+QColor qcolour(const Colour& c) {
+    return QColor(c.red, c.green, c.blue);
+}
+
+QString qtext(const std::string& text) {
+    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
+QPen qpen(const Stroke& s) {
+    QPen pen(qcolour(s.colour), s.width);
+    if (s.dashed)
+        pen.setStyle(Qt::DashLine);
+    return pen;
+}
+
+//! Lays the report out top to bottom, starting a page when a block does not fit.
+class PdfLayout {
+public:
+    PdfLayout(QPdfWriter& writer, QPainter& painter) : writer_(writer), painter_(painter) {}
+
+    void title(const std::string& text) { textBlock(text, 16.0, true, 12.0); }
+    void heading(const std::string& text, double size) {
+        need(size * 3);
+        textBlock(text, size, true, 6.0);
+    }
+    void paragraph(const std::string& text) { textBlock(text, 9.5, false, 6.0); }
+
+    void table(const Table& t) {
+        QFont font(kFamily, 8);
+        font.setPointSizeF(8.0);
+        QFont bold = font;
+        bold.setBold(true);
+        const size_t columns = std::max(t.header.size(), t.rows.empty() ? size_t{0} : t.rows.front().size());
+        if (columns == 0)
+            return;
+        auto cellText = [](const Cell& c) { return c.text + (c.unit.empty() || c.text == "n/a" ? "" : " " + c.unit); };
+        // Column widths: the widest text of each column, scaled down to the content width.
+        std::vector<double> widths(columns, 20.0);
+        const QFontMetricsF metrics(font, &writer_);
+        for (size_t k = 0; k < t.header.size(); ++k)
+            widths[k] = std::max(widths[k], QFontMetricsF(bold, &writer_).horizontalAdvance(qtext(t.header[k])) + 8);
+        for (const auto& row : t.rows)
+            for (size_t k = 0; k < std::min(columns, row.size()); ++k)
+                widths[k] = std::max(widths[k], metrics.horizontalAdvance(qtext(cellText(row[k]))) + 8);
+        double total = 0;
+        for (double w : widths)
+            total += w;
+        if (total > kContentWidth)
+            for (double& w : widths)
+                w *= kContentWidth / total;
+        if (!t.caption.empty())
+            textBlock(t.caption, 8.5, false, 2.0, true);
+        auto drawRow = [&](const std::vector<std::string>& texts, const std::vector<const Cell*>& cells, bool header) {
+            painter_.setFont(header ? bold : font);
+            double height = 0;
+            for (size_t k = 0; k < texts.size(); ++k)
+                height = std::max(height, painter_.boundingRect(QRectF(0, 0, widths[k] - 6, 1000),
+                                                                Qt::TextWordWrap, qtext(texts[k]))
+                                              .height());
+            height += 4;
+            need(height);
+            double x = kMargin;
+            for (size_t k = 0; k < texts.size(); ++k) {
+                const QRectF box(x, y_, widths[k], height);
+                const Cell* cell = k < cells.size() ? cells[k] : nullptr;
+                if (header)
+                    painter_.fillRect(box, QColor(235, 235, 235));
+                else if (cell && cell->pass)
+                    painter_.fillRect(box, *cell->pass ? QColor(216, 240, 216) : QColor(246, 208, 208));
+                painter_.setPen(QPen(QColor(170, 170, 170), 0.5));
+                painter_.drawRect(box);
+                painter_.setPen(Qt::black);
+                const bool number = cell && cell->value && !cell->pass;
+                painter_.drawText(box.adjusted(3, 2, -3, -2),
+                                  Qt::TextWordWrap | (number ? Qt::AlignRight : Qt::AlignLeft), qtext(texts[k]));
+                x += widths[k];
+            }
+            y_ += height;
+        };
+        if (!t.header.empty())
+            drawRow(t.header, {}, true);
+        for (const auto& row : t.rows) {
+            std::vector<std::string> texts;
+            std::vector<const Cell*> cells;
+            for (const auto& c : row) {
+                texts.push_back(cellText(c));
+                cells.push_back(&c);
+            }
+            drawRow(texts, cells, false);
+        }
+        y_ += 8;
+    }
+
+    void figure(const Figure& f) {
+        const double scale = std::min(1.0, kContentWidth / f.width);
+        need(f.height * scale + 4);
+        painter_.save();
+        painter_.translate(kMargin + (kContentWidth - f.width * scale) / 2, y_);
+        painter_.scale(scale, scale);
+        painter_.setRenderHint(QPainter::Antialiasing);
+        for (const auto& shape : f.shapes)
+            std::visit([this](const auto& s) { draw(s); }, shape);
+        painter_.restore();
+        y_ += f.height * scale + 4;
+        if (!f.caption.empty())
+            textBlock(f.caption, 8.5, false, 8.0, true);
+    }
+
+    void image(const Image& i) {
+        QImage picture;
+        picture.loadFromData(reinterpret_cast<const uchar*>(i.png.data()), static_cast<int>(i.png.size()), "PNG");
+        if (picture.isNull()) {
+            paragraph("(the 3D view image could not be decoded)");
+            return;
+        }
+        const double width = std::min(kContentWidth, 0.75 * picture.width());
+        const double height = width * picture.height() / picture.width();
+        need(height + 4);
+        painter_.drawImage(QRectF(kMargin, y_, width, height), picture);
+        y_ += height + 4;
+        if (!i.caption.empty())
+            textBlock(i.caption, 8.5, false, 8.0, true);
+    }
+
+private:
+    void draw(const Line& l) {
+        painter_.setPen(qpen(l.stroke));
+        painter_.drawLine(QPointF(l.from.x, l.from.y), QPointF(l.to.x, l.to.y));
+    }
+    void draw(const Polyline& p) {
+        if (p.points.size() < 2)
+            return;
+        QPainterPath path(QPointF(p.points[0].x, p.points[0].y));
+        for (size_t k = 1; k < p.points.size(); ++k)
+            path.lineTo(p.points[k].x, p.points[k].y);
+        painter_.setPen(qpen(p.stroke));
+        painter_.setBrush(Qt::NoBrush);
+        painter_.drawPath(path);
+    }
+    void draw(const Circle& c) {
+        painter_.setPen(qpen(c.stroke));
+        painter_.setBrush(c.fill ? QBrush(qcolour(*c.fill)) : QBrush(Qt::NoBrush));
+        painter_.drawEllipse(QPointF(c.centre.x, c.centre.y), c.radius, c.radius);
+    }
+    void draw(const Text& t) {
+        QFont font(kFamily);
+        font.setPointSizeF(t.size);
+        font.setBold(t.bold);
+        painter_.setFont(font);
+        painter_.setPen(qcolour(t.colour));
+        const QString text = qtext(t.text);
+        const double width = QFontMetricsF(font, &writer_).horizontalAdvance(text);
+        const double x = t.anchor == TextAnchor::Start ? t.position.x
+                         : t.anchor == TextAnchor::Middle ? t.position.x - width / 2
+                                                          : t.position.x - width;
+        painter_.drawText(QPointF(x, t.position.y), text);
+    }
+    void draw(const FilledRect& r) {
+        painter_.fillRect(QRectF(r.corner.x, r.corner.y, r.width, r.height), qcolour(r.fill));
+    }
+
+    void textBlock(const std::string& text, double size, bool bold, double after, bool italic = false) {
+        QFont font(kFamily);
+        font.setPointSizeF(size);
+        font.setBold(bold);
+        font.setItalic(italic);
+        painter_.setFont(font);
+        const QRectF bounds =
+            painter_.boundingRect(QRectF(kMargin, 0, kContentWidth, 10000), Qt::TextWordWrap, qtext(text));
+        need(bounds.height());
+        painter_.setPen(Qt::black);
+        painter_.drawText(QRectF(kMargin, y_, kContentWidth, bounds.height() + 2), Qt::TextWordWrap, qtext(text));
+        y_ += bounds.height() + after;
+    }
+
+    //! Start a new page unless `height` [pt] fits below the current position.
+    void need(double height) {
+        if (y_ + height > kPageHeight - kMargin && y_ > kMargin) {
+            writer_.newPage();
+            y_ = kMargin;
+        }
+    }
+
+    QPdfWriter& writer_;
+    QPainter& painter_;
+    double y_ = kMargin;
+};
+
+} // namespace
+
+Result<std::string> renderPdf(const Report& report) {
+    std::unique_ptr<QGuiApplication> own;
+    if (QCoreApplication::instance() == nullptr) {
+        static int argc = 3;
+        static char name[] = "stewart-report", option[] = "-platform", platform[] = "offscreen";
+        static char* argv[] = {name, option, platform, nullptr};
+        own = std::make_unique<QGuiApplication>(argc, argv);
+    } else if (qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
+        return {std::nullopt, {Problem{.message = "writing PDF needs a QGuiApplication (fonts); this program runs a "
+                                                  "QCoreApplication"}}};
+    }
+    QByteArray bytes;
+    {
+        QBuffer buffer(&bytes);
+        buffer.open(QIODevice::WriteOnly);
+        QPdfWriter writer(&buffer);
+        writer.setPageSize(QPageSize(QPageSize::A4));
+        writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+        writer.setResolution(72);
+        writer.setTitle(qtext(report.title));
+        writer.setCreator(QStringLiteral("Stewart Designer"));
+        QPainter painter(&writer);
+        if (!painter.isActive())
+            return {std::nullopt, {Problem{.message = "Qt could not start the PDF writer"}}};
+        PdfLayout layout(writer, painter);
+        layout.title(report.title);
+        for (const auto& section : report.sections) {
+            layout.heading(section.title, 13.0);
+            for (const auto& block : section.blocks)
+                std::visit(
+                    [&layout](const auto& b) {
+                        using B = std::decay_t<decltype(b)>;
+                        if constexpr (std::is_same_v<B, Heading>)
+                            layout.heading(b.text, 11.0);
+                        else if constexpr (std::is_same_v<B, Paragraph>)
+                            layout.paragraph(b.text);
+                        else if constexpr (std::is_same_v<B, Table>)
+                            layout.table(b);
+                        else if constexpr (std::is_same_v<B, Figure>)
+                            layout.figure(b);
+                        else
+                            layout.image(b);
+                    },
+                    block);
+        }
+        painter.end();
+    }
+    return {std::string(bytes.constData(), static_cast<size_t>(bytes.size())), {}};
+}
+
+} // namespace stewart::report
