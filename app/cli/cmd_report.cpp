@@ -56,7 +56,8 @@ int run(const Invocation& in) {
     }
 #ifndef STEWART_CLI_PDF
     if (pdf) {
-        in.err << "--pdf: this stewart-cli was built without Qt (STEWART_BUILD_GUI=OFF), so it cannot write PDF; "
+        in.err << "--pdf: this stewart-cli was built without Qt (STEWART_BUILD_GUI=OFF), so it cannot write "
+                  "PDF; "
                   "use --html\n";
         return kExitInvalid;
     }
@@ -64,13 +65,14 @@ int run(const Invocation& in) {
     if ((html && !mayWrite(in, "html", *html)) || (pdf && !mayWrite(in, "pdf", *pdf)))
         return kExitInvalid;
     OptionReader read(in.args, in.err);
-    report::ReportInput input{.design = in.file.design, .design_path = in.design_path,
-                              .content_hash = fileHash(in.design_path)};
+    report::ReportInput input{
+        .design = in.file.design, .design_path = in.design_path, .content_hash = fileHash(in.design_path)};
     read.integer("threads", 1, input.options.threads);
     if (!read.ok())
         return kExitInvalid;
-    input.options.view_note = "stewart-cli does not render the 3D view (VTK lives in the GUI's library); File > "
-                              "Export report in stewart-designer includes it.";
+    input.options.view_note =
+        "stewart-cli does not render the 3D view (VTK lives in the GUI's library); File > "
+        "Export report in stewart-designer includes it.";
     const Stopwatch stopwatch;
     const auto made = report::makeReport(input, splitList(in.args.value("sections").value_or("")));
     if (!made.ok()) {
@@ -124,8 +126,9 @@ Command reportCommand() {
     return {
         .name = "report",
         .synopsis = "DESIGN (--html FILE | --pdf FILE) [--sections LIST] [--force]",
-        .summary = "The design report: design, plan view, figures of merit, sizing, workspace, maps, dynamics "
-                   "and a pass/fail table of every requirement, as HTML or PDF.",
+        .summary =
+            "The design report: design, plan view, figures of merit, sizing, workspace, maps, dynamics "
+            "and a pass/fail table of every requirement, as HTML or PDF.",
         .details = kDetails,
         .options = {{"html", "FILE", "write the report as one self-contained HTML file"},
                     {"pdf", "FILE", "write the report as PDF (vector figures)"},

@@ -23,8 +23,9 @@ Command reportCommand();    // cmd_report.cpp
 
 const std::vector<Command>& allCommands() {
     static const std::vector<Command> all{
-        analyzeCommand(), sizeCommand(),     mapCommand(),   workspaceCommand(), dexterityCommand(),
-        fkCommand(),      simulateCommand(), modesCommand(), responseCommand(),  tuneCommand(), reportCommand(),
+        analyzeCommand(),   sizeCommand(), mapCommand(),      workspaceCommand(),
+        dexterityCommand(), fkCommand(),   simulateCommand(), modesCommand(),
+        responseCommand(),  tuneCommand(), reportCommand(),
     };
     return all;
 }

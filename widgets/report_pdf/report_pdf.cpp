@@ -10,6 +10,7 @@
 #include <QPdfWriter>
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 
 namespace stewart::report {
@@ -20,6 +21,17 @@ constexpr double kPageHeight = 842.0; // [pt]
 constexpr double kMargin = 50.0;      // [pt]
 constexpr double kContentWidth = kPageWidth - 2 * kMargin;
 const char* const kFamily = "DejaVu Sans";
+
+//! The report's font, without shaping: no ligatures, so the PDF's text extracts as typed ("file", not the
+//! "fi" ligature).
+QFont reportFont(double size, bool bold = false, bool italic = false) {
+    QFont font(QString::fromLatin1(kFamily));
+    font.setPointSizeF(size);
+    font.setBold(bold);
+    font.setItalic(italic);
+    font.setStyleStrategy(QFont::PreferNoShaping);
+    return font;
+}
 
 QColor qcolour(const Colour& c) {
     return QColor(c.red, c.green, c.blue);
@@ -49,19 +61,20 @@ public:
     void paragraph(const std::string& text) { textBlock(text, 9.5, false, 6.0); }
 
     void table(const Table& t) {
-        QFont font(kFamily, 8);
-        font.setPointSizeF(8.0);
-        QFont bold = font;
-        bold.setBold(true);
+        const QFont font = reportFont(8.0);
+        const QFont bold = reportFont(8.0, true);
         const size_t columns = std::max(t.header.size(), t.rows.empty() ? size_t{0} : t.rows.front().size());
         if (columns == 0)
             return;
-        auto cellText = [](const Cell& c) { return c.text + (c.unit.empty() || c.text == "n/a" ? "" : " " + c.unit); };
+        auto cellText = [](const Cell& c) {
+            return c.text + (c.unit.empty() || c.text == "n/a" ? "" : " " + c.unit);
+        };
         // Column widths: the widest text of each column, scaled down to the content width.
         std::vector<double> widths(columns, 20.0);
         const QFontMetricsF metrics(font, &writer_);
         for (size_t k = 0; k < t.header.size(); ++k)
-            widths[k] = std::max(widths[k], QFontMetricsF(bold, &writer_).horizontalAdvance(qtext(t.header[k])) + 8);
+            widths[k] =
+                std::max(widths[k], QFontMetricsF(bold, &writer_).horizontalAdvance(qtext(t.header[k])) + 8);
         for (const auto& row : t.rows)
             for (size_t k = 0; k < std::min(columns, row.size()); ++k)
                 widths[k] = std::max(widths[k], metrics.horizontalAdvance(qtext(cellText(row[k]))) + 8);
@@ -73,12 +86,14 @@ public:
                 w *= kContentWidth / total;
         if (!t.caption.empty())
             textBlock(t.caption, 8.5, false, 2.0, true);
-        auto drawRow = [&](const std::vector<std::string>& texts, const std::vector<const Cell*>& cells, bool header) {
+        auto drawRow = [&](const std::vector<std::string>& texts, const std::vector<const Cell*>& cells,
+                           bool header) {
             painter_.setFont(header ? bold : font);
             double height = 0;
             for (size_t k = 0; k < texts.size(); ++k)
-                height = std::max(height, painter_.boundingRect(QRectF(0, 0, widths[k] - 6, 1000),
-                                                                Qt::TextWordWrap, qtext(texts[k]))
+                height = std::max(height, painter_
+                                              .boundingRect(QRectF(0, 0, widths[k] - 6, 1000),
+                                                            Qt::TextWordWrap, qtext(texts[k]))
                                               .height());
             height += 4;
             need(height);
@@ -95,7 +110,8 @@ public:
                 painter_.setPen(Qt::black);
                 const bool number = cell && cell->value && !cell->pass;
                 painter_.drawText(box.adjusted(3, 2, -3, -2),
-                                  Qt::TextWordWrap | (number ? Qt::AlignRight : Qt::AlignLeft), qtext(texts[k]));
+                                  Qt::TextWordWrap | (number ? Qt::AlignRight : Qt::AlignLeft),
+                                  qtext(texts[k]));
                 x += widths[k];
             }
             y_ += height;
@@ -131,7 +147,8 @@ public:
 
     void image(const Image& i) {
         QImage picture;
-        picture.loadFromData(reinterpret_cast<const uchar*>(i.png.data()), static_cast<int>(i.png.size()), "PNG");
+        picture.loadFromData(reinterpret_cast<const uchar*>(i.png.data()), static_cast<int>(i.png.size()),
+                             "PNG");
         if (picture.isNull()) {
             paragraph("(the 3D view image could not be decoded)");
             return;
@@ -166,14 +183,12 @@ private:
         painter_.drawEllipse(QPointF(c.centre.x, c.centre.y), c.radius, c.radius);
     }
     void draw(const Text& t) {
-        QFont font(kFamily);
-        font.setPointSizeF(t.size);
-        font.setBold(t.bold);
+        const QFont font = reportFont(t.size, t.bold);
         painter_.setFont(font);
         painter_.setPen(qcolour(t.colour));
         const QString text = qtext(t.text);
         const double width = QFontMetricsF(font, &writer_).horizontalAdvance(text);
-        const double x = t.anchor == TextAnchor::Start ? t.position.x
+        const double x = t.anchor == TextAnchor::Start    ? t.position.x
                          : t.anchor == TextAnchor::Middle ? t.position.x - width / 2
                                                           : t.position.x - width;
         painter_.drawText(QPointF(x, t.position.y), text);
@@ -183,16 +198,13 @@ private:
     }
 
     void textBlock(const std::string& text, double size, bool bold, double after, bool italic = false) {
-        QFont font(kFamily);
-        font.setPointSizeF(size);
-        font.setBold(bold);
-        font.setItalic(italic);
-        painter_.setFont(font);
+        painter_.setFont(reportFont(size, bold, italic));
         const QRectF bounds =
             painter_.boundingRect(QRectF(kMargin, 0, kContentWidth, 10000), Qt::TextWordWrap, qtext(text));
         need(bounds.height());
         painter_.setPen(Qt::black);
-        painter_.drawText(QRectF(kMargin, y_, kContentWidth, bounds.height() + 2), Qt::TextWordWrap, qtext(text));
+        painter_.drawText(QRectF(kMargin, y_, kContentWidth, bounds.height() + 2), Qt::TextWordWrap,
+                          qtext(text));
         y_ += bounds.height() + after;
     }
 
@@ -217,10 +229,19 @@ Result<std::string> renderPdf(const Report& report) {
         static int argc = 3;
         static char name[] = "stewart-report", option[] = "-platform", platform[] = "offscreen";
         static char* argv[] = {name, option, platform, nullptr};
+        // A command-line program has no session: Qt's note that XDG_RUNTIME_DIR is unset is not for its user.
+        const QtMessageHandler previous =
+            qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString& message) {
+                if (!message.contains(QLatin1String("XDG_RUNTIME_DIR")))
+                    std::fprintf(stderr, "%s\n", qPrintable(message));
+            });
         own = std::make_unique<QGuiApplication>(argc, argv);
+        qInstallMessageHandler(previous);
     } else if (qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
-        return {std::nullopt, {Problem{.message = "writing PDF needs a QGuiApplication (fonts); this program runs a "
-                                                  "QCoreApplication"}}};
+        return {std::nullopt,
+                {Problem{"", "",
+                         "writing PDF needs a QGuiApplication (fonts); this program runs a "
+                         "QCoreApplication"}}};
     }
     QByteArray bytes;
     {
@@ -234,7 +255,7 @@ Result<std::string> renderPdf(const Report& report) {
         writer.setCreator(QStringLiteral("Stewart Designer"));
         QPainter painter(&writer);
         if (!painter.isActive())
-            return {std::nullopt, {Problem{.message = "Qt could not start the PDF writer"}}};
+            return {std::nullopt, {Problem{"", "", "Qt could not start the PDF writer"}}};
         PdfLayout layout(writer, painter);
         layout.title(report.title);
         for (const auto& section : report.sections) {

@@ -13,7 +13,8 @@ ClosedLoopAtHome closedLoopAtHome(const Design& design, int points) {
         return out;
     }
     if (design.control.kind == ControllerKind::None) {
-        out.why = "no controller (control.kind = none): the actuator forces stay 0, so there is no closed loop";
+        out.why =
+            "no controller (control.kind = none): the actuator forces stay 0, so there is no closed loop";
         return out;
     }
     out.poles = control::closedLoopPoles(design, *out.model);
@@ -21,8 +22,8 @@ ClosedLoopAtHome closedLoopAtHome(const Design& design, int points) {
         out.why = "the closed loop is unstable: " + p->message;
         return out;
     }
-    out.response = control::frequencyResponse(design, *out.model, control::ResponseKind::Reference, kResponseFrom,
-                                              kResponseTo, points);
+    out.response = control::frequencyResponse(design, *out.model, control::ResponseKind::Reference,
+                                              kResponseFrom, kResponseTo, points);
     return out;
 }
 

@@ -11,11 +11,20 @@ std::string escape(std::string_view text) {
     out.reserve(text.size());
     for (char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out += c;
         }
     }
     return out;
@@ -58,7 +67,9 @@ struct SvgShape {
             << strokeAttributes(c.stroke) << "/>\n";
     }
     void operator()(const Text& t) const {
-        const char* anchor = t.anchor == TextAnchor::Start ? "start" : t.anchor == TextAnchor::Middle ? "middle" : "end";
+        const char* anchor = t.anchor == TextAnchor::Start    ? "start"
+                             : t.anchor == TextAnchor::Middle ? "middle"
+                                                              : "end";
         out << "<text x=\"" << number(t.position.x) << "\" y=\"" << number(t.position.y) << "\" font-size=\""
             << number(t.size) << "\" text-anchor=\"" << anchor << "\" fill=\"" << colour(t.colour) << "\""
             << (t.bold ? " font-weight=\"bold\"" : "") << ">" << escape(t.text) << "</text>\n";
@@ -76,9 +87,11 @@ std::string base64(std::string_view bytes) {
     out.reserve((bytes.size() + 2) / 3 * 4);
     size_t i = 0;
     for (; i + 2 < bytes.size(); i += 3) {
-        const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8 |
+        const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 |
+                           static_cast<unsigned char>(bytes[i + 1]) << 8 |
                            static_cast<unsigned char>(bytes[i + 2]);
-        out += digits[v >> 18], out += digits[(v >> 12) & 63], out += digits[(v >> 6) & 63], out += digits[v & 63];
+        out += digits[v >> 18], out += digits[(v >> 12) & 63], out += digits[(v >> 6) & 63],
+            out += digits[v & 63];
     }
     if (i < bytes.size()) {
         unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
@@ -129,15 +142,16 @@ struct HtmlBlock {
         out << "</figure>\n";
     }
     void operator()(const Image& i) const {
-        out << "<figure><img alt=\"" << escape(i.caption) << "\" width=\"" << i.width << "\" height=\"" << i.height
-            << "\" src=\"data:image/png;base64," << base64(i.png) << "\"/>\n";
+        out << "<figure><img alt=\"" << escape(i.caption) << "\" width=\"" << i.width << "\" height=\""
+            << i.height << "\" src=\"data:image/png;base64," << base64(i.png) << "\"/>\n";
         if (!i.caption.empty())
             out << "<figcaption>" << escape(i.caption) << "</figcaption>\n";
         out << "</figure>\n";
     }
 };
 
-constexpr const char* kStyle = R"(body{font-family:"DejaVu Sans",sans-serif;max-width:60em;margin:2em auto;color:#222}
+constexpr const char* kStyle =
+    R"(body{font-family:"DejaVu Sans",sans-serif;max-width:60em;margin:2em auto;color:#222}
 h1{font-size:1.6em}h2{border-bottom:1px solid #999;margin-top:2em}h3{font-size:1.05em}
 table{border-collapse:collapse;margin:0.8em 0}caption{text-align:left;font-style:italic;padding:0.3em 0}
 th,td{border:1px solid #bbb;padding:0.2em 0.6em;text-align:left}td.num{text-align:right}
@@ -149,8 +163,8 @@ td.pass{background:#d8f0d8}td.fail{background:#f6d0d0}figure{margin:1em 0}figcap
 std::string figureToSvg(const Figure& figure) {
     std::ostringstream out;
     out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << number(figure.width) << "pt\" height=\""
-        << number(figure.height) << "pt\" viewBox=\"0 0 " << number(figure.width) << ' ' << number(figure.height)
-        << "\" font-family=\"DejaVu Sans, sans-serif\">\n";
+        << number(figure.height) << "pt\" viewBox=\"0 0 " << number(figure.width) << ' '
+        << number(figure.height) << "\" font-family=\"DejaVu Sans, sans-serif\">\n";
     for (const auto& shape : figure.shapes)
         std::visit(SvgShape{out}, shape);
     out << "</svg>\n";
@@ -159,8 +173,9 @@ std::string figureToSvg(const Figure& figure) {
 
 std::string renderHtml(const Report& report) {
     std::ostringstream out;
-    out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(report.title)
-        << "</title>\n<style>\n" << kStyle << "</style>\n</head>\n<body>\n<h1>" << escape(report.title) << "</h1>\n";
+    out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
+        << escape(report.title) << "</title>\n<style>\n"
+        << kStyle << "</style>\n</head>\n<body>\n<h1>" << escape(report.title) << "</h1>\n";
     for (const auto& section : report.sections) {
         out << "<section id=\"" << escape(section.id) << "\">\n<h2>" << escape(section.title) << "</h2>\n";
         for (const auto& block : section.blocks)

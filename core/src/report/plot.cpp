@@ -51,7 +51,7 @@ struct Range {
     }
 };
 
-constexpr Colour kSeriesColours[]{{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
+constexpr Colour kSeriesColours[]{{31, 119, 180}, {255, 127, 14},  {44, 160, 44},
                                   {214, 39, 40},  {148, 103, 189}, {140, 86, 75}};
 
 } // namespace
@@ -109,8 +109,9 @@ Figure linePlotFigure(const LinePlot& plot, double width, double height, std::st
         figure.shapes.push_back(
             Text{{left - 4, py(t) + 3}, formatNumber(t, 4), 8.0, TextAnchor::End, kAxisColour});
     }
-    figure.shapes.push_back(Polyline{{{left, top}, {left + w, top}, {left + w, top + h}, {left, top + h}, {left, top}},
-                                     {kAxisColour, 0.8}});
+    figure.shapes.push_back(
+        Polyline{{{left, top}, {left + w, top}, {left + w, top + h}, {left, top + h}, {left, top}},
+                 {kAxisColour, 0.8}});
     figure.shapes.push_back(
         Text{{left + w / 2, height - 6}, plot.x_label, 9.0, TextAnchor::Middle, kAxisColour});
     figure.shapes.push_back(Text{{4, top - 2}, plot.y_label, 9.0, TextAnchor::Start, kAxisColour});
@@ -157,13 +158,15 @@ Figure heatMapFigure(const HeatMap& map, double width, double height, std::strin
         for (int c = 0; c < map.columns; ++c) {
             const double v = map.values[static_cast<size_t>(r) * static_cast<size_t>(map.columns) +
                                         static_cast<size_t>(c)];
-            const Colour colour = std::isfinite(v) ? heatColour((v - vr.lo) / (vr.hi - vr.lo)) : kNoValueColour;
+            const Colour colour =
+                std::isfinite(v) ? heatColour((v - vr.lo) / (vr.hi - vr.lo)) : kNoValueColour;
             // Slightly oversized cells so no hairline gaps show between them.
             figure.shapes.push_back(
                 FilledRect{{left + c * cw, top + (map.rows - 1 - r) * ch}, cw + 0.3, ch + 0.3, colour});
         }
-    figure.shapes.push_back(Polyline{{{left, top}, {left + w, top}, {left + w, top + h}, {left, top + h}, {left, top}},
-                                     {kAxisColour, 0.8}});
+    figure.shapes.push_back(
+        Polyline{{{left, top}, {left + w, top}, {left + w, top + h}, {left, top + h}, {left, top}},
+                 {kAxisColour, 0.8}});
     auto px = [&](double x) { return left + (x - map.x_minimum) / (map.x_maximum - map.x_minimum) * w; };
     auto py = [&](double y) { return top + (map.y_maximum - y) / (map.y_maximum - map.y_minimum) * h; };
     for (double t : linearTicks(map.x_minimum, map.x_maximum)) {
@@ -176,23 +179,26 @@ Figure heatMapFigure(const HeatMap& map, double width, double height, std::strin
         figure.shapes.push_back(
             Text{{left - 5, py(t) + 3}, formatNumber(t, 4), 8.0, TextAnchor::End, kAxisColour});
     }
-    figure.shapes.push_back(Text{{left + w / 2, height - 6}, map.x_label, 9.0, TextAnchor::Middle, kAxisColour});
+    figure.shapes.push_back(
+        Text{{left + w / 2, height - 6}, map.x_label, 9.0, TextAnchor::Middle, kAxisColour});
     figure.shapes.push_back(Text{{4, top - 2}, map.y_label, 9.0, TextAnchor::Start, kAxisColour});
 
     // Colour bar: 32 steps from the smallest value (bottom) to the largest (top), and a grey swatch.
     const double bx = left + w + 14, bw = 14;
     constexpr int steps = 32;
     for (int k = 0; k < steps; ++k)
-        figure.shapes.push_back(FilledRect{{bx, top + h - (k + 1) * h / steps}, bw, h / steps + 0.3,
-                                           heatColour((k + 0.5) / steps)});
-    figure.shapes.push_back(
-        Polyline{{{bx, top}, {bx + bw, top}, {bx + bw, top + h}, {bx, top + h}, {bx, top}}, {kAxisColour, 0.6}});
+        figure.shapes.push_back(FilledRect{
+            {bx, top + h - (k + 1) * h / steps}, bw, h / steps + 0.3, heatColour((k + 0.5) / steps)});
+    figure.shapes.push_back(Polyline{
+        {{bx, top}, {bx + bw, top}, {bx + bw, top + h}, {bx, top + h}, {bx, top}}, {kAxisColour, 0.6}});
     for (double t : linearTicks(vr.lo, vr.hi)) {
         const double y = top + (vr.hi - t) / (vr.hi - vr.lo) * h;
         figure.shapes.push_back(Line{{bx + bw, y}, {bx + bw + 3, y}, {kAxisColour, 0.8}});
-        figure.shapes.push_back(Text{{bx + bw + 5, y + 3}, formatNumber(t, 4), 8.0, TextAnchor::Start, kAxisColour});
+        figure.shapes.push_back(
+            Text{{bx + bw + 5, y + 3}, formatNumber(t, 4), 8.0, TextAnchor::Start, kAxisColour});
     }
-    figure.shapes.push_back(Text{{bx - 4, top + h + 26}, map.value_label, 8.0, TextAnchor::Start, kAxisColour});
+    figure.shapes.push_back(
+        Text{{bx - 4, top + h + 26}, map.value_label, 8.0, TextAnchor::Start, kAxisColour});
     figure.shapes.push_back(FilledRect{{bx - 4, top + h + 6}, 8, 8, kNoValueColour});
     figure.shapes.push_back(Text{{bx + 7, top + h + 13}, "unreachable", 8.0, TextAnchor::Start, kAxisColour});
     return figure;

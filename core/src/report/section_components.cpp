@@ -6,8 +6,9 @@ namespace stewart::report {
 
 Section componentsSection(const ReportInput&) {
     Section section;
-    section.blocks.push_back(Paragraph{"No components chosen: this design names no actuators, joints or sensors "
-                                       "from a catalogue, so there are no verdicts to show."});
+    section.blocks.push_back(
+        Paragraph{"No components chosen: this design names no actuators, joints or sensors "
+                  "from a catalogue, so there are no verdicts to show."});
     return section;
 }
 

@@ -38,7 +38,8 @@ Section designSection(const ReportInput& input) {
     source.rows.push_back({textCell("SHA-256 of the file"), textCell(input.content_hash)});
     source.rows.push_back({textCell("geometry kind"), textCell(std::string(enumName(design.kind)))});
     source.rows.push_back({textCell("program"), textCell(std::string("Stewart Designer ") + kVersion)});
-    source.rows.push_back({textCell("date"), textCell(input.options.date.empty() ? utcNow() : input.options.date)});
+    source.rows.push_back(
+        {textCell("date"), textCell(input.options.date.empty() ? utcNow() : input.options.date)});
     section.blocks.push_back(std::move(source));
 
     Table parameters{.header = {"group", "parameter", "name", "value", "unit"},

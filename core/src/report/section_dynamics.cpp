@@ -7,18 +7,37 @@
 #include "stewart/report/plot.h"
 #include "stewart/report/sections.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace stewart::report {
 namespace {
 
-constexpr Colour kAxisColours[6]{{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
+constexpr Colour kAxisColours[6]{{31, 119, 180}, {255, 127, 14},  {44, 160, 44},
                                  {214, 39, 40},  {148, 103, 189}, {140, 86, 75}};
 
-Block stepBlock(const Design& design, const ReportOptions& o) {
-    control::Reference reference{.start = design.homePose(), .axis = 2, .amplitude = o.step_amplitude};
-    const auto run = control::simulate(design, reference, {.duration = o.step_duration, .output_rate = 20000});
+//! The step's duration [s]: as asked, or six time constants 1/(2π f) of the slowest closed-loop pole.
+double stepDuration(const ReportOptions& o, const std::vector<control::Pole>& poles) {
+    if (o.step_duration > 0)
+        return o.step_duration;
+    double slowest = std::numeric_limits<double>::infinity();
+    for (const auto& p : poles)
+        if (p.frequency > 0)
+            slowest = std::min(slowest, p.frequency);
+    return std::isfinite(slowest) ? std::clamp(6.0 / (2 * std::numbers::pi * slowest), 5e-3, 0.5) : 0.05;
+}
+
+Block stepBlock(const Design& design, const ReportOptions& o, double duration) {
+    control::Reference reference;
+    reference.start = design.homePose();
+    reference.axis = 2;
+    reference.amplitude = o.step_amplitude;
+    control::SimulationOptions simulation;
+    simulation.duration = duration;
+    simulation.output_rate = 1000 / duration; // 1000 points
+    const auto run = control::simulate(design, reference, simulation);
     if (!run.ok())
         return Paragraph{"The step response cannot be simulated: " + run.problems.front().message};
     const auto& r = *run.value;
@@ -31,13 +50,13 @@ Block stepBlock(const Design& design, const ReportOptions& o) {
         ref.y.push_back((s.pose_reference.z - design.home_height) * 1e6);
     }
     LinePlot plot{.x_label = "time [ms]", .y_label = "z − h [µm]", .series = {ref, z}};
-    std::string caption = "Step of " + formatNumber(o.step_amplitude * 1e6) + " µm on z from home, simulated for " +
-                          formatNumber(o.step_duration * 1e3) + " ms (" +
-                          std::string(enumName(r.status)) + "): rise time " +
-                          formatNumber(r.summary.rise_time ? std::optional(*r.summary.rise_time * 1e3) : std::nullopt) +
-                          " ms, overshoot " +
-                          formatNumber(r.summary.overshoot ? std::optional(*r.summary.overshoot * 100) : std::nullopt, 3) +
-                          " %, peak actuator force " + formatNumber(r.summary.peak_actuator_force, 4) + " N.";
+    std::string caption =
+        "Step of " + formatNumber(o.step_amplitude * 1e6) + " µm on z from home, simulated for " +
+        formatNumber(duration * 1e3, 3) + " ms (" + std::string(enumName(r.status)) + "): rise time " +
+        formatNumber(r.summary.rise_time ? std::optional(*r.summary.rise_time * 1e3) : std::nullopt) +
+        " ms, overshoot " +
+        formatNumber(r.summary.overshoot ? std::optional(*r.summary.overshoot * 100) : std::nullopt, 3) +
+        " %, peak actuator force " + formatNumber(r.summary.peak_actuator_force, 4) + " N.";
     return linePlotFigure(plot, 440, 260, caption);
 }
 
@@ -72,14 +91,18 @@ Section dynamicsSection(const ReportInput& input) {
         poles.rows.push_back({textCell(std::to_string(k + 1)), numberCell(loop.poles[k].frequency, 1.0, "Hz"),
                               numberCell(loop.poles[k].damping_ratio, 1.0, "", 4)});
     section.blocks.push_back(std::move(poles));
-    section.blocks.push_back(stepBlock(design, input.options));
+    section.blocks.push_back(stepBlock(design, input.options, stepDuration(input.options, loop.poles)));
 
     const auto& r = *loop.response;
-    LinePlot magnitude{.x_label = "frequency [Hz]", .y_label = "|T_kk| [dB]", .log_x = true,
-                       .y_markers = {-3.0}, .x_markers = {design.requirements.bandwidth}};
+    LinePlot magnitude{.x_label = "frequency [Hz]",
+                       .y_label = "|T_kk| [dB]",
+                       .log_x = true,
+                       .y_markers = {-3.0},
+                       .x_markers = {design.requirements.bandwidth}};
     LinePlot phase{.x_label = "frequency [Hz]", .y_label = "arg T_kk [deg]", .log_x = true};
     for (int a = 0; a < 6; ++a) {
-        PlotSeries mag{.label = std::string(kPoseCoordinates[static_cast<size_t>(a)].name), .colour = kAxisColours[a]};
+        PlotSeries mag{.label = std::string(kPoseCoordinates[static_cast<size_t>(a)].name),
+                       .colour = kAxisColours[a]};
         PlotSeries ph = mag;
         for (size_t i = 0; i < r.frequency.size(); ++i) {
             mag.x.push_back(r.frequency[i]);
@@ -101,9 +124,10 @@ Section dynamicsSection(const ReportInput& input) {
     for (int a = 0; a < 6; ++a) {
         const auto& b = r.bandwidth[static_cast<size_t>(a)];
         const bool pass = !b || *b >= design.requirements.bandwidth; // none in range: above kResponseTo
-        bw.rows.push_back({textCell(std::string(kPoseCoordinates[static_cast<size_t>(a)].name)),
-                           b ? numberCell(*b, 1.0, "Hz", 5) : textCell("> " + formatNumber(kResponseTo) + " Hz"),
-                           numberCell(design.requirements.bandwidth, 1.0, "Hz"), verdictCell(pass)});
+        bw.rows.push_back(
+            {textCell(std::string(kPoseCoordinates[static_cast<size_t>(a)].name)),
+             b ? numberCell(*b, 1.0, "Hz", 5) : textCell("> " + formatNumber(kResponseTo) + " Hz"),
+             numberCell(design.requirements.bandwidth, 1.0, "Hz"), verdictCell(pass)});
     }
     section.blocks.push_back(std::move(bw));
     return section;

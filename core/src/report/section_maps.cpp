@@ -28,10 +28,13 @@ Block mapBlock(const Design& design, const MapChoice& c, const ReportOptions& o)
     auto x = workspace::makeMapAxis(c.x, cx - c.half_range, cx + c.half_range, o.map_resolution);
     auto y = workspace::makeMapAxis(c.y, cy - c.half_range, cy + c.half_range, o.map_resolution);
     if (!x.ok() || !y.ok())
-        return Paragraph{std::string("The ") + c.x + "–" + c.y + " map cannot be computed: its axes are invalid."};
-    workspace::MapSpec spec{design, *x.value, *y.value, workspace::MapMetric::InverseConditionNumberFrobenius, home};
+        return Paragraph{std::string("The ") + c.x + "–" + c.y +
+                         " map cannot be computed: its axes are invalid."};
+    workspace::MapSpec spec{design, *x.value, *y.value, workspace::MapMetric::InverseConditionNumberFrobenius,
+                            home};
     if (!workspace::validateMapSpec(spec).empty())
-        return Paragraph{std::string("The ") + c.x + "–" + c.y + " map cannot be computed: its spec is invalid."};
+        return Paragraph{std::string("The ") + c.x + "–" + c.y +
+                         " map cannot be computed: its spec is invalid."};
     workspace::MapResult result(spec);
     workspace::computeMap(result, {.coarsest_stride = 1, .threads = o.threads});
     HeatMap map{.columns = result.columns(),
@@ -47,15 +50,18 @@ Block mapBlock(const Design& design, const MapChoice& c, const ReportOptions& o)
     int reachable = 0;
     for (int r = 0; r < result.rows(); ++r)
         for (int k = 0; k < result.columns(); ++k) {
-            const bool ok = workspace::reachableByLimits(result.reasons(k, r)) && std::isfinite(result.value(k, r));
-            map.values[static_cast<size_t>(r) * static_cast<size_t>(result.columns()) + static_cast<size_t>(k)] =
+            const bool ok =
+                workspace::reachableByLimits(result.reasons(k, r)) && std::isfinite(result.value(k, r));
+            map.values[static_cast<size_t>(r) * static_cast<size_t>(result.columns()) +
+                       static_cast<size_t>(k)] =
                 ok ? result.value(k, r) : std::numeric_limits<double>::quiet_NaN();
             reachable += ok;
         }
     return heatMapFigure(map, 440, 330,
-                         std::string("1/κ_F of J' over ") + c.x + "–" + c.y + " (the other coordinates at home), " +
-                             std::to_string(map.columns) + " × " + std::to_string(map.rows) + " cells, " +
-                             std::to_string(reachable) + " reachable; grey: unreachable.");
+                         std::string("1/κ_F of J' over ") + c.x + "–" + c.y +
+                             " (the other coordinates at home), " + std::to_string(map.columns) + " × " +
+                             std::to_string(map.rows) + " cells, " + std::to_string(reachable) +
+                             " reachable; grey: unreachable.");
 }
 
 } // namespace
@@ -68,7 +74,8 @@ Section mapsSection(const ReportInput& input) {
         radius = std::max(radius, design.platform_joints.col(i).head<2>().norm());
     const double position_range = std::max(1e-3, 0.55 * radius);
     section.blocks.push_back(mapBlock(design, {"x", "y", position_range, 1e3, "mm"}, input.options));
-    section.blocks.push_back(mapBlock(design, {"rx", "ry", 0.2, 180 / std::numbers::pi, "deg"}, input.options));
+    section.blocks.push_back(
+        mapBlock(design, {"rx", "ry", 0.2, 180 / std::numbers::pi, "deg"}, input.options));
     return section;
 }
 

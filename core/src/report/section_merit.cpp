@@ -18,8 +18,8 @@ Section meritSection(const ReportInput& input) {
                            formatNumber(design.weighting_length * 1e3) + " mm"};
     merit.rows.push_back({textCell("|det J'|"), numberCell(std::abs(e.det_weighted_jacobian), 1.0, "")});
     merit.rows.push_back({textCell("condition number κ_2 of J'"), numberCell(e.conditionNumber2(), 1.0, "")});
-    merit.rows.push_back(
-        {textCell("condition number κ_F of J' (Frobenius)"), numberCell(e.conditionNumberFrobenius(), 1.0, "")});
+    merit.rows.push_back({textCell("condition number κ_F of J' (Frobenius)"),
+                          numberCell(e.conditionNumberFrobenius(), 1.0, "")});
     std::string sv;
     for (int k = 0; k < 6; ++k)
         sv += (k ? "  " : "") + formatNumber(e.singular ? std::nullopt : std::optional(e.singular_values[k]));
@@ -27,9 +27,10 @@ Section meritSection(const ReportInput& input) {
     merit.rows.push_back({textCell("reachable (every limit)"), textCell(e.reachable() ? "yes" : "no")});
     section.blocks.push_back(std::move(merit));
     if (e.singular)
-        section.blocks.push_back(Paragraph{"The home pose is singular (1/κ_F of J' below 1e-10): the condition "
-                                           "numbers and singular values do not exist there, and no finite leg "
-                                           "forces produce every wrench."});
+        section.blocks.push_back(
+            Paragraph{"The home pose is singular (1/κ_F of J' below 1e-10): the condition "
+                      "numbers and singular values do not exist there, and no finite leg "
+                      "forces produce every wrench."});
 
     Table legs{.header = {"leg", "length", "base joint angle", "platform joint angle"},
                .caption = "Leg lengths and joint angles at home (limits " +

@@ -24,12 +24,16 @@ Figure planFigure(const Design& design) {
     const double scale = 150.0 / extent; // [pt/m]
     auto px = [&](double x) { return centre + x * scale; };
     auto py = [&](double y) { return centre - y * scale; };
-    Figure f{.width = size, .height = size,
-             .caption = "Plan view at home, seen from above (study's Figure 1): base joints b_i (blue), platform "
-                        "joints a_i (red), legs in grey; x to the right, y up."};
+    Figure f{.width = size,
+             .height = size,
+             .caption =
+                 "Plan view at home, seen from above (study's Figure 1): base joints b_i (blue), platform "
+                 "joints a_i (red), legs in grey; x to the right, y up."};
     // Axes of B.
-    f.shapes.push_back(Line{{px(-1.1 * extent), py(0)}, {px(1.1 * extent), py(0)}, {{170, 170, 170}, 0.5, true}});
-    f.shapes.push_back(Line{{px(0), py(-1.1 * extent)}, {px(0), py(1.1 * extent)}, {{170, 170, 170}, 0.5, true}});
+    f.shapes.push_back(
+        Line{{px(-1.1 * extent), py(0)}, {px(1.1 * extent), py(0)}, {{170, 170, 170}, 0.5, true}});
+    f.shapes.push_back(
+        Line{{px(0), py(-1.1 * extent)}, {px(0), py(1.1 * extent)}, {{170, 170, 170}, 0.5, true}});
     f.shapes.push_back(Text{{px(1.1 * extent) + 3, py(0) + 3}, "x", 9.0, TextAnchor::Start, kInk});
     f.shapes.push_back(Text{{px(0) + 3, py(1.1 * extent) - 2}, "y", 9.0, TextAnchor::Start, kInk});
 
@@ -38,7 +42,8 @@ Figure planFigure(const Design& design) {
     const bool symmetric = design.kind == GeometryKind::Symmetric;
     if (symmetric) {
         const auto& g = design.symmetric;
-        f.shapes.push_back(Circle{{px(0), py(0)}, g.base_radius * scale, {kBaseColour, 0.5, true}, std::nullopt});
+        f.shapes.push_back(
+            Circle{{px(0), py(0)}, g.base_radius * scale, {kBaseColour, 0.5, true}, std::nullopt});
         f.shapes.push_back(
             Circle{{px(0), py(0)}, g.platform_radius * scale, {kPlatformColour, 0.5, true}, std::nullopt});
         // Radii to a vertex of each triangle, with their dimensions.
@@ -47,18 +52,28 @@ Figure planFigure(const Design& design) {
                                 {px(g.base_radius * std::cos(vb)), py(g.base_radius * std::sin(vb))},
                                 {kBaseColour, 0.8}});
         f.shapes.push_back(Line{{px(0), py(0)}, {px(g.platform_radius), py(0)}, {kPlatformColour, 0.8}});
-        f.shapes.push_back(Text{{px(0.5 * g.base_radius * std::cos(vb)) - 6, py(0.5 * g.base_radius * std::sin(vb))},
-                                "r_b = " + formatNumber(g.base_radius * 1e3, 5) + " mm", 8.5, TextAnchor::End,
-                                kBaseColour});
+        f.shapes.push_back(
+            Text{{px(0.5 * g.base_radius * std::cos(vb)) - 6, py(0.5 * g.base_radius * std::sin(vb))},
+                 "r_b = " + formatNumber(g.base_radius * 1e3, 5) + " mm",
+                 8.5,
+                 TextAnchor::End,
+                 kBaseColour});
         f.shapes.push_back(Text{{px(0.5 * g.platform_radius), py(0) + 11},
-                                "r_a = " + formatNumber(g.platform_radius * 1e3, 5) + " mm", 8.5, TextAnchor::Middle,
+                                "r_a = " + formatNumber(g.platform_radius * 1e3, 5) + " mm",
+                                8.5,
+                                TextAnchor::Middle,
                                 kPlatformColour});
-        f.shapes.push_back(Text{{px(g.base_radius * std::cos(vb)) + 10, py(g.base_radius * std::sin(vb)) - 12},
-                                "α_b = " + formatNumber(g.base_half_angle * kDegree, 4) + "°", 8.5,
-                                TextAnchor::Start, kBaseColour});
+        f.shapes.push_back(
+            Text{{px(g.base_radius * std::cos(vb)) + 10, py(g.base_radius * std::sin(vb)) - 12},
+                 "α_b = " + formatNumber(g.base_half_angle * kDegree, 4) + "°",
+                 8.5,
+                 TextAnchor::Start,
+                 kBaseColour});
         f.shapes.push_back(Text{{px(g.platform_radius) + 12, py(0) - 18},
-                                "α_a = " + formatNumber(g.platform_half_angle * kDegree, 4) + "°", 8.5,
-                                TextAnchor::Start, kPlatformColour});
+                                "α_a = " + formatNumber(g.platform_half_angle * kDegree, 4) + "°",
+                                8.5,
+                                TextAnchor::Start,
+                                kPlatformColour});
         (void)va;
     }
     for (int i = 0; i < 6; ++i) {
@@ -70,13 +85,14 @@ Figure planFigure(const Design& design) {
         const Vector3 b = design.base_joints.col(i);
         const Vector3 a = R * design.platform_joints.col(i) + home.translation();
         f.shapes.push_back(Circle{{px(b.x()), py(b.y())}, 3.0, {kBaseColour, 0.8}, kBaseColour});
-        f.shapes.push_back(Circle{{px(a.x()), py(a.y())}, 3.0, {kPlatformColour, 1.0}, Colour{255, 255, 255}});
+        f.shapes.push_back(
+            Circle{{px(a.x()), py(a.y())}, 3.0, {kPlatformColour, 1.0}, Colour{255, 255, 255}});
         // Labels pushed outwards along the joint's direction, and sideways by its side of the pair.
         auto label = [&](const Vector3& p, const std::string& text, const Colour& c, double out) {
             const double r = std::max(1e-12, p.head<2>().norm());
             const double ux = p.x() / r, uy = p.y() / r;
-            f.shapes.push_back(Text{{px(p.x()) + out * ux, py(p.y()) - out * uy + 3}, text, 8.5, TextAnchor::Middle, c,
-                                    true});
+            f.shapes.push_back(Text{
+                {px(p.x()) + out * ux, py(p.y()) - out * uy + 3}, text, 8.5, TextAnchor::Middle, c, true});
         };
         label(b, "b" + std::to_string(i + 1), kBaseColour, 13.0);
         label(a, "a" + std::to_string(i + 1), kPlatformColour, -12.0);
@@ -96,14 +112,16 @@ Section planSection(const ReportInput& input) {
         dims.rows.push_back({textCell("base radius r_b"), numberCell(g.base_radius, 1e3, "mm")});
         dims.rows.push_back({textCell("platform radius r_a"), numberCell(g.platform_radius, 1e3, "mm")});
         dims.rows.push_back({textCell("base half-angle α_b"), numberCell(g.base_half_angle, kDegree, "deg")});
-        dims.rows.push_back({textCell("platform half-angle α_a"), numberCell(g.platform_half_angle, kDegree, "deg")});
+        dims.rows.push_back(
+            {textCell("platform half-angle α_a"), numberCell(g.platform_half_angle, kDegree, "deg")});
         dims.rows.push_back({textCell("base pair spacing 2 r_b sin α_b"),
                              numberCell(2 * g.base_radius * std::sin(g.base_half_angle), 1e3, "mm")});
         dims.rows.push_back({textCell("platform pair spacing 2 r_a sin α_a"),
                              numberCell(2 * g.platform_radius * std::sin(g.platform_half_angle), 1e3, "mm")});
     } else {
-        section.blocks.push_back(Paragraph{"A general design: the joints are given one by one (Design section), so "
-                                           "there are no radii or half-angles to dimension."});
+        section.blocks.push_back(
+            Paragraph{"A general design: the joints are given one by one (Design section), so "
+                      "there are no radii or half-angles to dimension."});
     }
     dims.rows.push_back({textCell("home height h"), numberCell(design.home_height, 1e3, "mm")});
     section.blocks.push_back(std::move(dims));
@@ -111,9 +129,10 @@ Section planSection(const ReportInput& input) {
     if (!input.options.view_image.png.empty())
         section.blocks.push_back(input.options.view_image);
     else
-        section.blocks.push_back(Paragraph{
-            "3D view not included: " +
-            (input.options.view_note.empty() ? std::string("no renderer was given for it.") : input.options.view_note)});
+        section.blocks.push_back(
+            Paragraph{"3D view not included: " + (input.options.view_note.empty()
+                                                      ? std::string("no renderer was given for it.")
+                                                      : input.options.view_note)});
     return section;
 }
 

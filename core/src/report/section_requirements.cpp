@@ -39,11 +39,13 @@ Section requirementsSection(const ReportInput& input) {
     PoseEvaluation e;
     evaluatePose(design, design.homePose(), e, ConditionMetric::Both);
     const double home_margin = workspace::limitMargin(design, e.legs);
-    t.rows.push_back({textCell("home pose inside every limit (normalised margin)"), numberCell(home_margin, 1.0, ""),
-                      textCell("≥ 0"), numberCell(home_margin, 1.0, "", 4), verdictCell(home_margin >= 0)});
+    t.rows.push_back({textCell("home pose inside every limit (normalised margin)"),
+                      numberCell(home_margin, 1.0, ""), textCell("≥ 0"), numberCell(home_margin, 1.0, "", 4),
+                      verdictCell(home_margin >= 0)});
     const double inverse_kappa = e.inverse_condition_number_frobenius;
     t.rows.push_back({textCell("home pose not singular (1/κ_F of J')"), numberCell(inverse_kappa, 1.0, ""),
-                      textCell("> 1e-10"), numberCell(inverse_kappa - kSingularReciprocalCondition, 1.0, "", 4),
+                      textCell("> 1e-10"),
+                      numberCell(inverse_kappa - kSingularReciprocalCondition, 1.0, "", 4),
                       verdictCell(!e.singular)});
     const double box_margin = travelBoxMargin(design);
     t.rows.push_back({textCell("travel box ±Δx_pp/2, ±Δφ_pp/2 reachable (normalised margin)"),
@@ -57,8 +59,9 @@ Section requirementsSection(const ReportInput& input) {
                           numberCell(need, 1.0, "N"), numberCell(force_max, 1.0, "N"),
                           numberCell(force_max - need, 1.0, "N"), verdictCell(need <= force_max)});
     } else {
-        t.rows.push_back({textCell("peak actuator force ≤ struts.force_max"), textCell("n/a (singular home pose)"),
-                          numberCell(force_max, 1.0, "N"), textCell("n/a"), verdictCell(false)});
+        t.rows.push_back({textCell("peak actuator force ≤ struts.force_max"),
+                          textCell("n/a (singular home pose)"), numberCell(force_max, 1.0, "N"),
+                          textCell("n/a"), verdictCell(false)});
     }
     const ClosedLoopAtHome loop = closedLoopAtHome(design, input.options.response_points);
     const double f = design.requirements.bandwidth;
@@ -66,8 +69,9 @@ Section requirementsSection(const ReportInput& input) {
         double damping = std::numeric_limits<double>::infinity();
         for (const auto& p : loop.poles)
             damping = std::min(damping, p.damping_ratio);
-        t.rows.push_back({textCell("closed loop stable (smallest pole damping ratio)"), numberCell(damping, 1.0, "", 4),
-                          textCell("> 0"), numberCell(damping, 1.0, "", 4), verdictCell(damping > 0)});
+        t.rows.push_back({textCell("closed loop stable (smallest pole damping ratio)"),
+                          numberCell(damping, 1.0, "", 4), textCell("> 0"), numberCell(damping, 1.0, "", 4),
+                          verdictCell(damping > 0)});
     }
     if (loop.response) {
         const auto smallest = smallestBandwidth(*loop.response);
@@ -75,7 +79,8 @@ Section requirementsSection(const ReportInput& input) {
         t.rows.push_back({textCell("−3 dB bandwidth, smallest axis ≥ requirements.bandwidth"),
                           smallest ? numberCell(*smallest, 1.0, "Hz", 5)
                                    : textCell("> " + formatNumber(kResponseTo) + " Hz"),
-                          numberCell(f, 1.0, "Hz"), smallest ? numberCell(*smallest - f, 1.0, "Hz", 5) : textCell("n/a"),
+                          numberCell(f, 1.0, "Hz"),
+                          smallest ? numberCell(*smallest - f, 1.0, "Hz", 5) : textCell("n/a"),
                           verdictCell(pass)});
     } else {
         t.rows.push_back({textCell("−3 dB bandwidth ≥ requirements.bandwidth"), textCell("n/a"),

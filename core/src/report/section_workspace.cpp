@@ -23,9 +23,10 @@ Section workspaceSection(const ReportInput& input) {
     const ReportOptions& o = input.options;
     Section section;
     Table volumes{.header = {"workspace", "volume", "standard error", "samples (reachable)", "converged"},
-                  .caption = "Reachable workspace at home: positions at the home orientation, orientations at the "
-                             "home position (randomised QMC, 16 replicas, seed 1, target relative error " +
-                             formatNumber(o.workspace_tolerance * 100, 3) + " %)"};
+                  .caption =
+                      "Reachable workspace at home: positions at the home orientation, orientations at the "
+                      "home position (randomised QMC, 16 replicas, seed 1, target relative error " +
+                      formatNumber(o.workspace_tolerance * 100, 3) + " %)"};
     std::string why;
     for (const auto kind : {workspace::WorkspaceKind::Position, workspace::WorkspaceKind::Orientation}) {
         workspace::WorkspaceOptions w{.kind = kind,
@@ -38,16 +39,17 @@ Section workspaceSection(const ReportInput& input) {
         const double scale = position ? 1e6 : 1.0;
         const std::string unit = position ? "cm³" : "rad³";
         if (!result.ok()) {
-            volumes.rows.push_back({textCell(std::string(workspace::workspaceKindName(kind))), textCell("n/a"),
-                                    textCell("n/a"), textCell("n/a"), textCell("no")});
+            volumes.rows.push_back({textCell(std::string(workspace::workspaceKindName(kind))),
+                                    textCell("n/a"), textCell("n/a"), textCell("n/a"), textCell("no")});
             why = problemText(result.problems);
             continue;
         }
         const auto& v = *result.value;
-        volumes.rows.push_back({textCell(std::string(workspace::workspaceKindName(kind))),
-                                numberCell(v.volume, scale, unit), numberCell(v.volume_error, scale, unit, 3),
-                                textCell(std::to_string(v.samples) + " (" + std::to_string(v.reachable_samples) + ")"),
-                                textCell(v.converged ? "yes" : "no")});
+        volumes.rows.push_back(
+            {textCell(std::string(workspace::workspaceKindName(kind))), numberCell(v.volume, scale, unit),
+             numberCell(v.volume_error, scale, unit, 3),
+             textCell(std::to_string(v.samples) + " (" + std::to_string(v.reachable_samples) + ")"),
+             textCell(v.converged ? "yes" : "no")});
     }
     section.blocks.push_back(std::move(volumes));
     if (!why.empty())
@@ -69,15 +71,16 @@ Section workspaceSection(const ReportInput& input) {
                            " mrad); the GCI is the mean 1/κ over the whole 6D reachable workspace"};
     if (dex.ok()) {
         const auto& r = *dex.value;
-        index.rows.push_back({textCell("dexterity index 1/mean κ over V*"), numberCell(r.dexterity_index, 1.0, ""),
+        index.rows.push_back({textCell("dexterity index 1/mean κ over V*"),
+                              numberCell(r.dexterity_index, 1.0, ""),
                               numberCell(r.dexterity_index_error, 1.0, "", 3)});
-        index.rows.push_back({textCell("global conditioning index mean 1/κ"),
-                              numberCell(r.global_conditioning_index, 1.0, ""),
-                              numberCell(r.global_conditioning_index ? std::optional(r.global_conditioning_index_error)
-                                                                     : std::nullopt,
-                                         1.0, "", 3)});
-        index.rows.push_back({textCell("reachable fraction of V*"), numberCell(r.reachable_fraction, 1.0, ""),
-                              textCell("")});
+        index.rows.push_back(
+            {textCell("global conditioning index mean 1/κ"), numberCell(r.global_conditioning_index, 1.0, ""),
+             numberCell(r.global_conditioning_index ? std::optional(r.global_conditioning_index_error)
+                                                    : std::nullopt,
+                        1.0, "", 3)});
+        index.rows.push_back(
+            {textCell("reachable fraction of V*"), numberCell(r.reachable_fraction, 1.0, ""), textCell("")});
         index.rows.push_back({textCell("samples of V* / of the workspace box"),
                               textCell(std::to_string(r.samples) + " / " + std::to_string(r.gci_samples)),
                               textCell("")});

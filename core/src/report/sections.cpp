@@ -35,9 +35,10 @@ std::string sectionIdList() {
 Result<Report> makeReport(const ReportInput& input, const std::vector<std::string>& ids) {
     Problems problems;
     for (const auto& id : ids)
-        if (std::none_of(kSections.begin(), kSections.end(), [&](const SectionSpec& s) { return s.id == id; }))
+        if (std::none_of(kSections.begin(), kSections.end(),
+                         [&](const SectionSpec& s) { return s.id == id; }))
             problems.push_back(
-                Problem{.path = "sections", .message = "unknown section '" + id + "'; valid: " + sectionIdList()});
+                Problem{"", "sections", "unknown section '" + id + "'; valid: " + sectionIdList()});
     if (!problems.empty())
         return Result<Report>{std::nullopt, std::move(problems)};
     Report report{.title = "Design report: " + input.design.name};

@@ -11,10 +11,10 @@
 namespace stewart::report {
 
 struct ClosedLoopAtHome {
-    std::optional<dynamics::LinearModel> model;          //!< nullopt: J singular at home
-    std::vector<control::Pole> poles;                    //!< closed-loop poles (empty without a controller)
-    std::optional<control::FrequencyResponse> response;  //!< reference → pose, when the loop is stable
-    std::string why;                                     //!< why `response` (or `model`) is absent
+    std::optional<dynamics::LinearModel> model{};         //!< nullopt: J singular at home
+    std::vector<control::Pole> poles{};                   //!< closed-loop poles (empty without a controller)
+    std::optional<control::FrequencyResponse> response{}; //!< reference → pose, when the loop is stable
+    std::string why{};                                    //!< why `response` (or `model`) is absent
 };
 
 //! Lowest and highest frequency of the report's Bode plots [Hz].

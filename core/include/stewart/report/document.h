@@ -21,7 +21,7 @@ struct Colour {
 };
 
 struct Stroke {
-    Colour colour;
+    Colour colour{};
     double width = 1.0; //!< [pt]
     bool dashed = false;
 };
@@ -32,41 +32,41 @@ struct Point {
 };
 
 struct Line {
-    Point from;
-    Point to;
-    Stroke stroke;
+    Point from{};
+    Point to{};
+    Stroke stroke{};
 };
 
 struct Polyline {
-    std::vector<Point> points;
-    Stroke stroke;
+    std::vector<Point> points{};
+    Stroke stroke{};
 };
 
 struct Circle {
-    Point centre;
+    Point centre{};
     double radius = 1.0; //!< [pt]
-    Stroke stroke;
-    std::optional<Colour> fill; //!< nullopt: not filled
+    Stroke stroke{};
+    std::optional<Colour> fill{}; //!< nullopt: not filled
 };
 
 enum class TextAnchor { Start, Middle, End };
 
 //! One line of text; `position` is the start, middle or end of its baseline.
 struct Text {
-    Point position;
-    std::string text; //!< UTF-8
-    double size = 9.0; //!< font size [pt]
+    Point position{};
+    std::string text{}; //!< UTF-8
+    double size = 9.0;  //!< font size [pt]
     TextAnchor anchor = TextAnchor::Start;
-    Colour colour;
+    Colour colour{};
     bool bold = false;
 };
 
 //! A filled rectangle without outline: a heat map's cell or a colour bar's step.
 struct FilledRect {
-    Point corner; //!< top-left
+    Point corner{};      //!< top-left
     double width = 0.0;  //!< [pt]
     double height = 0.0; //!< [pt]
-    Colour fill;
+    Colour fill{};
 };
 
 using Shape = std::variant<Line, Polyline, Circle, Text, FilledRect>;
@@ -74,51 +74,51 @@ using Shape = std::variant<Line, Polyline, Circle, Text, FilledRect>;
 struct Figure {
     double width = 400.0;  //!< [pt]
     double height = 300.0; //!< [pt]
-    std::vector<Shape> shapes;
-    std::string caption;
+    std::vector<Shape> shapes{};
+    std::string caption{};
 };
 
 //! A raster image (the 3D view): PNG bytes.
 struct Image {
-    std::string png;
+    std::string png{};
     int width = 0;  //!< [px]
     int height = 0; //!< [px]
-    std::string caption;
+    std::string caption{};
 };
 
 //! A table cell: the text shown, and for a number its SI value and the unit of the text.
 struct Cell {
-    std::string text;
-    std::optional<double> value; //!< [SI] when the cell is a number
-    std::string unit;            //!< unit of `text` ("mm", "N", ""); empty for text
-    std::optional<bool> pass;    //!< a requirement's verdict: shown as pass/fail colour
+    std::string text{};
+    std::optional<double> value{}; //!< [SI] when the cell is a number
+    std::string unit{};            //!< unit of `text` ("mm", "N", ""); empty for text
+    std::optional<bool> pass{};    //!< a requirement's verdict: shown as pass/fail colour
 };
 
 struct Table {
-    std::vector<std::string> header;
-    std::vector<std::vector<Cell>> rows;
-    std::string caption;
+    std::vector<std::string> header{};
+    std::vector<std::vector<Cell>> rows{};
+    std::string caption{};
 };
 
 struct Paragraph {
-    std::string text;
+    std::string text{};
 };
 
 struct Heading {
-    std::string text; //!< a sub-heading within a section
+    std::string text{}; //!< a sub-heading within a section
 };
 
 using Block = std::variant<Heading, Paragraph, Table, Figure, Image>;
 
 struct Section {
-    std::string id;    //!< `design`, `plan`, ... (--sections)
-    std::string title; //!< "Design"
-    std::vector<Block> blocks;
+    std::string id{};    //!< `design`, `plan`, ... (--sections)
+    std::string title{}; //!< "Design"
+    std::vector<Block> blocks{};
 };
 
 struct Report {
-    std::string title;
-    std::vector<Section> sections;
+    std::string title{};
+    std::vector<Section> sections{};
 };
 
 } // namespace stewart::report

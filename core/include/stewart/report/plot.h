@@ -9,20 +9,20 @@
 namespace stewart::report {
 
 struct PlotSeries {
-    std::string label;
-    std::vector<double> x; //!< in the axis unit
-    std::vector<double> y; //!< in the axis unit; non-finite points break the line
-    Colour colour;
+    std::string label{};
+    std::vector<double> x{}; //!< in the axis unit
+    std::vector<double> y{}; //!< in the axis unit; non-finite points break the line
+    Colour colour{};
 };
 
 struct LinePlot {
-    std::string x_label; //!< with its unit: "frequency [Hz]"
-    std::string y_label;
+    std::string x_label{}; //!< with its unit: "frequency [Hz]"
+    std::string y_label{};
     bool log_x = false;
-    std::vector<PlotSeries> series;
+    std::vector<PlotSeries> series{};
     //! Horizontal and vertical marker lines (a requirement), dashed, in the axis units.
-    std::vector<double> y_markers;
-    std::vector<double> x_markers;
+    std::vector<double> y_markers{};
+    std::vector<double> x_markers{};
 };
 
 //! A line plot of `plot` in a figure of `width` × `height` [pt], with a legend.
@@ -31,14 +31,14 @@ Figure linePlotFigure(const LinePlot& plot, double width, double height, std::st
 struct HeatMap {
     int columns = 0;
     int rows = 0;
-    std::vector<double> values; //!< row-major, row 0 at the bottom; NaN = no value (drawn grey)
-    double x_minimum = 0.0;     //!< in the axis unit
+    std::vector<double> values{}; //!< row-major, row 0 at the bottom; NaN = no value (drawn grey)
+    double x_minimum = 0.0;       //!< in the axis unit
     double x_maximum = 1.0;
     double y_minimum = 0.0;
     double y_maximum = 1.0;
-    std::string x_label; //!< with its unit
-    std::string y_label;
-    std::string value_label; //!< the colour bar's, with its unit
+    std::string x_label{}; //!< with its unit
+    std::string y_label{};
+    std::string value_label{}; //!< the colour bar's, with its unit
 };
 
 //! The heat map (viridis-like colours from the smallest to the largest finite value) with a colour bar.

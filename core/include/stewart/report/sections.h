@@ -16,30 +16,32 @@ namespace stewart::report {
 
 //! Sample counts and inputs of one report; the defaults keep the shipped design's report under a second.
 struct ReportOptions {
-    std::string date;                  //!< shown as the report's date (ISO 8601); empty = now (UTC)
+    std::string date{};                //!< shown as the report's date (ISO 8601); empty = now (UTC)
     int workspace_min_samples = 16384; //!< first round of the workspace volumes (all replicas)
     double workspace_tolerance = 0.02; //!< target relative standard error of the volumes [unitless]
     int dexterity_min_samples = 1024;  //!< first round of DI and GCI
     double dexterity_tolerance = 0.01; //!< target relative standard error of DI and GCI [unitless]
     int map_resolution = 41;           //!< cells along each axis of a heat map
     int response_points = 120;         //!< frequencies of the Bode plots
-    double step_duration = 0.01;       //!< simulated step response [s]
-    double step_amplitude = 1e-6;      //!< step on z [m]
-    int threads = 0;                   //!< workers (0 = all cores)
-    Image view_image;                  //!< the 3D view; empty png = not rendered
-    std::string view_note;             //!< why there is no 3D view image (when png is empty)
+    //! Simulated step response [s]; 0 = six time constants of the slowest closed-loop pole, within 5 ms to
+    //! 0.5 s.
+    double step_duration = 0.0;
+    double step_amplitude = 1e-6; //!< step on z [m]
+    int threads = 0;              //!< workers (0 = all cores)
+    Image view_image{};           //!< the 3D view; empty png = not rendered
+    std::string view_note{};      //!< why there is no 3D view image (when png is empty)
 };
 
 struct ReportInput {
-    Design design;
-    std::string design_path;  //!< the file as given
-    std::string content_hash; //!< SHA-256 of the file's bytes (content_hash.h)
-    ReportOptions options;
+    Design design{};
+    std::string design_path{};  //!< the file as given
+    std::string content_hash{}; //!< SHA-256 of the file's bytes (content_hash.h)
+    ReportOptions options{};
 };
 
 struct SectionSpec {
-    std::string_view id;    //!< `design`, `plan`, ... (--sections)
-    std::string_view title; //!< "Design"
+    std::string_view id{};    //!< `design`, `plan`, ... (--sections)
+    std::string_view title{}; //!< "Design"
     Section (*make)(const ReportInput& input) = nullptr;
 };
 
