@@ -73,7 +73,6 @@ int run(const Invocation& in) {
     input.options.view_note =
         "stewart-cli does not render the 3D view (VTK lives in the GUI's library); File > "
         "Export report in stewart-designer includes it.";
-    const Stopwatch stopwatch;
     const auto made = report::makeReport(input, splitList(in.args.value("sections").value_or("")));
     if (!made.ok()) {
         printOptionProblems(in.err, in.design_path, made.problems, "sections");
@@ -101,7 +100,6 @@ int run(const Invocation& in) {
         in.out << "wrote " << *pdf << "\n";
     }
 #endif
-    in.out << made.value->sections.size() << " sections in " << milliseconds(stopwatch.seconds()) << "\n";
     return kExitSuccess;
 }
 

@@ -3,6 +3,7 @@
 // test_cli_commands); this suite proves that main() is runCli and that the executable is built and found.
 #include "cli_runner.h"
 
+#include <QDir>
 #include <QTest>
 
 using namespace stewart;
@@ -30,6 +31,8 @@ QList<QStringList> runs() {
         {"modes", design, "--json"},
         {"response", design, "--points", "50", "--json"},
         {"tune", design, "--bandwidth", "10", "--json"},
+        {"report", design, "--html", QDir::temp().filePath("test_cli_executable_report.html"), "--force",
+         "--sections", "design,merit", "--threads", "1"},
     };
 }
 

@@ -173,7 +173,7 @@ std::string figureToSvg(const Figure& figure) {
 
 std::string renderHtml(const Report& report) {
     std::ostringstream out;
-    out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
+    out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>"
         << escape(report.title) << "</title>\n<style>\n"
         << kStyle << "</style>\n</head>\n<body>\n<h1>" << escape(report.title) << "</h1>\n";
     for (const auto& section : report.sections) {

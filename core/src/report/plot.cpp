@@ -147,7 +147,7 @@ Figure linePlotFigure(const LinePlot& plot, double width, double height, std::st
 
 Figure heatMapFigure(const HeatMap& map, double width, double height, std::string caption) {
     Figure figure{.width = width, .height = height, .caption = std::move(caption)};
-    const double left = 62, right = 90, top = 12, bottom = 38;
+    const double left = 62, right = 90, top = 16, bottom = 38;
     const double w = width - left - right, h = height - top - bottom;
     Range vr;
     for (double v : map.values)

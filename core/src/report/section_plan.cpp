@@ -64,7 +64,7 @@ Figure planFigure(const Design& design) {
                                 TextAnchor::Middle,
                                 kPlatformColour});
         f.shapes.push_back(
-            Text{{px(g.base_radius * std::cos(vb)) + 10, py(g.base_radius * std::sin(vb)) - 12},
+            Text{{px(g.base_radius * std::cos(vb)) + 22, py(g.base_radius * std::sin(vb)) - 2},
                  "α_b = " + formatNumber(g.base_half_angle * kDegree, 4) + "°",
                  8.5,
                  TextAnchor::Start,
@@ -87,15 +87,17 @@ Figure planFigure(const Design& design) {
         f.shapes.push_back(Circle{{px(b.x()), py(b.y())}, 3.0, {kBaseColour, 0.8}, kBaseColour});
         f.shapes.push_back(
             Circle{{px(a.x()), py(a.y())}, 3.0, {kPlatformColour, 1.0}, Colour{255, 255, 255}});
-        // Labels pushed outwards along the joint's direction, and sideways by its side of the pair.
-        auto label = [&](const Vector3& p, const std::string& text, const Colour& c, double out) {
+        // Labels pushed outwards along the joint's direction and sideways away from the pair's other joint
+        // (b_i with odd i lies clockwise of its vertex, a_i with odd i anticlockwise: the study's γ formulas).
+        auto label = [&](const Vector3& p, const std::string& text, const Colour& c, double out, double side) {
             const double r = std::max(1e-12, p.head<2>().norm());
             const double ux = p.x() / r, uy = p.y() / r;
-            f.shapes.push_back(Text{
-                {px(p.x()) + out * ux, py(p.y()) - out * uy + 3}, text, 8.5, TextAnchor::Middle, c, true});
+            f.shapes.push_back(Text{{px(p.x()) + out * ux - side * uy, py(p.y()) - out * uy - side * ux + 3}, text,
+                                    8.5, TextAnchor::Middle, c, true});
         };
-        label(b, "b" + std::to_string(i + 1), kBaseColour, 13.0);
-        label(a, "a" + std::to_string(i + 1), kPlatformColour, -12.0);
+        const double odd = (i + 1) % 2 == 1 ? 1.0 : -1.0;
+        label(b, "b" + std::to_string(i + 1), kBaseColour, 13.0, -8.0 * odd);
+        label(a, "a" + std::to_string(i + 1), kPlatformColour, -12.0, 8.0 * odd);
     }
     return f;
 }

@@ -1,0 +1,229 @@
+// The design report's model and HTML (core/report, docs/report.md): SHA-256 against Qt's, every section of
+// the shipped design's report present with the core's numbers to the printed digits, the figures as SVG, no
+// "nan" or "inf" anywhere; a design with a singular home pose and one without a controller still give every
+// section, each saying why where its data do not exist.
+#include "stewart/io/design_file.h"
+#include "stewart/kinematics/jacobian.h"
+#include "stewart/report/content_hash.h"
+#include "stewart/report/format.h"
+#include "stewart/report/html.h"
+#include "stewart/report/sections.h"
+#include "stewart/statics/sizing.h"
+#include "stewart/test/workspace_designs.h"
+#include "stewart/workspace/reachable.h"
+
+#include <QCryptographicHash>
+#include <QRandomGenerator>
+#include <QRegularExpression>
+#include <QTest>
+#include <QXmlStreamReader>
+
+#include <cmath>
+
+using namespace stewart;
+using namespace stewart::report;
+
+namespace {
+
+Design shippedDesign() {
+    auto file = readDesignFile(STEWART_SOURCE_DIR "/resources/designs/tabletop-sos.stewart.json");
+    if (!file.ok())
+        qFatal("cannot read the shipped design");
+    return file.value->design;
+}
+
+ReportInput inputFor(const Design& design) {
+    ReportInput input{.design = design, .design_path = "test.stewart.json", .content_hash = "0"};
+    input.options.date = "2026-01-01";
+    input.options.threads = 2;
+    return input;
+}
+
+//! What the HTML shows, parsed as XML: the sections' ids, every table cell's text and every SVG element.
+struct ParsedHtml {
+    QStringList sections;
+    QMap<QString, QStringList> cells; //!< section id -> texts of its <td> in order
+    QMap<QString, int> svg_elements;  //!< element name inside <svg> -> count
+    int svgs = 0;
+    QString text; //!< all character data
+    QString error;
+};
+
+ParsedHtml parse(const std::string& html) {
+    ParsedHtml p;
+    QXmlStreamReader xml(QString::fromStdString(html));
+    QString section;
+    int svg_depth = 0;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement()) {
+            const QString name = xml.name().toString();
+            if (name == "section") {
+                section = xml.attributes().value("id").toString();
+                p.sections += section;
+            } else if (name == "svg") {
+                ++p.svgs;
+                ++svg_depth;
+            } else if (svg_depth > 0) {
+                ++p.svg_elements[name];
+            } else if (name == "td") {
+                p.cells[section] += xml.readElementText(QXmlStreamReader::IncludeChildElements);
+                p.text += p.cells[section].back() + "\n";
+            }
+        } else if (xml.isEndElement() && xml.name() == QLatin1String("svg")) {
+            --svg_depth;
+        } else if (xml.isCharacters()) {
+            p.text += xml.text();
+        }
+    }
+    if (xml.hasError())
+        p.error = xml.errorString() + " at line " + QString::number(xml.lineNumber());
+    return p;
+}
+
+//! The cell after the one whose text is `label`, in `cells`.
+QString valueAfter(const QStringList& cells, const QString& label) {
+    const auto k = cells.indexOf(label);
+    return k >= 0 && k + 1 < cells.size() ? cells[k + 1] : QString();
+}
+
+const QRegularExpression kNotANumber(QStringLiteral("\\b(nan|inf|infinity)\\b"),
+                                     QRegularExpression::CaseInsensitiveOption);
+
+} // namespace
+
+class TestReport : public QObject {
+    Q_OBJECT
+
+private slots:
+    void sha256MatchesQt() {
+        QCOMPARE(sha256Hex(""),
+                 std::string("e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"));
+        QCOMPARE(sha256Hex("abc"),
+                 std::string("ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"));
+        QRandomGenerator random(12);
+        // Every length across the one- and two-block paddings, and some long messages.
+        for (int length : {1, 54, 55, 56, 57, 63, 64, 65, 119, 120, 127, 128, 129, 1000, 100000}) {
+            std::string bytes(static_cast<size_t>(length), '\0');
+            for (char& c : bytes)
+                c = static_cast<char>(random.bounded(256));
+            const QByteArray qt =
+                QCryptographicHash::hash(QByteArray(bytes.data(), length), QCryptographicHash::Sha256)
+                    .toHex();
+            QCOMPARE(QString::fromStdString(sha256Hex(bytes)), QString::fromLatin1(qt));
+        }
+    }
+
+    void formatNeverShowsNan() {
+        QCOMPARE(formatNumber(std::nan("")), std::string("n/a"));
+        QCOMPARE(formatNumber(INFINITY), std::string("n/a"));
+        QCOMPARE(formatNumber(std::nullopt), std::string("n/a"));
+        QCOMPARE(formatNumber(6.715316, 6), std::string("6.71532"));
+        QVERIFY(!numberCell(std::nan(""), 1.0, "mm").value);
+    }
+
+    void shippedDesignReport() {
+        const Design design = shippedDesign();
+        const auto made = makeReport(inputFor(design));
+        QVERIFY(made.ok());
+        const ParsedHtml html = parse(renderHtml(*made.value));
+        QVERIFY2(html.error.isEmpty(), qPrintable(html.error));
+        QStringList ids;
+        for (const auto& s : reportSections())
+            ids += QString::fromUtf8(s.id.data(), static_cast<qsizetype>(s.id.size()));
+        QCOMPARE(html.sections, ids);
+        QVERIFY2(!kNotANumber.match(html.text).hasMatch(),
+                 qPrintable(kNotANumber.match(html.text).captured()));
+
+        // Figures of merit: the core's values to the printed digits.
+        PoseEvaluation e;
+        evaluatePose(design, design.homePose(), e, ConditionMetric::Both);
+        const auto& merit = html.cells["merit"];
+        QCOMPARE(valueAfter(merit, "|det J'|"),
+                 QString::fromStdString(formatNumber(std::abs(e.det_weighted_jacobian))));
+        QCOMPARE(valueAfter(merit, "|det J'|"), QString("6.71532")); // docs/design-study-notes.md
+        QCOMPARE(valueAfter(merit, "condition number κ_2 of J'"),
+                 QString::fromStdString(formatNumber(e.conditionNumber2())));
+        QCOMPARE(valueAfter(merit, "condition number κ_F of J' (Frobenius)"),
+                 QString::fromStdString(formatNumber(e.conditionNumberFrobenius())));
+        QVERIFY(merit.contains(QString::fromStdString(formatNumber(e.legs.lengths[0] * 1e3)) + " mm"));
+
+        // Sizing: the study's Table 1 numbers (about 1 kN and 150 N m) as the core computes them.
+        const SizingReport sizing = sizeActuators(design, design.homePose());
+        const auto& sizing_cells = html.cells["sizing"];
+        QCOMPARE(valueAfter(sizing_cells, "net force (peak) ½ m Δx_pp (2πf)²"),
+                 QString::fromStdString(formatNumber(sizing.requirement.net_force_peak)) + " N");
+        QCOMPARE(valueAfter(sizing_cells, "net force (peak) ½ m Δx_pp (2πf)²"), QString("986.96 N"));
+        QCOMPARE(valueAfter(sizing_cells, "leg stroke over the travel box"),
+                 QString::fromStdString(formatNumber(sizing.leg_stroke * 1e6)) + " µm");
+
+        // Workspace: the same volume as reachableWorkspace with the report's options (same seed).
+        const ReportOptions options = inputFor(design).options;
+        const auto volume =
+            workspace::reachableWorkspace(design, {.kind = workspace::WorkspaceKind::Position,
+                                                   .pose = design.homePose(),
+                                                   .tolerance = options.workspace_tolerance,
+                                                   .min_samples = options.workspace_min_samples,
+                                                   .threads = 2});
+        QVERIFY(volume.ok());
+        QCOMPARE(valueAfter(html.cells["workspace"], "position"),
+                 QString::fromStdString(formatNumber(volume.value->volume * 1e6)) + " cm³");
+
+        // Design: every parameter row and the program version.
+        const auto& design_cells = html.cells["design"];
+        for (const auto& spec : designParameters())
+            if (appliesTo(spec, design.kind))
+                QVERIFY2(design_cells.contains(
+                             QString::fromUtf8(spec.name.data(), static_cast<qsizetype>(spec.name.size()))),
+                         spec.name.data());
+
+        // Figures: plan view, two heat maps, step, Bode magnitude and phase; the plan's 12 joints as circles.
+        QCOMPARE(html.svgs, 6);
+        QVERIFY(html.svg_elements["circle"] >= 12);
+        QVERIFY(html.svg_elements["rect"] >= 2 * options.map_resolution * options.map_resolution);
+        QVERIFY(html.svg_elements["polyline"] >= 12);
+        for (int i = 1; i <= 6; ++i) {
+            QVERIFY(html.text.contains(QString("b%1").arg(i)));
+            QVERIFY(html.text.contains(QString("a%1").arg(i)));
+        }
+        // Requirements: one verdict per row, and the shipped design's known shortfalls (Table 1's combined
+        // box force 1.74 kN > 1 kN; the shipped gains' 11 Hz loop < 500 Hz).
+        const auto& req = html.cells["requirements"];
+        QVERIFY(req.count("pass") + req.count("fail") >= 6);
+        QVERIFY(req.contains("fail"));
+    }
+
+    void singularHomePoseSaysWhy() {
+        const Design design = test::shellDesign(); // six parallel legs: every pose singular
+        const auto made = makeReport(inputFor(design));
+        QVERIFY(made.ok());
+        QCOMPARE(static_cast<int>(made.value->sections.size()), static_cast<int>(reportSections().size()));
+        const std::string html = renderHtml(*made.value);
+        const ParsedHtml parsed = parse(html);
+        QVERIFY2(parsed.error.isEmpty(), qPrintable(parsed.error));
+        QVERIFY(!kNotANumber.match(parsed.text).hasMatch());
+        QVERIFY(parsed.text.contains("The home pose is singular"));
+        QVERIFY(parsed.text.contains("The dynamics cannot be computed"));
+        QCOMPARE(valueAfter(parsed.cells["merit"], "condition number κ_2 of J'"), QString("n/a"));
+    }
+
+    void noControllerSaysWhy() {
+        Design design = shippedDesign();
+        design.control.kind = ControllerKind::None;
+        const auto made = makeReport(inputFor(design), {"dynamics", "requirements"});
+        QVERIFY(made.ok());
+        QCOMPARE(made.value->sections.size(), size_t{2});
+        const ParsedHtml parsed = parse(renderHtml(*made.value));
+        QVERIFY(parsed.text.contains("no controller (control.kind = none)"));
+        QVERIFY(!kNotANumber.match(parsed.text).hasMatch());
+    }
+
+    void unknownSectionIsNamed() {
+        const auto made = makeReport(inputFor(shippedDesign()), {"merit", "colours"});
+        QVERIFY(!made.ok());
+        QVERIFY(QString::fromStdString(made.problems.front().message).contains("'colours'"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestReport)
+#include "test_report.moc"
