@@ -30,6 +30,7 @@ packages=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev qt6-svg-dev qt6-qpa-plugins
   libvtk9-dev libx11-dev libgl-dev libgl1-mesa-dri
   xvfb xauth fonts-dejavu-core
+  poppler-utils # pdftotext and pdftocairo: tests/app/test_cli_report reads the report PDF back
   clang-14 libclang-rt-14-dev # libFuzzer and clang's sanitizer runtimes: the fuzz targets of tests/fuzz
 )
 

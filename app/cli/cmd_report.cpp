@@ -11,6 +11,8 @@
 #include "stewart/report_pdf/report_pdf.h"
 #endif
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -79,12 +81,13 @@ int run(const Invocation& in) {
         return kExitInvalid;
     }
     const bool force = in.args.flag("force");
+    std::vector<std::string> written;
     if (html) {
         const Problems problems = writeFileAtomically(*html, report::renderHtml(*made.value), force);
         printProblems(in.err, problems, "--html: ");
         if (!problems.empty())
             return kExitInvalid;
-        in.out << "wrote " << *html << "\n";
+        written.push_back(*html);
     }
 #ifdef STEWART_CLI_PDF
     if (pdf) {
@@ -97,9 +100,21 @@ int run(const Invocation& in) {
         printProblems(in.err, problems, "--pdf: ");
         if (!problems.empty())
             return kExitInvalid;
-        in.out << "wrote " << *pdf << "\n";
+        written.push_back(*pdf);
     }
 #endif
+    if (in.args.flag("json")) {
+        nlohmann::ordered_json j;
+        j["files"] = written;
+        auto sections = nlohmann::ordered_json::array();
+        for (const auto& section : made.value->sections)
+            sections.push_back(section.id);
+        j["sections"] = sections;
+        in.out << j.dump(2) << "\n";
+    } else {
+        for (const auto& path : written)
+            in.out << "wrote " << path << "\n";
+    }
     return kExitSuccess;
 }
 
@@ -114,6 +129,8 @@ every requirement with its margin. Sample counts: docs/report.md (also stated in
 --html: one self-contained file (inline SVG figures); --pdf: vector figures, extractable text (Qt's
 offscreen platform, no X server). Files are written atomically and never over an existing file unless
 --force.
+
+output (--json): files (the files written), sections (their ids, in order).
 
 exit status: 0 success; 2 bad usage; 3 invalid design file or argument, an existing file, a write error.
 )";
@@ -132,7 +149,8 @@ Command reportCommand() {
                     {"pdf", "FILE", "write the report as PDF (vector figures)"},
                     {"sections", "LIST", "only these sections, comma-separated (default: all)"},
                     {"force", "", "replace an existing FILE"},
-                    threadsOption()},
+                    threadsOption(),
+                    jsonOption()},
         .run = run,
     };
 }

@@ -4,3 +4,9 @@ foreach(suite cli cli_maps cli_commands cli_executable cli_fk cli_dynamics)
   stewart_add_test(NAME test_${suite} SOURCES test_${suite}.cpp LIBS Stewart::cli Qt6::Core LABELS cli)
 endforeach()
 add_dependencies(test_cli_executable stewart-cli)
+# stewart-cli report: HTML and PDF (PDF through Qt Gui on the offscreen platform; poppler-utils' pdftotext and
+# pdftocairo read it back).
+if(TARGET stewart_report_pdf)
+  stewart_add_test(NAME test_cli_report SOURCES test_cli_report.cpp LIBS Stewart::cli Qt6::Gui LABELS cli
+    ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+endif()
