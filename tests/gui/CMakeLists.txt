@@ -30,3 +30,6 @@ stewart_add_test(NAME test_gui_workspace_shape SOURCES test_workspace_shape.cpp
 # The background-job runner (widgets/jobs).
 stewart_add_test(NAME test_job_runner SOURCES test_job_runner.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# File > Export report: HTML and PDF of the window's design, off the GUI thread (pdftotext reads the PDF).
+stewart_add_test(NAME test_gui_report_export SOURCES test_report_export.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})

@@ -8,8 +8,10 @@ target_sources(stewart_widgets PRIVATE
   measurement.cpp
   measurement.h
   prompter.cpp
+  report_export.cpp
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/application.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/help.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/main_window.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/prompter.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/report_export.h
   ${PROJECT_SOURCE_DIR}/resources/icons/stewart_icons.qrc)

@@ -1,4 +1,5 @@
 #include "stewart/widgets/main_window.h"
+#include "stewart/widgets/report_export.h"
 
 #include "stewart/widgets/analysis_panel.h"
 #include "stewart/widgets/autosave.h"
@@ -339,6 +340,11 @@ void MainWindow::createActions() {
     connect(m_document, &DesignDocument::modifiedChanged, this, updateRevert);
     connect(m_document, &DesignDocument::filePathChanged, this, updateRevert);
     updateRevert();
+    QAction* reportAction =
+        add(file, tr("Export &report…"), QStringLiteral("actionExportReport"), QKeySequence(),
+            tr("Write the design report (HTML or PDF): parameters, plan view, figures of "
+               "merit, sizing, workspace, maps, dynamics, pass/fail of every requirement"));
+    connect(reportAction, &QAction::triggered, this, &MainWindow::exportReport);
     file->addSeparator();
     QAction* quitAction =
         add(file, tr("&Quit"), QStringLiteral("actionQuit"), QKeySequence::Quit, tr("Close the window"));
@@ -918,6 +924,39 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     if (m_options.use_settings)
         writeSettings();
     event->accept();
+}
+
+bool MainWindow::exportReport() {
+    const QFileInfo info(m_document->filePath());
+    const QString suggestion =
+        m_document->filePath().isEmpty()
+            ? QDir(startFolder()).filePath(QStringLiteral("report.html"))
+            : info.dir().filePath(info.completeBaseName().section('.', 0, 0) + ".report.html");
+    const QString path = m_prompter->reportFileToSave(this, suggestion);
+    if (path.isEmpty())
+        return false;
+    QImage view;
+    QString note;
+    if (m_view == nullptr || m_view->renderMode() == RenderMode::Unavailable)
+        note = tr("the 3D view cannot render here (%1).")
+                   .arg(m_view ? renderModeName(m_view->renderMode()) : tr("no view"));
+    else
+        view = m_view->renderImage();
+    if (view.isNull() && note.isEmpty())
+        note = tr("the 3D view gave no image.");
+    if (m_reportExporter == nullptr)
+        m_reportExporter = new ReportExporter(this);
+    statusBar()->showMessage(tr("Writing the report to %1…").arg(path));
+    m_reportExporter->start(
+        ReportExporter::inputFor(*m_document, view, note), path, [this, path](const Problems& problems) {
+            if (!problems.empty()) {
+                reportProblems(tr("The report could not be written to “%1”.").arg(path), problems);
+                return;
+            }
+            statusBar()->showMessage(tr("Wrote the report %1").arg(path), 5000);
+            emit reportExported(path);
+        });
+    return true;
 }
 
 QImage MainWindow::grabWindowImage() {

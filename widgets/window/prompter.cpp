@@ -39,6 +39,17 @@ public:
         return QFileDialog::getOpenFileName(parent, QObject::tr("Open design"), folder, designFileFilter());
     }
 
+    QString reportFileToSave(QWidget* parent, const QString& suggestion) override {
+        QString filter;
+        QString path =
+            QFileDialog::getSaveFileName(parent, QObject::tr("Export report"), suggestion,
+                                         QObject::tr("HTML report (*.html);;PDF report (*.pdf)"), &filter);
+        if (!path.isEmpty() && !path.endsWith(QStringLiteral(".html")) &&
+            !path.endsWith(QStringLiteral(".pdf")))
+            path += filter.contains(QStringLiteral("pdf")) ? QStringLiteral(".pdf") : QStringLiteral(".html");
+        return path;
+    }
+
     QString fileToSave(QWidget* parent, const QString& suggestion) override {
         QString path = QFileDialog::getSaveFileName(parent, QObject::tr("Save design as"), suggestion,
                                                     designFileFilter());
@@ -96,6 +107,10 @@ public:
 };
 
 } // namespace
+
+QString Prompter::reportFileToSave(QWidget*, const QString&) {
+    return {};
+}
 
 std::unique_ptr<Prompter> makeDialogPrompter() {
     return std::make_unique<DialogPrompter>();

@@ -22,6 +22,8 @@ class QToolBar;
 
 namespace stewart::widgets {
 
+class ReportExporter;
+
 class AnalysisPanel;
 class Autosave;
 class DesignPanel;
@@ -89,6 +91,9 @@ public slots:
     bool save();
     bool saveAs();
     void revert();
+    //! File > Export report: ask where (HTML or PDF), then write the design report of the window's design
+    //! with the 3D view's image, computed off the GUI thread (report_export.h). True when it was started.
+    bool exportReport();
     void clearRecentFiles();
     //! View > Units: show every figure in `system` (remembered; the design and analysis panels are built
     //! again in the new units).
@@ -102,6 +107,10 @@ public slots:
     //! The open file changed on disk (the file watcher calls this): when its bytes differ from what was
     //! last read or written, ask to reload it or keep the window's version (then marked modified).
     void checkFileOnDisk();
+
+signals:
+    //! File > Export report has written `path`.
+    void reportExported(const QString& path);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -147,6 +156,7 @@ private:
     QFileSystemWatcher* m_watcher = nullptr;
     QByteArray m_diskBytes; //!< the file's bytes as last read, written or seen
     bool m_askingAboutDisk = false;
+    ReportExporter* m_reportExporter = nullptr;
 };
 
 } // namespace stewart::widgets

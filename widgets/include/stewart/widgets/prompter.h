@@ -39,6 +39,10 @@ public:
     virtual bool askToReloadChangedFile(QWidget* parent, const QString& documentName, bool modified) = 0;
     //! Tell the user that something failed: `summary` one sentence, `details` one problem per line.
     virtual void showProblems(QWidget* parent, const QString& summary, const QString& details) = 0;
+    //! Where to write the design report (File > Export report): a path ending in .html or .pdf, or empty to
+    //! cancel. `suggestion` is a path to start from. The default cancels (prompters of tests that do not
+    //! export).
+    virtual QString reportFileToSave(QWidget* parent, const QString& suggestion);
 };
 
 //! The prompter of the application: message boxes and file dialogs.

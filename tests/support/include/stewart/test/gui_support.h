@@ -47,6 +47,11 @@ struct ScriptedPrompter : Prompter {
         ++save_as_questions;
         return save_answer;
     }
+    QString report_answer; //!< File > Export report's path (empty: cancel)
+    QString reportFileToSave(QWidget*, const QString& suggestion) override {
+        asked_folder = suggestion;
+        return report_answer;
+    }
     RecoveryChoice askToRecover(QWidget*, const QString& name, const QDateTime& savedAt,
                                 const QStringList& differences) override {
         recovery_questions << name + QLatin1Char('\n') + savedAt.toString(Qt::ISODateWithMs) +
