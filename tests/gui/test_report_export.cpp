@@ -1,7 +1,7 @@
 // File > Export report (widgets/window/report_export.cpp): the window's design written as HTML and as PDF
 // off the GUI thread, with the design file's SHA-256 (against Qt's) and, the 3D view being unavailable here
-// (STEWART_RENDER_MODE=unavailable), the sentence saying why there is no 3D image; a cancelled dialog writes
-// nothing.
+// (STEWART_RENDER_MODE=unavailable), the sentence saying why there is no 3D image (under Xvfb without it,
+// the image); a cancelled dialog writes nothing.
 #include "stewart/test/gui_support.h"
 
 #include "stewart/io/design_file.h"
@@ -62,7 +62,12 @@ private slots:
         const QString text = QString::fromUtf8(page.readAll());
         QVERIFY(text.contains(hash));
         QVERIFY(text.contains(QStringLiteral("<section id=\"requirements\">")));
-        QVERIFY(text.contains(QStringLiteral("3D view not included: the 3D view cannot render here")));
+        // The 3D view: its image where VTK renders (under Xvfb without STEWART_RENDER_MODE), else why not.
+        if (window.platformView()->renderMode() == RenderMode::Unavailable)
+            QVERIFY(text.contains(QStringLiteral("3D view not included: the 3D view cannot render here")));
+        else
+            QVERIFY(text.contains(QStringLiteral("<img alt=\"The 3D view")) &&
+                    text.contains(QStringLiteral("src=\"data:image/png;base64,")));
 
         const QString pdf = m_files.filePath(QStringLiteral("report.pdf"));
         answers->report_answer = pdf;
