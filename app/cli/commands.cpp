@@ -20,12 +20,13 @@ Command modesCommand();     // cmd_modes.cpp
 Command responseCommand();  // cmd_response.cpp
 Command tuneCommand();      // cmd_tune.cpp
 Command optimizeCommand();  // cmd_optimize.cpp
+Command reportCommand();    // cmd_report.cpp
 
 const std::vector<Command>& allCommands() {
     static const std::vector<Command> all{
         analyzeCommand(), sizeCommand(),     mapCommand(),   workspaceCommand(), dexterityCommand(),
         fkCommand(),      simulateCommand(), modesCommand(), responseCommand(),  tuneCommand(),
-        optimizeCommand(),
+        optimizeCommand(), reportCommand(),
     };
     return all;
 }

@@ -3,6 +3,7 @@
 // test_cli_commands); this suite proves that main() is runCli and that the executable is built and found.
 #include "cli_runner.h"
 
+#include <QDir>
 #include <QTest>
 
 using namespace stewart;
@@ -32,6 +33,8 @@ QList<QStringList> runs() {
         {"tune", design, "--bandwidth", "10", "--json"},
         {"optimize", design, "--vary", "base_radius,base_half_angle", "--objective", "det_weighted_jacobian",
          "--budget", "0", "--evaluations", "300", "--json"},
+        {"report", design, "--html", QDir::temp().filePath("test_cli_executable_report.html"), "--force",
+         "--sections", "design,merit", "--threads", "1"},
     };
 }
 

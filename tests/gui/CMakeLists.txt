@@ -33,3 +33,6 @@ stewart_add_test(NAME test_job_runner SOURCES test_job_runner.cpp
 # The Optimise geometry dialog (widgets/optimise).
 stewart_add_test(NAME test_gui_optimise SOURCES test_optimise.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
+# File > Export report: HTML and PDF of the window's design, off the GUI thread (pdftotext reads the PDF).
+stewart_add_test(NAME test_gui_report_export SOURCES test_report_export.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
