@@ -132,11 +132,15 @@ CandidateEvaluation evaluateCandidate(const Design& design, const std::vector<Ob
     double min_ic2 = kInf, min_icf = kInf, sum_ic2 = 0.0, sum_icf = 0.0;
     double margin_length = kInf, margin_angle = kInf, margin_clearance = kInf;
     if (any_travel_objective || travel_constraint) {
+        const bool kappa2 = std::ranges::any_of(objectives, [](auto& t) {
+            return t.kind == ObjectiveKind::MinInverseConditionNumber2 ||
+                   t.kind == ObjectiveKind::MeanInverseConditionNumber2;
+        });
         const std::vector<Pose> points = travelPoints(design);
         PoseEvaluation pe;
         std::array<double, workspace::kLimitMarginCount> m{};
         for (const Pose& p : points) {
-            evaluatePose(design, p, pe, ConditionMetric::Both);
+            evaluatePose(design, p, pe, kappa2 ? ConditionMetric::Both : ConditionMetric::Frobenius);
             min_ic2 = std::min(min_ic2, pe.inverse_condition_number_2);
             min_icf = std::min(min_icf, pe.inverse_condition_number_frobenius);
             sum_ic2 += pe.inverse_condition_number_2;
