@@ -9,7 +9,8 @@
 //!
 //! 1. Global: GN_ISRES (Runarsson & Yao's improved stochastic ranking evolution strategy): the only NLopt
 //!    global algorithm that handles nonlinear inequality constraints directly, derivative-free (DI and GCI
-//!    are sampled, so gradients are not at hand), seeded through nlopt::srand for a reproducible run.
+//!    are sampled, so gradients are not at hand), seeded through nlopt::srand for a reproducible run (NLopt's
+//!    generator is process-wide: two runs at once in one process are not reproducible).
 //! 2. Local: from the best point found (or the start, if better), LN_COBYLA when there are constraints
 //!    (derivative-free, linear approximations of objective and constraints in a trust region, handles
 //!    inequality constraints) or LN_BOBYQA when there are none (quadratic models: converges much faster to
