@@ -7,9 +7,10 @@
 //! one, x0 the starting design (a zero or invalid start value scales by 1): the weights compare relative
 //! changes. S is maximised subject to g_j(x) ≥ 0 (the constraint margins).
 //!
-//! 1. Global: GN_ISRES (Runarsson & Yao's improved stochastic ranking evolution strategy): the only NLopt
-//!    global algorithm that handles nonlinear inequality constraints directly, derivative-free (DI and GCI
-//!    are sampled, so gradients are not at hand), seeded through nlopt::srand for a reproducible run (NLopt's
+//! 1. Global: GN_ISRES (Runarsson & Yao's improved stochastic ranking evolution strategy): one of the few
+//!    NLopt global algorithms that take nonlinear inequality constraints (GN_ORIG_DIRECT treats them as
+//!    a hidden pass/fail, GN_AGS only suits a few smooth variables), derivative-free (DI and GCI are
+//!    sampled, so gradients are not at hand), seeded through nlopt::srand for a reproducible run (NLopt's
 //!    generator is process-wide: two runs at once in one process are not reproducible).
 //! 2. Local: from the best point found (or the start, if better), LN_COBYLA when there are constraints
 //!    (derivative-free, linear approximations of objective and constraints in a trust region, handles
