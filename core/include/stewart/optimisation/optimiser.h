@@ -9,7 +9,7 @@
 //!
 //! 1. Global: GN_ISRES (Runarsson & Yao's improved stochastic ranking evolution strategy): one of the few
 //!    NLopt global algorithms that take nonlinear inequality constraints (GN_ORIG_DIRECT treats them as
-//!    a hidden pass/fail, GN_AGS only suits a few smooth variables), derivative-free (DI and GCI are
+//!    a pass/fail of each point, GN_AGS allows at most 10 variables), derivative-free (DI and GCI are
 //!    sampled, so gradients are not at hand), seeded through nlopt::srand for a reproducible run (NLopt's
 //!    generator is process-wide: two runs at once in one process are not reproducible).
 //! 2. Local: from the best point found (or the start, if better), LN_COBYLA when there are constraints
