@@ -82,7 +82,12 @@ private slots:
         QVERIFY(e.valid);
         for (const auto& row : e.rows)
             QVERIFY2(row.margin >= -1e-5, row.name.c_str());
-        QVERIFY(e.objectives[0] > 437.3); // the shipped design's lowest mode [Hz]
+        const auto shipped = readDesignFile(design.toStdString());
+        QVERIFY(shipped.ok());
+        const auto start = optimisation::evaluateCandidate(
+            shipped.value->design, {{optimisation::ObjectiveKind::LowestNaturalFrequency, 1.0}}, {});
+        QVERIFY(start.valid);
+        QVERIFY(e.objectives[0] > start.objectives[0]); // above the shipped design's lowest mode
         // Never over an existing file.
         const auto again = runCli({"optimize", design, "--vary", "base_radius", "--objective",
                                    "det_weighted_jacobian", "--write", out});
