@@ -47,34 +47,32 @@ Figure planFigure(const Design& design) {
         f.shapes.push_back(
             Circle{{px(0), py(0)}, g.platform_radius * scale, {kPlatformColour, 0.5, true}, std::nullopt});
         // Radii to a vertex of each triangle, with their dimensions.
-        const double vb = std::numbers::pi / 3, va = 0.0;
+        const double vb = std::numbers::pi / 3; // a vertex of the base triangle; the platform's is at 0
         f.shapes.push_back(Line{{px(0), py(0)},
                                 {px(g.base_radius * std::cos(vb)), py(g.base_radius * std::sin(vb))},
                                 {kBaseColour, 0.8}});
         f.shapes.push_back(Line{{px(0), py(0)}, {px(g.platform_radius), py(0)}, {kPlatformColour, 0.8}});
         f.shapes.push_back(
-            Text{{px(0.5 * g.base_radius * std::cos(vb)) - 6, py(0.5 * g.base_radius * std::sin(vb))},
+            Text{{px(0.7 * g.base_radius * std::cos(vb)) - 6, py(0.7 * g.base_radius * std::sin(vb))},
                  "r_b = " + formatNumber(g.base_radius * 1e3, 5) + " mm",
                  8.5,
                  TextAnchor::End,
                  kBaseColour});
-        f.shapes.push_back(Text{{px(0.5 * g.platform_radius), py(0) + 11},
+        f.shapes.push_back(Text{{px(0.4 * g.platform_radius), py(0) + 11},
                                 "r_a = " + formatNumber(g.platform_radius * 1e3, 5) + " mm",
                                 8.5,
                                 TextAnchor::Middle,
                                 kPlatformColour});
-        f.shapes.push_back(
-            Text{{px(g.base_radius * std::cos(vb)) + 22, py(g.base_radius * std::sin(vb)) - 2},
-                 "α_b = " + formatNumber(g.base_half_angle * kDegree, 4) + "°",
-                 8.5,
-                 TextAnchor::Start,
-                 kBaseColour});
+        f.shapes.push_back(Text{{px(g.base_radius * std::cos(vb)) + 22, py(g.base_radius * std::sin(vb)) - 2},
+                                "α_b = " + formatNumber(g.base_half_angle * kDegree, 4) + "°",
+                                8.5,
+                                TextAnchor::Start,
+                                kBaseColour});
         f.shapes.push_back(Text{{px(g.platform_radius) + 12, py(0) - 18},
                                 "α_a = " + formatNumber(g.platform_half_angle * kDegree, 4) + "°",
                                 8.5,
                                 TextAnchor::Start,
                                 kPlatformColour});
-        (void)va;
     }
     for (int i = 0; i < 6; ++i) {
         const Vector3 b = design.base_joints.col(i);
@@ -88,12 +86,18 @@ Figure planFigure(const Design& design) {
         f.shapes.push_back(
             Circle{{px(a.x()), py(a.y())}, 3.0, {kPlatformColour, 1.0}, Colour{255, 255, 255}});
         // Labels pushed outwards along the joint's direction and sideways away from the pair's other joint
-        // (b_i with odd i lies clockwise of its vertex, a_i with odd i anticlockwise: the study's γ formulas).
-        auto label = [&](const Vector3& p, const std::string& text, const Colour& c, double out, double side) {
+        // (b_i with odd i lies clockwise of its vertex, a_i with odd i anticlockwise: the study's γ
+        // formulas).
+        auto label = [&](const Vector3& p, const std::string& text, const Colour& c, double out,
+                         double side) {
             const double r = std::max(1e-12, p.head<2>().norm());
             const double ux = p.x() / r, uy = p.y() / r;
-            f.shapes.push_back(Text{{px(p.x()) + out * ux - side * uy, py(p.y()) - out * uy - side * ux + 3}, text,
-                                    8.5, TextAnchor::Middle, c, true});
+            f.shapes.push_back(Text{{px(p.x()) + out * ux - side * uy, py(p.y()) - out * uy - side * ux + 3},
+                                    text,
+                                    8.5,
+                                    TextAnchor::Middle,
+                                    c,
+                                    true});
         };
         const double odd = (i + 1) % 2 == 1 ? 1.0 : -1.0;
         label(b, "b" + std::to_string(i + 1), kBaseColour, 13.0, -8.0 * odd);
