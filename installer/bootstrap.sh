@@ -5,6 +5,9 @@
 #   installer/bootstrap.sh test           install what is missing, build, run the whole test suite headlessly,
 #                                         then the core and CLI tests under ASan + UBSan and a short run of
 #                                         every fuzz target (check asan-core, check fuzz)
+#   installer/bootstrap.sh package        install what is missing, build, make the Debian package with CPack
+#                                         (build/release/package/stewart-designer_<version>_<arch>.deb)
+#                                         and validate it (desktop-file-validate, appstreamcli, lintian)
 #   installer/bootstrap.sh check asan       the whole suite under AddressSanitizer + UBSan (build/asan, Xvfb)
 #   installer/bootstrap.sh check asan-core  the core and CLI tests under ASan + UBSan (build/asan-core, no GUI)
 #   installer/bootstrap.sh check tsan       the multi-threaded parts under ThreadSanitizer (build/tsan)
@@ -31,6 +34,8 @@ packages=(
   libvtk9-dev libx11-dev libgl-dev libgl1-mesa-dri
   xvfb xauth fonts-dejavu-core
   clang-14 libclang-rt-14-dev # libFuzzer and clang's sanitizer runtimes: the fuzz targets of tests/fuzz
+  # The Debian package: dpkg-shlibdeps (dpkg-dev), the PNG icons (librsvg2-bin), and its validators.
+  dpkg-dev librsvg2-bin desktop-file-utils appstream lintian
 )
 
 install_missing() {
@@ -160,8 +165,20 @@ check)
   shift
   check "$@"
   ;;
+package)
+  # stewart-designer_<version>_<arch>.deb in $build_dir/package (CPack), then validated (docs/packaging.md).
+  install_missing
+  build
+  (cd "$build_dir" && cpack --config CPackConfig.cmake)
+  deb=$(ls "$build_dir"/package/stewart-designer_*_*.deb)
+  desktop-file-validate installer/stewart-designer.desktop
+  appstreamcli validate --no-net --explain "$build_dir/installer/stewart-designer.metainfo.xml"
+  # Errors fail the build; the warnings that remain are listed in docs/packaging.md.
+  lintian --fail-on error --suppress-tags-from-file installer/lintian-suppressions "$deb"
+  echo "bootstrap: package $deb"
+  ;;
 *)
-  echo "usage: installer/bootstrap.sh run [DESIGN] | test | check asan|asan-core|tsan|fuzz [...]" >&2
+  echo "usage: installer/bootstrap.sh run [DESIGN] | test | package | check asan|asan-core|tsan|fuzz [...]" >&2
   exit 2
   ;;
 esac

@@ -11,3 +11,6 @@ endif()
 if(STEWART_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+if(STEWART_BUILD_GUI)
+  add_subdirectory(package) # the Debian package needs both executables
+endif()

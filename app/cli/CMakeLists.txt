@@ -17,6 +17,7 @@ add_library(stewart_cli STATIC
   cmd_modes.cpp
   cmd_response.cpp
   cmd_tune.cpp
+  cmd_export.cpp
   dynamics_output.cpp
 )
 add_library(Stewart::cli ALIAS stewart_cli)
@@ -27,6 +28,6 @@ stewart_set_warnings(stewart_cli)
 add_executable(stewart-cli main.cpp)
 target_link_libraries(stewart-cli PRIVATE stewart_cli)
 stewart_set_warnings(stewart-cli)
-install(TARGETS stewart-cli RUNTIME DESTINATION bin)
+install(TARGETS stewart-cli RUNTIME DESTINATION bin COMPONENT app)
 # Where users and scripts have always found it: build/<preset>/app/stewart-cli.
 set_target_properties(stewart-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)

@@ -2,4 +2,4 @@
 add_executable(stewart-designer main.cpp)
 target_link_libraries(stewart-designer PRIVATE Stewart::widgets)
 stewart_set_warnings(stewart-designer)
-install(TARGETS stewart-designer RUNTIME DESTINATION bin)
+install(TARGETS stewart-designer RUNTIME DESTINATION bin COMPONENT app)

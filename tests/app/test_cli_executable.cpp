@@ -30,6 +30,8 @@ QList<QStringList> runs() {
         {"modes", design, "--json"},
         {"response", design, "--points", "50", "--json"},
         {"tune", design, "--bandwidth", "10", "--json"},
+        {"export", design, "--sheet", "base", "--svg", QDir::tempPath() + "/test_cli_executable_sheet.svg",
+         "--force"},
     };
 }
 

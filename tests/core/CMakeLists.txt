@@ -23,3 +23,6 @@ target_compile_definitions(test_layers PRIVATE STEWART_CORE_LAYERS="${_layers}")
 add_test(NAME test_core_package COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
 set_tests_properties(test_core_package PROPERTIES LABELS core TIMEOUT 900)
+
+# Exports: STL/OBJ meshes and plate sheets parsed back (docs/exports.md).
+stewart_add_test(NAME test_exports SOURCES test_exports.cpp LIBS Stewart::core stewart_test_support LABELS core)

@@ -1,0 +1,130 @@
+// stewart-cli export: the assembled platform as STL or OBJ, and the plates' manufacturing sheets as SVG or
+// DXF (docs/exports.md).
+#include "command.h"
+#include "options.h"
+#include "output.h"
+
+#include "stewart/io/design_file.h"
+#include "stewart/io/plate_sheet.h"
+#include "stewart/io/platform_mesh.h"
+
+#include <filesystem>
+#include <ostream>
+
+namespace stewart::cli {
+namespace {
+
+struct Output {
+    const char* option; // "stl"
+    std::string path;
+    std::string text;
+};
+
+int run(const Invocation& in) {
+    const Design& design = in.file.design;
+    OptionReader read(in.args, in.err);
+    const std::optional<Pose> pose = read.pose(design);
+    LengthUnit unit = LengthUnit::Millimetre;
+    read.choice("units", unit);
+    MeshResolution resolution;
+    read.integer("segments", IntegerRange{.minimum = 3, .maximum = 1024, .expected = "an integer from 3 to 1024"},
+                 resolution.circle_segments);
+    std::optional<PlateSide> side;
+    if (in.args.value("sheet")) {
+        PlateSide s{};
+        if (read.choice("sheet", s))
+            side = s;
+    }
+    if (!pose || !read.ok())
+        return kExitInvalid;
+    const auto stl = in.args.value("stl");
+    const auto obj = in.args.value("obj");
+    const auto svg = in.args.value("svg");
+    const auto dxf = in.args.value("dxf");
+    if (!stl && !obj && !svg && !dxf) {
+        in.err << "export: nothing to write; give --stl, --obj, or --sheet base|platform with --svg or --dxf\n";
+        return kExitUsage;
+    }
+    if ((svg || dxf) && !side) {
+        in.err << (svg ? "--svg" : "--dxf") << ": which plate? add --sheet base or --sheet platform\n";
+        return kExitUsage;
+    }
+    if (side && !svg && !dxf) {
+        in.err << "--sheet: give --svg FILE or --dxf FILE for the sheet\n";
+        return kExitUsage;
+    }
+    const bool force = in.args.flag("force");
+    bool refused = false;
+    for (const auto& [name, path] : {std::pair{"stl", stl}, {"obj", obj}, {"svg", svg}, {"dxf", dxf}}) {
+        std::error_code ec;
+        if (path && !force && std::filesystem::exists(*path, ec)) {
+            in.err << "--" << name << ": " << *path << ": exists already; not overwritten (add --force)\n";
+            refused = true;
+        }
+    }
+    if (refused)
+        return kExitInvalid;
+
+    std::vector<Output> outputs;
+    if (stl || obj) {
+        const auto mesh = platformMesh(design, *pose, resolution);
+        if (!mesh.ok()) {
+            printProblems(in.err, mesh.problems, "--pose: ");
+            return kExitInvalid;
+        }
+        if (stl)
+            outputs.push_back({"stl", *stl, meshToStl(*mesh.value, unit, design.name)});
+        if (obj)
+            outputs.push_back({"obj", *obj, meshToObj(*mesh.value, unit, design.name)});
+    }
+    if (side) {
+        const PlateSheet sheet = plateSheet(design, *side);
+        if (svg)
+            outputs.push_back({"svg", *svg, plateSheetSvg(sheet)});
+        if (dxf)
+            outputs.push_back({"dxf", *dxf, plateSheetDxf(sheet)});
+    }
+    for (const Output& o : outputs) {
+        const Problems problems = writeFileAtomically(o.path, o.text, force);
+        printProblems(in.err, problems, "--" + std::string(o.option) + ": ");
+        if (!problems.empty())
+            return kExitInvalid;
+        in.out << "wrote " << o.path << " (" << o.text.size() << " bytes)\n";
+    }
+    return kExitSuccess;
+}
+
+constexpr const char* kDetails =
+    R"(--stl: binary STL, one solid of all parts; the 80-byte header names the unit. --obj: Wavefront OBJ, one
+group per part (base_plate, platform_plate, leg_i_body, leg_i_rod, base_joint_i, platform_joint_i), the
+unit in its first comment. Both show the platform at --pose (default: home) with the plates' thickness, each
+leg as actuator body and rod and the joints as spheres, each part a closed mesh, in B's frame.
+--sheet base|platform with --svg and/or --dxf: the plate's manufacturing sheet at 1:1 in mm (outline, joint
+holes and their coordinate table, datum = plate centre and x axis, assembly table of the home leg lengths
+and joint angles); DXF is R12 ASCII with the plate centre at the origin.
+Files are written atomically and never over an existing file unless --force. Exit status 3 when a file
+exists or a leg has zero length at --pose.)";
+
+} // namespace
+
+Command exportCommand() {
+    return {
+        .name = "export",
+        .synopsis = "DESIGN [--stl FILE] [--obj FILE] [--sheet base|platform (--svg FILE | --dxf FILE)] "
+                    "[--pose x,y,z,rx,ry,rz] [--units m|mm] [--segments N] [--force]",
+        .summary = "The assembled platform as STL/OBJ, a plate's manufacturing sheet as SVG/DXF.",
+        .details = kDetails,
+        .options = {{"stl", "FILE", "write the platform's mesh as binary STL"},
+                    {"obj", "FILE", "write the platform's mesh as OBJ (a group per part)"},
+                    {"sheet", "base|platform", "the plate whose manufacturing sheet --svg/--dxf write"},
+                    {"svg", "FILE", "write the plate sheet as SVG (1:1, mm)"},
+                    {"dxf", "FILE", "write the plate sheet as DXF R12 (mm)"},
+                    poseOption(),
+                    {"units", "m|mm", "length unit of --stl and --obj (default mm)"},
+                    {"segments", "N", "facets around each circle of the mesh (default 96)"},
+                    {"force", "", "replace existing files"}},
+        .run = run,
+    };
+}
+
+} // namespace stewart::cli
