@@ -27,7 +27,8 @@ int run(const Invocation& in) {
     LengthUnit unit = LengthUnit::Millimetre;
     read.choice("units", unit);
     MeshResolution resolution;
-    read.integer("segments", IntegerRange{.minimum = 3, .maximum = 1024, .expected = "an integer from 3 to 1024"},
+    read.integer("segments",
+                 IntegerRange{.minimum = 3, .maximum = 1024, .expected = "an integer from 3 to 1024"},
                  resolution.circle_segments);
     std::optional<PlateSide> side;
     if (in.args.value("sheet")) {
@@ -42,7 +43,8 @@ int run(const Invocation& in) {
     const auto svg = in.args.value("svg");
     const auto dxf = in.args.value("dxf");
     if (!stl && !obj && !svg && !dxf) {
-        in.err << "export: nothing to write; give --stl, --obj, or --sheet base|platform with --svg or --dxf\n";
+        in.err
+            << "export: nothing to write; give --stl, --obj, or --sheet base|platform with --svg or --dxf\n";
         return kExitUsage;
     }
     if ((svg || dxf) && !side) {

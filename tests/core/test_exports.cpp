@@ -1,7 +1,8 @@
 //! Exports (io/platform_mesh.h, io/plate_sheet.h): the STL and OBJ parsed back are closed, consistently
 //! oriented meshes part by part, a plate's volume is its n-gon prism's (and within the n-gon's exact area
 //! deficit of π r² t), the leg lengths between the joint spheres' centres are the inverse kinematics'; the
-//! plate sheets' hole positions parsed back from the SVG (as XML) and the DXF are the design's joints to 1e-9 m.
+//! plate sheets' hole positions parsed back from the SVG (as XML) and the DXF are the design's joints to 1e-9
+//! m.
 
 #include "stewart/io/design_file.h"
 #include "stewart/io/plate_sheet.h"
@@ -9,14 +10,17 @@
 #include "stewart/kinematics/inverse.h"
 #include "stewart/test/random_designs.h"
 
-#include <QtTest/QtTest>
 #include <QXmlStreamReader>
+#include <QtTest/QtTest>
+
+#include <Eigen/Geometry>
 
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -156,7 +160,8 @@ double ngonPrismVolume(int n, double r, double t) {
 
 std::vector<Design> testDesigns() {
     std::mt19937_64 rng(12);
-    std::vector<Design> designs{tabletopDesign(), randomSymmetricDesign(rng), randomGeneralDesign(rng)};
+    std::vector<Design> designs{tabletopDesign(), test::randomSymmetricDesign(rng),
+                                test::randomGeneralDesign(rng)};
     designs[1].limits.leg_diameter = 0.03; // the body's radius from the leg diameter
     return designs;
 }
@@ -229,8 +234,10 @@ private slots:
         }
         if (d.limits.leg_diameter > 0)
             QCOMPARE(sizes.body_radius, 0.5 * d.limits.leg_diameter);
-        // The top plate's bottom face holds the platform joints: its centroid is half its thickness along R z_P.
-        const Vector3 centre = Vector3(pose.x, pose.y, pose.z) + pose.rotation().col(2) * 0.5 * d.plates.platform.thickness;
+        // The top plate's bottom face holds the platform joints: its centroid is half its thickness along R
+        // z_P.
+        const Vector3 centre =
+            Vector3(pose.x, pose.y, pose.z) + pose.rotation().col(2) * 0.5 * d.plates.platform.thickness;
         QVERIFY((measured.at("platform_plate").second - centre).norm() < 1e-12);
     }
 
@@ -300,7 +307,8 @@ private slots:
                              a.value("height").toString() == box[3] + "mm";
             }
             if (xml.name() == QLatin1String("circle") && a.value("class") == QLatin1String("hole"))
-                holes[a.value("data-joint").toInt()] = {a.value("cx").toDouble() / 1e3, a.value("cy").toDouble() / 1e3};
+                holes[a.value("data-joint").toInt()] = {a.value("cx").toDouble() / 1e3,
+                                                        a.value("cy").toDouble() / 1e3};
             if (xml.name() == QLatin1String("circle") && a.value("class") == QLatin1String("outline"))
                 outline = a.value("r").toDouble() / 1e3;
         }
@@ -318,7 +326,8 @@ private slots:
         while (std::getline(dxf, code) && std::getline(dxf, value))
             pairs.emplace_back(std::stoi(code), value);
         QCOMPARE(pairs.back(), (std::pair<int, std::string>{0, "EOF"}));
-        QVERIFY(std::find(pairs.begin(), pairs.end(), std::pair<int, std::string>{1, "AC1009"}) != pairs.end());
+        QVERIFY(std::find(pairs.begin(), pairs.end(), std::pair<int, std::string>{1, "AC1009"}) !=
+                pairs.end());
         std::vector<Eigen::Vector2d> dxf_holes;
         double dxf_outline = -1;
         for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -329,10 +338,14 @@ private slots:
             double r = 0;
             for (std::size_t j = k + 1; j < pairs.size() && pairs[j].first != 0; ++j) {
                 const auto& [g, v] = pairs[j];
-                if (g == 8) layer = v;
-                if (g == 10) c.x() = std::stod(v) / 1e3;
-                if (g == 20) c.y() = std::stod(v) / 1e3;
-                if (g == 40) r = std::stod(v) / 1e3;
+                if (g == 8)
+                    layer = v;
+                if (g == 10)
+                    c.x() = std::stod(v) / 1e3;
+                if (g == 20)
+                    c.y() = std::stod(v) / 1e3;
+                if (g == 40)
+                    r = std::stod(v) / 1e3;
             }
             if (layer == "HOLES")
                 dxf_holes.push_back(c);

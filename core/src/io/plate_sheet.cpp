@@ -13,7 +13,7 @@
 namespace stewart {
 namespace {
 
-constexpr double kMm = 1000.0;  // mm per m
+constexpr double kMm = 1000.0;   // mm per m
 constexpr double kMargin = 15.0; // page margin [mm]
 constexpr double kFont = 3.5;    // text height [mm]
 constexpr double kRow = 5.5;     // table row pitch [mm]
@@ -23,18 +23,28 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 template <class... A> std::string format(const char* f, A... a) {
     char buffer[512];
     const int n = std::snprintf(buffer, sizeof buffer, f, a...);
-    return std::string(buffer, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof buffer) - 1)));
+    return std::string(buffer,
+                       static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof buffer) - 1)));
 }
 
 std::string xmlEscape(std::string_view text) {
     std::string out;
     for (const char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out += c;
         }
     }
     return out;
@@ -45,7 +55,8 @@ char jointLetter(PlateSide side) {
 }
 
 std::string title(const PlateSheet& sheet) {
-    return std::string(sheet.side == PlateSide::Base ? "Base plate" : "Top plate") + " of " + sheet.design_name;
+    return std::string(sheet.side == PlateSide::Base ? "Base plate" : "Top plate") + " of " +
+           sheet.design_name;
 }
 
 // The lines of both tables, in the order drawn: first the hole table, then the assembly table.
@@ -91,7 +102,8 @@ PlateSheet plateSheet(const Design& design, PlateSide side) {
     inverseKinematics(design, design.homePose(), home);
     for (int i = 0; i < kLegCount; ++i) {
         sheet.holes[i] = {i + 1, joints.col(i)};
-        sheet.assembly[i] = {i + 1, home.lengths[i], home.base_joint_angles[i], home.platform_joint_angles[i]};
+        sheet.assembly[i] = {i + 1, home.lengths[i], home.base_joint_angles[i],
+                             home.platform_joint_angles[i]};
     }
     return sheet;
 }
@@ -125,17 +137,18 @@ std::string plateSheetSvg(const PlateSheet& sheet) {
     for (const SheetHole& h : sheet.holes) {
         const double x = h.position.x() * kMm;
         const double y = h.position.y() * kMm;
-        out += format("<circle class=\"hole\" data-joint=\"%d\" cx=\"%.9f\" cy=\"%.9f\" r=\"%.6f\"/>", h.joint, x,
-                      y, m);
-        out += format("<path d=\"M %.6f %.6f h %.6f M %.6f %.6f v %.6f\" stroke-width=\"0.15\"/>\n", x - 1.5 * m,
-                      y, 3 * m, x, y - 1.5 * m, 3 * m);
+        out += format("<circle class=\"hole\" data-joint=\"%d\" cx=\"%.9f\" cy=\"%.9f\" r=\"%.6f\"/>",
+                      h.joint, x, y, m);
+        out += format("<path d=\"M %.6f %.6f h %.6f M %.6f %.6f v %.6f\" stroke-width=\"0.15\"/>\n",
+                      x - 1.5 * m, y, 3 * m, x, y - 1.5 * m, 3 * m);
     }
     out += "</g>\n";
     // Labels outside the flipped group so that they read the right way up.
     out += format("<text x=\"%.3f\" y=\"%.3f\" fill=\"#1050c0\">x</text>\n", cx + axis + 1.0, cy + 1.2);
     for (const SheetHole& h : sheet.holes) {
         const Eigen::Vector2d p = h.position.head<2>() * kMm;
-        const Eigen::Vector2d out_dir = p.norm() > 0 ? Eigen::Vector2d(p.normalized()) : Eigen::Vector2d(1, 0);
+        const Eigen::Vector2d out_dir =
+            p.norm() > 0 ? Eigen::Vector2d(p.normalized()) : Eigen::Vector2d(1, 0);
         const Eigen::Vector2d at = p - out_dir * (m + 2.5 * kFont);
         out += format("<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">%c%d</text>\n", cx + at.x(),
                       cy - at.y() + 0.35 * kFont, jointLetter(sheet.side), h.joint);
@@ -198,7 +211,8 @@ std::string plateSheetDxf(const PlateSheet& sheet) {
     point(10, 0, 0);
     group(40, number(r));
     const double axis = 0.35 * std::max(r, 10.0);
-    for (const auto& [x1, y1, x2, y2] : {std::array<double, 4>{-3, 0, axis, 0}, std::array<double, 4>{0, -3, 0, 3}}) {
+    for (const auto& [x1, y1, x2, y2] :
+         {std::array<double, 4>{-3, 0, axis, 0}, std::array<double, 4>{0, -3, 0, 3}}) {
         group(0, "LINE");
         group(8, "DATUM");
         point(10, x1, y1);
@@ -219,8 +233,8 @@ std::string plateSheetDxf(const PlateSheet& sheet) {
         const Eigen::Vector2d p(x, y);
         const Eigen::Vector2d dir = p.norm() > 0 ? Eigen::Vector2d(p.normalized()) : Eigen::Vector2d(1, 0);
         const Eigen::Vector2d at = p - dir * (m + 2.5 * kFont);
-        text(at.x() - kFont, at.y() - 0.5 * kFont, kFont, std::string(1, jointLetter(sheet.side)) +
-                                                             std::to_string(h.joint));
+        text(at.x() - kFont, at.y() - 0.5 * kFont, kFont,
+             std::string(1, jointLetter(sheet.side)) + std::to_string(h.joint));
     }
     for (std::size_t k = 0; k < lines.size(); ++k) {
         if (!lines[k].empty())

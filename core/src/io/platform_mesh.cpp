@@ -2,6 +2,8 @@
 
 #include "stewart/kinematics/inverse.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -183,7 +185,8 @@ Result<std::vector<MeshPart>> platformMesh(const Design& design, const Pose& pos
         parts.push_back(cylinder(legName("leg", i, "_rod"), s.rod_start, s.rod_end, sizes.rod_radius, n));
     }
     for (int i = 0; i < kLegCount; ++i)
-        parts.push_back(sphere(legName("base_joint", i), design.base_joints.col(i), sizes.joint_radius, n, bands));
+        parts.push_back(
+            sphere(legName("base_joint", i), design.base_joints.col(i), sizes.joint_radius, n, bands));
     for (int i = 0; i < kLegCount; ++i)
         parts.push_back(sphere(legName("platform_joint", i), legs.platform_joints_in_base.col(i),
                                sizes.joint_radius, n, bands));
@@ -242,8 +245,8 @@ std::string meshToObj(const std::vector<MeshPart>& parts, LengthUnit unit, std::
     for (const MeshPart& part : parts) {
         out += "g " + part.name + "\n";
         for (const Vector3& v : part.vertices) {
-            const int k = std::snprintf(line, sizeof line, "v %.12g %.12g %.12g\n", scale * v.x(), scale * v.y(),
-                                        scale * v.z());
+            const int k = std::snprintf(line, sizeof line, "v %.12g %.12g %.12g\n", scale * v.x(),
+                                        scale * v.y(), scale * v.z());
             out.append(line, static_cast<std::size_t>(k));
         }
         for (const auto& t : part.triangles) {

@@ -24,8 +24,8 @@ constexpr std::span<const EnumName<PlateSide>> enumNames(PlateSide) {
 
 //! One joint hole, in the plate's frame (B for the base, P for the top plate) [m].
 struct SheetHole {
-    int joint = 1;     //!< i = 1..6
-    Vector3 position;  //!< b_i or a_i [m]; z is the joint centre's height above the joint face
+    int joint = 1;    //!< i = 1..6
+    Vector3 position; //!< b_i or a_i [m]; z is the joint centre's height above the joint face
 };
 
 //! One leg at the home pose.
@@ -40,9 +40,9 @@ struct AssemblyRow {
 struct PlateSheet {
     PlateSide side = PlateSide::Base;
     std::string design_name;
-    double radius = 0.0;       //!< outline radius [m] (plateRadius)
-    double thickness = 0.0;    //!< plate thickness [m]
-    double mark_radius = 0.0;  //!< radius of the circle marking a hole [m]: the joint sphere's
+    double radius = 0.0;      //!< outline radius [m] (plateRadius)
+    double thickness = 0.0;   //!< plate thickness [m]
+    double mark_radius = 0.0; //!< radius of the circle marking a hole [m]: the joint sphere's
     std::array<SheetHole, 6> holes;
     std::array<AssemblyRow, 6> assembly;
 };

@@ -20,12 +20,13 @@ namespace stewart {
 
 //! Sizes of the drawn and exported parts of a design [m] (the 3D view and the mesh use the same).
 struct PartSizes {
-    double joint_radius = 0.0; //!< radius of a joint's sphere [m]: 3.2 % of the larger mean joint-circle radius
+    double joint_radius =
+        0.0; //!< radius of a joint's sphere [m]: 3.2 % of the larger mean joint-circle radius
     //! radius of an actuator body [m]: half of limits.leg_diameter when given (what touches on screen
     //! touches), else 3 % of the larger mean joint-circle radius
     double body_radius = 0.0;
-    double rod_radius = 0.0;  //!< radius of a rod [m]: half the body's
-    double body_length = 0.0; //!< actuator body length [m]: 55 % of the mean home leg length
+    double rod_radius = 0.0;            //!< radius of a rod [m]: half the body's
+    double body_length = 0.0;           //!< actuator body length [m]: 55 % of the mean home leg length
     double base_plate_radius = 0.0;     //!< outline radius of the base plate [m] (plateRadius)
     double platform_plate_radius = 0.0; //!< outline radius of the top plate [m] (plateRadius)
 };
@@ -46,7 +47,7 @@ LegSegments legSegments(const PartSizes& sizes, const Vector3& b, const Vector3&
 //! One closed triangle mesh; triangles wind counter-clockwise seen from outside.
 struct MeshPart {
     std::string name; //!< "base_plate", "platform_plate", "leg_1_body", "leg_1_rod", "base_joint_1", ...
-    std::vector<Vector3> vertices;            //!< in B [m]
+    std::vector<Vector3> vertices;             //!< in B [m]
     std::vector<std::array<int, 3>> triangles; //!< indices into vertices
 };
 
@@ -57,8 +58,8 @@ struct MeshResolution {
     int sphere_bands = 12;
 };
 
-//! The platform at `pose` as meshes: base plate, top plate, then per leg i its body and rod, then the base and
-//! platform joints. A problem (naming the pose) when the pose is not finite or a leg has zero length.
+//! The platform at `pose` as meshes: base plate, top plate, then per leg i its body and rod, then the base
+//! and platform joints. A problem (naming the pose) when the pose is not finite or a leg has zero length.
 Result<std::vector<MeshPart>> platformMesh(const Design& design, const Pose& pose,
                                            const MeshResolution& resolution = {});
 
