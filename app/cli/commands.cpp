@@ -23,9 +23,9 @@ Command exportCommand();    // cmd_export.cpp
 
 const std::vector<Command>& allCommands() {
     static const std::vector<Command> all{
-        analyzeCommand(),   sizeCommand(), mapCommand(),      workspaceCommand(),
-        dexterityCommand(), fkCommand(),   simulateCommand(), modesCommand(),
-        responseCommand(),  tuneCommand(), exportCommand(),
+        analyzeCommand(), sizeCommand(),     mapCommand(),   workspaceCommand(), dexterityCommand(),
+        fkCommand(),      simulateCommand(), modesCommand(), responseCommand(),  tuneCommand(),
+        exportCommand(),
     };
     return all;
 }
