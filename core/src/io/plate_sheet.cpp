@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <string_view>
 
@@ -17,7 +18,7 @@ constexpr double kMm = 1000.0;   // mm per m
 constexpr double kMargin = 15.0; // page margin [mm]
 constexpr double kFont = 3.5;    // text height [mm]
 constexpr double kRow = 5.5;     // table row pitch [mm]
-constexpr double kTableWidth = 120.0;
+constexpr double kTableWidth = 140.0;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 template <class... A> std::string format(const char* f, A... a) {
@@ -97,7 +98,12 @@ PlateSheet plateSheet(const Design& design, PlateSide side) {
     const Joints& joints = base ? design.base_joints : design.platform_joints;
     sheet.radius = plateRadius(plate, joints);
     sheet.thickness = plate.thickness;
-    sheet.mark_radius = partSizes(design).joint_radius;
+    // The joint sphere's radius, but at most 40 % of the closest two holes' distance, so marks stay apart.
+    double closest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < kLegCount; ++i)
+        for (int j = i + 1; j < kLegCount; ++j)
+            closest = std::min(closest, (joints.col(i) - joints.col(j)).head<2>().norm());
+    sheet.mark_radius = std::min(partSizes(design).joint_radius, 0.4 * closest);
     LegState home;
     inverseKinematics(design, design.homePose(), home);
     for (int i = 0; i < kLegCount; ++i) {

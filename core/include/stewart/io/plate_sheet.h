@@ -40,9 +40,10 @@ struct AssemblyRow {
 struct PlateSheet {
     PlateSide side = PlateSide::Base;
     std::string design_name;
-    double radius = 0.0;      //!< outline radius [m] (plateRadius)
-    double thickness = 0.0;   //!< plate thickness [m]
-    double mark_radius = 0.0; //!< radius of the circle marking a hole [m]: the joint sphere's
+    double radius = 0.0;    //!< outline radius [m] (plateRadius)
+    double thickness = 0.0; //!< plate thickness [m]
+    double mark_radius =
+        0.0; //!< radius of a hole's mark [m]: the joint sphere's, at most 40 % of the closest holes' distance
     std::array<SheetHole, 6> holes;
     std::array<AssemblyRow, 6> assembly;
 };
