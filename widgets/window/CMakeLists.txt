@@ -2,6 +2,7 @@
 # and its measurement mode.
 target_sources(stewart_widgets PRIVATE
   application.cpp
+  export_files.cpp
   help.cpp
   help.qrc
   main_window.cpp
@@ -9,7 +10,10 @@ target_sources(stewart_widgets PRIVATE
   measurement.h
   prompter.cpp
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/application.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/export_files.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/help.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/main_window.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/prompter.h
   ${PROJECT_SOURCE_DIR}/resources/icons/stewart_icons.qrc)
+# File > Export renders the plate sheets' SVG into PDF.
+target_link_libraries(stewart_widgets PRIVATE Qt6::Svg)

@@ -4,6 +4,7 @@
 #include "stewart/widgets/autosave.h"
 #include "stewart/widgets/design_panel.h"
 #include "stewart/widgets/dynamics_panel.h"
+#include "stewart/widgets/export_files.h"
 #include "stewart/widgets/heatmap_panel.h"
 #include "stewart/widgets/help.h"
 
@@ -339,6 +340,52 @@ void MainWindow::createActions() {
     connect(m_document, &DesignDocument::modifiedChanged, this, updateRevert);
     connect(m_document, &DesignDocument::filePathChanged, this, updateRevert);
     updateRevert();
+    // File > Export: the assembled platform at the current pose and the plates' manufacturing sheets.
+    QMenu* exportMenu = file->addMenu(tr("E&xport"));
+    exportMenu->setObjectName(QStringLiteral("exportMenu"));
+    const struct {
+        const char* name;
+        const char* text;
+        ExportWhat what;
+        const char* filter;
+        const char* suffix;
+    } exports[] = {
+        {"actionExportStl", QT_TR_NOOP("3D model as &STL…"), ExportWhat::Model, "STL (*.stl)", "stl"},
+        {"actionExportObj", QT_TR_NOOP("3D model as &OBJ…"), ExportWhat::Model, "OBJ (*.obj)", "obj"},
+        {"actionExportBaseSheet", QT_TR_NOOP("&Base plate sheet…"), ExportWhat::BaseSheet,
+         "PDF (*.pdf);;SVG (*.svg);;DXF R12 (*.dxf)", "pdf"},
+        {"actionExportPlatformSheet", QT_TR_NOOP("&Top plate sheet…"), ExportWhat::PlatformSheet,
+         "PDF (*.pdf);;SVG (*.svg);;DXF R12 (*.dxf)", "pdf"},
+    };
+    for (const auto& e : exports) {
+        QAction* a = exportMenu->addAction(tr(e.text));
+        a->setObjectName(QLatin1String(e.name));
+        a->setStatusTip(e.what == ExportWhat::Model
+                            ? tr("Write the platform at the current pose as a mesh in millimetres")
+                            : tr("Write the plate's manufacturing sheet at 1:1 (PDF, SVG or DXF)"));
+        const ExportWhat what = e.what;
+        const QString filter = QLatin1String(e.filter);
+        const QString suffix = QLatin1String(e.suffix);
+        connect(a, &QAction::triggered, this, [this, what, filter, suffix, text = a->text()] {
+            const QString folder = m_document->filePath().isEmpty()
+                                       ? QDir::homePath()
+                                       : QFileInfo(m_document->filePath()).absolutePath();
+            const QString base = what == ExportWhat::Model       ? QStringLiteral("platform")
+                                 : what == ExportWhat::BaseSheet ? QStringLiteral("base-plate")
+                                                                 : QStringLiteral("top-plate");
+            const QString path = m_prompter->fileToExport(
+                this, QString(text).remove(QLatin1Char('&')),
+                folder + QLatin1Char('/') + base + QLatin1Char('.') + suffix, filter);
+            if (path.isEmpty())
+                return;
+            // The dialog asked before replacing an existing file.
+            const QString error = writeExport(what, m_document->design(), m_document->pose(), path, true);
+            if (error.isEmpty())
+                statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
+            else
+                m_prompter->showProblems(this, tr("Could not export"), error);
+        });
+    }
     file->addSeparator();
     QAction* quitAction =
         add(file, tr("&Quit"), QStringLiteral("actionQuit"), QKeySequence::Quit, tr("Close the window"));

@@ -97,6 +97,11 @@ public:
 
 } // namespace
 
+QString Prompter::fileToExport(QWidget* parent, const QString& title, const QString& suggestion,
+                               const QString& filter) {
+    return QFileDialog::getSaveFileName(parent, title, suggestion, filter);
+}
+
 std::unique_ptr<Prompter> makeDialogPrompter() {
     return std::make_unique<DialogPrompter>();
 }

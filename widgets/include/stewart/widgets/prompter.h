@@ -39,6 +39,10 @@ public:
     virtual bool askToReloadChangedFile(QWidget* parent, const QString& documentName, bool modified) = 0;
     //! Tell the user that something failed: `summary` one sentence, `details` one problem per line.
     virtual void showProblems(QWidget* parent, const QString& summary, const QString& details) = 0;
+    //! Where to write an export (File > Export), or empty to cancel; `filter` as QFileDialog's. The default
+    //! is the save dialog, which asks before replacing an existing file.
+    virtual QString fileToExport(QWidget* parent, const QString& title, const QString& suggestion,
+                                 const QString& filter);
 };
 
 //! The prompter of the application: message boxes and file dialogs.
