@@ -30,3 +30,6 @@ stewart_add_test(NAME test_gui_workspace_shape SOURCES test_workspace_shape.cpp
 # The background-job runner (widgets/jobs).
 stewart_add_test(NAME test_job_runner SOURCES test_job_runner.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# File > Export: the platform's mesh and the plate sheets (PDF at 1:1) from the GUI.
+stewart_add_test(NAME test_gui_exports SOURCES test_exports_gui.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen STEWART_RENDER_MODE=unavailable)

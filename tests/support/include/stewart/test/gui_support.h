@@ -60,6 +60,12 @@ struct ScriptedPrompter : Prompter {
     void showProblems(QWidget*, const QString& summary, const QString& details) override {
         problems << summary + QLatin1Char('\n') + details;
     }
+    QString export_answer; //!< File > Export's answer (empty = cancel); never a dialog
+    QString export_suggestion;
+    QString fileToExport(QWidget*, const QString&, const QString& suggestion, const QString&) override {
+        export_suggestion = suggestion;
+        return export_answer;
+    }
 };
 
 //! Keep QSettings of this test process in `dir`.

@@ -1,0 +1,88 @@
+//! File > Export (widgets/window/export_files.cpp): the menu's actions write through the prompter's path, the
+//! PDF sheet is one page of the SVG's size (1:1), an existing file is replaced only when asked, and a wrong
+//! suffix is a message, not a file.
+
+#include "stewart/io/design_file.h"
+#include "stewart/io/plate_sheet.h"
+#include "stewart/test/gui_support.h"
+#include "stewart/widgets/export_files.h"
+#include "stewart/widgets/main_window.h"
+
+#include <QAction>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+
+using namespace stewart;
+using namespace stewart::widgets;
+using namespace stewart::widgets::testing;
+
+class TestExportsGui : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    QTemporaryDir m_settings;
+
+private slots:
+    void initTestCase() {
+        QVERIFY(m_dir.isValid() && m_settings.isValid());
+        useTemporarySettings(m_settings);
+    }
+
+    void pdfSheetIsOnePageAtOneToOne() {
+        const PlateSheet sheet = plateSheet(tabletopDesign(), PlateSide::Base);
+        const QByteArray svg = QByteArray::fromStdString(plateSheetSvg(sheet));
+        const QByteArray pdf = svgToPdf(svg);
+        QVERIFY(pdf.startsWith("%PDF-"));
+        const auto size = QRegularExpression(R"(width="([0-9.]+)mm" height="([0-9.]+)mm")").match(svg);
+        QVERIFY(size.hasMatch());
+        const auto box = QRegularExpression(R"(/MediaBox \[0 0 ([0-9.]+) ([0-9.]+)\])").match(pdf);
+        QVERIFY2(box.hasMatch(), pdf.left(2000).constData());
+        // The page in points (1/72 in) is the SVG's size in mm: the sheet prints at 1:1.
+        QVERIFY(std::abs(box.captured(1).toDouble() - size.captured(1).toDouble() * 72.0 / 25.4) < 1.0);
+        QVERIFY(std::abs(box.captured(2).toDouble() - size.captured(2).toDouble() * 72.0 / 25.4) < 1.0);
+        QCOMPARE(pdf.count("/Type /Page\n") + pdf.count("/Type /Page "), 1);
+    }
+
+    void existingFileReplacedOnlyWhenAsked() {
+        const Design d = tabletopDesign();
+        const QString path = m_dir.filePath(QStringLiteral("sheet.dxf"));
+        QVERIFY(writeText(path, "keep"));
+        QVERIFY(!writeExport(ExportWhat::BaseSheet, d, d.homePose(), path, false).isEmpty());
+        QCOMPARE(readText(path), QByteArray("keep"));
+        QVERIFY(writeExport(ExportWhat::BaseSheet, d, d.homePose(), path, true).isEmpty());
+        QVERIFY(readText(path).contains("AC1009"));
+        const QString wrong = m_dir.filePath(QStringLiteral("model.dxf"));
+        QVERIFY(writeExport(ExportWhat::Model, d, d.homePose(), wrong, true).contains(QLatin1String(".stl")));
+        QVERIFY(!QFile::exists(wrong));
+    }
+
+    void menuActionsWriteThroughThePrompter() {
+        MainWindow window;
+        auto prompter = std::make_unique<ScriptedPrompter>();
+        ScriptedPrompter* p = prompter.get();
+        window.setPrompter(std::move(prompter));
+        const struct {
+            const char* action;
+            const char* file;
+            QByteArray starts;
+        } cases[] = {{"actionExportStl", "platform.stl", "stewart-designer STL; units: mm"},
+                     {"actionExportObj", "platform.obj", "# stewart-designer OBJ"},
+                     {"actionExportBaseSheet", "base.svg", "<?xml"},
+                     {"actionExportPlatformSheet", "top.pdf", "%PDF-"}};
+        for (const auto& c : cases) {
+            auto* action = window.findChild<QAction*>(QLatin1String(c.action));
+            QVERIFY2(action, c.action);
+            p->export_answer = m_dir.filePath(QLatin1String(c.file));
+            action->trigger();
+            QVERIFY2(readText(p->export_answer).startsWith(c.starts), c.action);
+        }
+        QVERIFY(p->problems.isEmpty());
+        p->export_answer.clear(); // cancelled: nothing written, nothing reported
+        window.findChild<QAction*>(QStringLiteral("actionExportStl"))->trigger();
+        QVERIFY(p->problems.isEmpty());
+    }
+};
+
+QTEST_MAIN(TestExportsGui)
+#include "test_exports_gui.moc"
