@@ -2,6 +2,8 @@
 
 #include "workspace_actors.h"
 
+#include "stewart/io/platform_mesh.h"
+
 #include <Eigen/Dense>
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
@@ -58,14 +60,9 @@ constexpr std::array<double, 3> kRodColour{0.82, 0.84, 0.87};
 constexpr std::array<double, 3> kGridColour{0.52, 0.56, 0.62};
 constexpr std::array<double, 3> kTextColour{0.08, 0.09, 0.12};
 
-// Fractions of the design size s (see the header).
-constexpr double kJointRadius = 0.032;
-constexpr double kBodyRadius = 0.030;
-constexpr double kRodRadius = 0.015;
+// Fractions of the design size s (see the header); the parts' sizes are the core's partSizes (the exports').
 constexpr double kLabelOffset = 0.09;
 constexpr double kGridHalfExtent = 3.0;
-// Actuator body length as a fraction of the mean leg length at the home pose.
-constexpr double kBodyFraction = 0.55;
 constexpr double kViewAngle = 30.0; // [deg]
 // Opacity of the top plate while the workspace is shown.
 constexpr double kSeeThroughOpacity = 0.3;
@@ -132,13 +129,7 @@ vtkSmartPointer<vtkActor> makeActor(vtkPolyDataMapper* mapper, const std::array<
     return actor;
 }
 
-// Mean distance of the joints from the plate's z axis [m].
-double jointCircleRadius(const Joints& joints) {
-    double sum = 0.0;
-    for (int i = 0; i < kLegCount; ++i) {
-        sum += joints.col(i).head<2>().norm();
-    }
-    return sum / kLegCount;
+return sum / kLegCount;
 }
 
 // The rotation R with R a_i = (R a_i) for the design's platform joints (Kabsch): LegState carries R a_i but
@@ -424,6 +415,7 @@ void PlatformScene::Impl::rebuildGeometry(const Design& design) {
     s = std::max({rb, ra, 1e-9});
     base_plate_r = plateRadius(design.plates.base, base_joints);
     top_plate_r = plateRadius(design.plates.platform, platform_joints);
+    // (the same as partSizes' base_plate_radius and platform_plate_radius)
     const double base_t = design.plates.base.thickness;
     top_plate_t = design.plates.platform.thickness;
     const double top_t = top_plate_t;
@@ -432,21 +424,18 @@ void PlatformScene::Impl::rebuildGeometry(const Design& design) {
     // The joints lie on the base plate's top face and on the top plate's bottom face.
     assign(base_plate_matrix, plateMatrix(base_plate_r, base_t, -0.5 * base_t));
     assign(base_circle_matrix, circleMatrix(rb, lift));
-    const double joint_r = kJointRadius * s;
+    const PartSizes sizes = partSizes(design);
+    const double joint_r = sizes.joint_radius;
     for (int i = 0; i < kLegCount; ++i) {
         base_joint[i]->SetScale(joint_r);
         top_joint[i]->SetScale(joint_r);
         base_joint[i]->SetPosition(base_joints(0, i), base_joints(1, i), base_joints(2, i));
     }
 
-    LegState home;
-    inverseKinematics(design, design.homePose(), home);
-    const double mean_home = home.lengths.allFinite() ? home.lengths.mean() : design.home_height;
-    body_length = kBodyFraction * mean_home;
     // A leg diameter given for the interference check is drawn as the body's: what touches on screen touches.
-    const bool diameter_given = std::isfinite(leg_diameter) && leg_diameter > 0.0;
-    body_radius = diameter_given ? 0.5 * leg_diameter : kBodyRadius * s;
-    rod_radius = body_radius * (kRodRadius / kBodyRadius);
+    body_length = sizes.body_length;
+    body_radius = sizes.body_radius;
+    rod_radius = sizes.rod_radius;
 
     // Base axes lie on the base plate; the platform's reach past its plate's rim so that they show.
     const double axes_length = 0.5 * rb;
@@ -515,9 +504,11 @@ void PlatformScene::Impl::updatePose(const LegState& legs, const Vector6& stroke
         const Eigen::Vector3d n = length > 0.0 ? Eigen::Vector3d(l / length) : Eigen::Vector3d::UnitZ();
         // The body is fixed to the base joint; the rod slides out of it to the platform joint, so the split
         // between them moves along the leg as its length changes.
-        const double body_len = std::min(body_length, 0.92 * length);
-        assign(body_matrix[i], segmentMatrix(b, b + body_len * n, body_r));
-        assign(rod_matrix[i], segmentMatrix(b + 0.8 * body_len * n, p, rod_r));
+        PartSizes sizes;
+        sizes.body_length = body_length;
+        const LegSegments segments = legSegments(sizes, b, p);
+        assign(body_matrix[i], segmentMatrix(segments.body_start, segments.body_end, body_r));
+        assign(rod_matrix[i], segmentMatrix(segments.rod_start, segments.rod_end, rod_r));
 
         if (violated[i]) {
             setColour(body[i], violationColour());
