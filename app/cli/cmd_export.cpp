@@ -104,9 +104,8 @@ leg as actuator body and rod and the joints as spheres, each part a closed mesh,
 --sheet base|platform with --svg and/or --dxf: the plate's manufacturing sheet at 1:1 in mm (outline, joint
 holes and their coordinate table, datum = plate centre and x axis, assembly table of the home leg lengths
 and joint angles); DXF is R12 ASCII with the plate centre at the origin.
-Files are written atomically and never over an existing file unless --force. Exit status: 0 written, 2 nothing
-to write or no --sheet for --svg/--dxf, 3 when a file
-exists or a leg has zero length at --pose.)";
+Files are written atomically and never over an existing file unless --force. The exit status: 0 written, 2 nothing
+to write or no --sheet for --svg/--dxf, 3 when a file exists or a leg has zero length at --pose.)";
 
 } // namespace
 
