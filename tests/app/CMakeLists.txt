@@ -4,3 +4,5 @@ foreach(suite cli cli_maps cli_commands cli_executable cli_fk cli_dynamics)
   stewart_add_test(NAME test_${suite} SOURCES test_${suite}.cpp LIBS Stewart::cli Qt6::Core LABELS cli)
 endforeach()
 add_dependencies(test_cli_executable stewart-cli)
+# stewart-cli export (docs/exports.md).
+stewart_add_test(NAME test_cli_export SOURCES test_cli_export.cpp LIBS Stewart::cli Qt6::Core LABELS cli)
