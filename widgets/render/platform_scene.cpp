@@ -129,9 +129,6 @@ vtkSmartPointer<vtkActor> makeActor(vtkPolyDataMapper* mapper, const std::array<
     return actor;
 }
 
-return sum / kLegCount;
-}
-
 // The rotation R with R a_i = (R a_i) for the design's platform joints (Kabsch): LegState carries R a_i but
 // not R itself. Exact for any three non-collinear joints.
 Eigen::Matrix3d platformRotation(const Joints& a, const Joints& rotated) {
