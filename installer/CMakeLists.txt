@@ -34,7 +34,8 @@ else()
   message(STATUS "rsvg-convert not found (package librsvg2-bin): the PNG icons are not built")
 endif()
 
-# Man pages and the Debian changelog, compressed as Debian wants them (gzip -9n: no name, no time stamp).
+# Man pages and the Debian changelog (changelog.gz: a version without a Debian revision is a native
+# package), compressed as Debian wants them (gzip -9n: no name, no time stamp).
 set(_generated)
 foreach(page stewart-cli stewart-designer)
   set(_gz ${CMAKE_CURRENT_BINARY_DIR}/man/${page}.1.gz)
@@ -45,7 +46,7 @@ foreach(page stewart-cli stewart-designer)
   install(FILES ${_gz} DESTINATION share/man/man1 COMPONENT app)
 endforeach()
 configure_file(changelog.in ${CMAKE_CURRENT_BINARY_DIR}/changelog @ONLY)
-set(_changelog_gz ${CMAKE_CURRENT_BINARY_DIR}/changelog.Debian.gz)
+set(_changelog_gz ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
 add_custom_command(OUTPUT ${_changelog_gz}
                    COMMAND sh -c "gzip -9nc '${CMAKE_CURRENT_BINARY_DIR}/changelog' > '${_changelog_gz}'"
                    DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/changelog VERBATIM)
@@ -67,7 +68,7 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME stewart-designer)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "Stewart Designer developers")
-set(CPACK_PACKAGE_CONTACT "Stewart Designer developers <stewart-designer@localhost>")
+set(CPACK_PACKAGE_CONTACT "Stewart Designer developers <stewart-designer@example.org>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "design and analysis of Stewart platforms")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
