@@ -13,6 +13,7 @@
 #include <QTest>
 
 using namespace stewart;
+using namespace stewart::testing;
 
 namespace {
 QByteArray read(const QString& path) {
