@@ -25,7 +25,7 @@ int run(const Invocation& in) {
     OptionReader read(in.args, in.err);
     const std::optional<Pose> pose = read.pose(design);
     LengthUnit unit = LengthUnit::Millimetre;
-    read.choice("units", unit);
+    read.choice("length-unit", unit);
     MeshResolution resolution;
     read.integer("segments",
                  IntegerRange{.minimum = 3, .maximum = 1024, .expected = "an integer from 3 to 1024"},
@@ -86,13 +86,18 @@ int run(const Invocation& in) {
         if (dxf)
             outputs.push_back({"dxf", *dxf, plateSheetDxf(sheet)});
     }
+    nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (const Output& o : outputs) {
         const Problems problems = writeFileAtomically(o.path, o.text, force);
         printProblems(in.err, problems, "--" + std::string(o.option) + ": ");
         if (!problems.empty())
             return kExitInvalid;
-        in.out << "wrote " << o.path << " (" << o.text.size() << " bytes)\n";
+        if (!in.args.flag("json"))
+            in.out << "wrote " << o.path << " (" << o.text.size() << " bytes)\n";
+        files.push_back({{"option", o.option}, {"path", o.path}, {"bytes", o.text.size()}});
     }
+    if (in.args.flag("json"))
+        in.out << nlohmann::ordered_json{{"length_unit", enumName(unit)}, {"files", files}}.dump(2) << "\n";
     return kExitSuccess;
 }
 
@@ -105,7 +110,8 @@ leg as actuator body and rod and the joints as spheres, each part a closed mesh,
 holes and their coordinate table, datum = plate centre and x axis, assembly table of the home leg lengths
 and joint angles); DXF is R12 ASCII with the plate centre at the origin.
 Files are written atomically and never over an existing file unless --force. The exit status: 0 written, 2 nothing
-to write or no --sheet for --svg/--dxf, 3 when a file exists or a leg has zero length at --pose.)";
+to write or no --sheet for --svg/--dxf, 3 when a file exists or a leg has zero length at --pose.
+--json: {length_unit, files: [{option, path, bytes}]}; otherwise a line per file written.)";
 
 } // namespace
 
@@ -113,7 +119,7 @@ Command exportCommand() {
     return {
         .name = "export",
         .synopsis = "DESIGN [--stl FILE] [--obj FILE] [--sheet base|platform (--svg FILE | --dxf FILE)] "
-                    "[--pose x,y,z,rx,ry,rz] [--units m|mm] [--segments N] [--force]",
+                    "[--pose x,y,z,rx,ry,rz] [--length-unit m|mm] [--segments N] [--force] [--json]",
         .summary = "The assembled platform as STL/OBJ, a plate's manufacturing sheet as SVG/DXF.",
         .details = kDetails,
         .options = {{"stl", "FILE", "write the platform's mesh as binary STL"},
@@ -122,9 +128,10 @@ Command exportCommand() {
                     {"svg", "FILE", "write the plate sheet as SVG (1:1, mm)"},
                     {"dxf", "FILE", "write the plate sheet as DXF R12 (mm)"},
                     poseOption(),
-                    {"units", "m|mm", "length unit of --stl and --obj (default mm)"},
+                    {"length-unit", "m|mm", "length unit of --stl and --obj (default mm)"},
                     {"segments", "N", "facets around each circle of the mesh (default 96)"},
-                    {"force", "", "replace existing files"}},
+                    {"force", "", "replace existing files"},
+                    jsonOption()},
         .run = run,
     };
 }

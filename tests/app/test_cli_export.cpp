@@ -31,8 +31,8 @@ private slots:
         QVERIFY(dir.isValid());
         const QString stl = dir.filePath("p.stl");
         const QString dxf = dir.filePath("b.dxf");
-        const CliRun first = runCli(
-            {"export", shippedDesign(), "--stl", stl, "--sheet", "platform", "--dxf", dxf, "--units", "m"});
+        const CliRun first = runCli({"export", shippedDesign(), "--stl", stl, "--sheet", "platform", "--dxf",
+                                     dxf, "--length-unit", "m"});
         QCOMPARE(first.exit_code, 0);
         const auto file = readDesignFile(shippedDesign().toStdString());
         QVERIFY(file.ok());
@@ -68,9 +68,9 @@ private slots:
         QCOMPARE(bad.exit_code, 3);
         QVERIFY(bad.err.contains("--sheet: 'top': expected base or platform"));
         const CliRun units =
-            runCli({"export", shippedDesign(), "--stl", dir.filePath("x.stl"), "--units", "in"});
+            runCli({"export", shippedDesign(), "--stl", dir.filePath("x.stl"), "--length-unit", "in"});
         QCOMPARE(units.exit_code, 3);
-        QVERIFY(units.err.contains("--units"));
+        QVERIFY(units.err.contains("--length-unit"));
         QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
     }
 };
