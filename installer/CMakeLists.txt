@@ -82,8 +82,15 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE ${STEWART_HOMEPAGE})
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The synopsis is CPACK_PACKAGE_DESCRIPTION_SUMMARY; CPack indents these lines and writes an empty one as " .".
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "design and analysis of Stewart platforms\n Stewart Designer lays out the six legs of a Stewart platform (hexapod) and\n shows the conditioning of its Jacobian over the workspace, the actuator\n forces and strokes a requirement needs, the reachable workspace, the\n dynamics and the leg controllers. It exports the assembled platform (STL,\n OBJ) and manufacturing sheets of the plates (SVG, DXF, PDF).\n .\n The package holds the desktop application stewart-designer, the command\n line stewart-cli, example designs, component catalogues and the manual.")
+    "Stewart Designer lays out the six legs of a Stewart platform (hexapod) and
+shows the conditioning of its Jacobian over the workspace, the actuator
+forces and strokes a requirement needs, the reachable workspace, the
+dynamics and the leg controllers. It exports the assembled platform (STL,
+OBJ) and manufacturing sheets of the plates (SVG, DXF, PDF).
+
+The package holds the desktop application stewart-designer, the command
+line stewart-cli, example designs, component catalogues and the manual.")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
-set(CPACK_OUTPUT_FILE_PREFIX ${PROJECT_BINARY_DIR}/package)
 include(CPack)

@@ -169,7 +169,7 @@ package)
   # stewart-designer_<version>_<arch>.deb in $build_dir/package (CPack), then validated (docs/packaging.md).
   install_missing
   build
-  (cd "$build_dir" && cpack --config CPackConfig.cmake)
+  cpack --config "$build_dir/CPackConfig.cmake" -B "$build_dir/package"
   deb=$(ls "$build_dir"/package/stewart-designer_*_*.deb)
   desktop-file-validate installer/stewart-designer.desktop
   appstreamcli validate --no-net --explain "$build_dir/installer/stewart-designer.metainfo.xml"
