@@ -174,7 +174,7 @@ package)
   desktop-file-validate installer/stewart-designer.desktop
   appstreamcli validate --no-net --explain "$build_dir/installer/stewart-designer.metainfo.xml"
   # Errors fail the build; the warnings that remain are listed in docs/packaging.md.
-  lintian --fail-on error --suppress-tags-from-file installer/lintian-suppressions "$deb"
+  lintian --fail-on error "$deb"
   echo "bootstrap: package $deb"
   ;;
 *)
