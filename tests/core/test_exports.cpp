@@ -241,6 +241,20 @@ private slots:
         QVERIFY((measured.at("platform_plate").second - centre).norm() < 1e-12);
     }
 
+    void checkerCatchesAFlippedTriangleAndAHole() {
+        const Design d = tabletopDesign();
+        std::string units;
+        auto parts =
+            parseObj(meshToObj(*platformMesh(d, d.homePose()).value, LengthUnit::Metre, d.name), units);
+        Parsed flipped = parts.front();
+        std::swap(flipped.triangles[5][1], flipped.triangles[5][2]);
+        QVERIFY(!closedAndOriented(flipped).empty());
+        Parsed holed = parts.front();
+        holed.triangles.pop_back();
+        QVERIFY(!closedAndOriented(holed).empty());
+        QVERIFY(closedAndOriented(parts.front()).empty());
+    }
+
     void stlIsClosedPartByPartInMillimetres() {
         const Design d = tabletopDesign();
         const Pose pose = tilted(d);
