@@ -21,12 +21,14 @@ Command responseCommand();  // cmd_response.cpp
 Command tuneCommand();      // cmd_tune.cpp
 Command optimizeCommand();  // cmd_optimize.cpp
 Command reportCommand();    // cmd_report.cpp
+Command exportCommand();    // cmd_export.cpp
 
 const std::vector<Command>& allCommands() {
     static const std::vector<Command> all{
         analyzeCommand(), sizeCommand(),     mapCommand(),   workspaceCommand(), dexterityCommand(),
         fkCommand(),      simulateCommand(), modesCommand(), responseCommand(),  tuneCommand(),
         optimizeCommand(), reportCommand(),
+        exportCommand(),
     };
     return all;
 }

@@ -10,3 +10,5 @@ if(TARGET stewart_report_pdf)
   stewart_add_test(NAME test_cli_report SOURCES test_cli_report.cpp LIBS Stewart::cli Qt6::Gui LABELS cli
     ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 endif()
+# stewart-cli export (docs/exports.md).
+stewart_add_test(NAME test_cli_export SOURCES test_cli_export.cpp LIBS Stewart::cli Qt6::Core LABELS cli)

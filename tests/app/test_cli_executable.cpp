@@ -35,6 +35,8 @@ QList<QStringList> runs() {
          "--budget", "0", "--evaluations", "300", "--json"},
         {"report", design, "--html", QDir::temp().filePath("test_cli_executable_report.html"), "--force",
          "--sections", "design,merit", "--threads", "1"},
+        {"export", design, "--sheet", "base", "--svg", QDir::tempPath() + "/test_cli_executable_sheet.svg",
+         "--force"},
     };
 }
 

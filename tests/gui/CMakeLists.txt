@@ -36,3 +36,6 @@ stewart_add_test(NAME test_gui_optimise SOURCES test_optimise.cpp
 # File > Export report: HTML and PDF of the window's design, off the GUI thread (pdftotext reads the PDF).
 stewart_add_test(NAME test_gui_report_export SOURCES test_report_export.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
+# File > Export: the platform's mesh and the plate sheets (PDF at 1:1) from the GUI.
+stewart_add_test(NAME test_gui_exports SOURCES test_exports_gui.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen STEWART_RENDER_MODE=unavailable)

@@ -41,6 +41,11 @@ Design scaled(Design d, double k) {
     d.weighting_length *= k;
     d.limits.leg_length_min *= k;
     d.limits.leg_length_max *= k;
+    d.limits.leg_diameter *= k;
+    for (Plate* plate : {&d.plates.base, &d.plates.platform}) {
+        plate->thickness *= k;
+        plate->rim *= k;
+    }
     d.updateJoints();
     return d;
 }

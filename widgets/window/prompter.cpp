@@ -112,6 +112,11 @@ QString Prompter::reportFileToSave(QWidget*, const QString&) {
     return {};
 }
 
+QString Prompter::fileToExport(QWidget* parent, const QString& title, const QString& suggestion,
+                               const QString& filter) {
+    return QFileDialog::getSaveFileName(parent, title, suggestion, filter);
+}
+
 std::unique_ptr<Prompter> makeDialogPrompter() {
     return std::make_unique<DialogPrompter>();
 }

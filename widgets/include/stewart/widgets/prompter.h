@@ -43,6 +43,10 @@ public:
     //! cancel. `suggestion` is a path to start from. The default cancels (prompters of tests that do not
     //! export).
     virtual QString reportFileToSave(QWidget* parent, const QString& suggestion);
+    //! Where to write an export (File > Export), or empty to cancel; `filter` as QFileDialog's. The default
+    //! is the save dialog, which asks before replacing an existing file.
+    virtual QString fileToExport(QWidget* parent, const QString& title, const QString& suggestion,
+                                 const QString& filter);
 };
 
 //! The prompter of the application: message boxes and file dialogs.
