@@ -94,7 +94,7 @@ struct Straightforward {
         const Eigen::VectorXd u = command - d.struts.stiffness * (l - home) - d.struts.damping * (J * v);
         const double m = d.payload.mass;
         const Eigen::Vector3d c = R * Eigen::VectorXd(d.payload.center_of_mass);
-        const Eigen::MatrixXd Ic = R * Eigen::MatrixXd(d.payload.inertia.asDiagonal()) * R.transpose();
+        const Eigen::MatrixXd Ic = R * Eigen::MatrixXd(d.payload.inertia) * R.transpose();
         Eigen::MatrixXd M = Eigen::MatrixXd::Zero(6, 6);
         Eigen::Matrix3d C;
         C << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;

@@ -212,12 +212,15 @@ void TestDesign::validateReportsEveryProblem_data() {
                            "limits.leg_length_min",
                            "limits.joint_angle_max",
                            "payload.mass",
-                           "payload.inertia[1]",
+                           "payload.inertia[1][1]",
                            "requirements.bandwidth",
                            "geometry.base_joints",
                            "geometry.platform_joints",
                            "geometry.base_joints[3][1]",
-                           "requirements.linear_travel_pp"};
+                           "requirements.linear_travel_pp",
+                           "payload.inertia[1][0]",
+                           "payload.inertia",
+                           "payload.inertia"};
     const char* names[] = {"negative base radius",
                            "zero platform radius",
                            "NaN base radius",
@@ -234,8 +237,11 @@ void TestDesign::validateReportsEveryProblem_data() {
                            "coincident base joints",
                            "coincident platform joints",
                            "NaN general joint",
-                           "negative travel"};
-    for (int k = 0; k < 17; ++k)
+                           "negative travel",
+                           "non-symmetric inertia",
+                           "inertia not positive definite",
+                           "principal moments break the triangle inequality"};
+    for (int k = 0; k < 20; ++k)
         QTest::newRow(names[k]) << k << QString(paths[k]);
 }
 
@@ -283,7 +289,7 @@ void TestDesign::validateReportsEveryProblem() {
         d.payload.mass = 0.0;
         break;
     case 11:
-        d.payload.inertia[1] = -0.01;
+        d.payload.inertia(1, 1) = -0.01;
         break;
     case 12:
         d.requirements.bandwidth = 0.0;
@@ -300,6 +306,15 @@ void TestDesign::validateReportsEveryProblem() {
     case 16:
         d.requirements.linear_travel_pp = -1e-6;
         break;
+    case 17: // every entry in range, but I_yx is not I_xy
+        d.payload.inertia(1, 0) = 0.002;
+        break;
+    case 18: // entries in range, eigenvalues 0.01 ± 0.012: one negative
+        d.payload.inertia(0, 1) = d.payload.inertia(1, 0) = 0.012;
+        break;
+    case 19: // positive definite but I_3 = 0.05 > I_1 + I_2 = 0.02: no body has these moments
+        d.payload.inertia(2, 2) = 0.05;
+        break;
     default:
         QFAIL("no such case");
     }
@@ -310,6 +325,11 @@ void TestDesign::validateReportsEveryProblem() {
         QVERIFY(!p.message.empty());
     if (which == 0)
         QVERIFY2(problems.front().message.find("-0.3") != std::string::npos, "the message names the value");
+    if (which == 17)
+        QVERIFY2(problems.front().message.find("0.002") != std::string::npos, "the message names the value");
+    if (which == 18 || which == 19)
+        QVERIFY2(problems.back().message.find(which == 18 ? "-0.002" : "0.05") != std::string::npos,
+                 "the message names the principal moments");
     if (which == 13)
         QVERIFY2(problems.front().message.find('2') != std::string::npos &&
                      problems.front().message.find('5') != std::string::npos,
@@ -354,7 +374,7 @@ void TestDesign::tabletopDesign() {
     QCOMPARE(std::round(d.home_height * 100), 26.0);
     QCOMPARE(d.weighting_length, 0.15);
     QCOMPARE(d.payload.mass, 5.0);
-    QVERIFY((d.payload.inertia - Vector3::Constant(0.01)).norm() == 0.0);
+    QVERIFY((d.payload.inertia - 0.01 * Matrix3::Identity()).norm() == 0.0);
     QCOMPARE(d.requirements.linear_travel_pp, 40e-6);
     QCOMPARE(d.requirements.angular_travel_pp, 3e-3);
     QCOMPARE(d.requirements.bandwidth, 500.0);

@@ -7,6 +7,7 @@
 #include "stewart/model/parameters.h"
 #include "stewart/test/random_designs.h"
 
+#include <Eigen/Geometry>
 #include <QtTest/QtTest>
 
 #include <csignal>
@@ -76,7 +77,20 @@ std::pair<int, int> positionOf(const std::string& text, const std::string& token
 Design randomDesignFile(std::mt19937_64& rng) {
     Design d = test::randomGeneralDesign(rng);
     d.name = "random general ✓ µ"; // UTF-8 survives
-    d.payload.inertia = Vector3(test::uniform(rng, 0.01, 0.31), 0.02, 0.03);
+    // Principal moments that a body can have (I_3 >= max(I_1, I_2) and I_3 < I_1 + I_2), about random axes in
+    // half the designs (a full matrix in the file), about P's axes in the others (the file's 3-vector).
+    const double a = test::uniform(rng, 0.01, 0.31), b = test::uniform(rng, 0.01, 0.31);
+    const Vector3 moments(a, b, test::uniform(rng, std::max(a, b), 0.99 * (a + b)));
+    d.payload.inertia = moments.asDiagonal();
+    if (test::uniform(rng, 0.0, 1.0) < 0.5) {
+        const Matrix3 q =
+            Eigen::Quaterniond(Eigen::Vector4d::NullaryExpr([&] { return test::uniform(rng, -1, 1); }))
+                .normalized()
+                .toRotationMatrix();
+        d.payload.inertia = q * moments.asDiagonal() * q.transpose();
+        d.payload.inertia.triangularView<Eigen::StrictlyLower>() =
+            d.payload.inertia.transpose().triangularView<Eigen::StrictlyLower>();
+    }
     d.limits.leg_length_min = test::uniform(rng, 0.0, 0.3);
     d.limits.leg_length_max = test::uniform(rng, 1.0, 1.3);
     return d;
@@ -108,6 +122,7 @@ private slots:
     void streamingWriteIsTheTextAndStopsOnFailure();
     void writeKeepsPermissionsAndLeavesNoTemporaryFiles();
     void invalidDesignIsNotWritten();
+    void inertiaIsADiagonalOrAFullMatrix();
 
 private:
     std::unique_ptr<QTemporaryDir> dir_;
@@ -184,7 +199,7 @@ void TestDesignIo::readsValidFiles() {
     QCOMPARE(d.limits.leg_length_max, 0.42);
     QCOMPARE(d.limits.joint_angle_max, 0.8);
     QCOMPARE(d.payload.mass, 4.5);
-    QVERIFY(d.payload.inertia == Vector3(0.011, 0.012, 0.013));
+    QVERIFY(d.payload.inertia == Matrix3(Vector3(0.011, 0.012, 0.013).asDiagonal()));
     QCOMPARE(d.requirements.linear_travel_pp, 5e-5);
     QCOMPARE(d.requirements.angular_travel_pp, 2e-3);
     QCOMPARE(d.requirements.bandwidth, 400.0);
@@ -209,7 +224,8 @@ void TestDesignIo::roundTripIsIdentical() {
     std::mt19937_64 rng(2718);
     for (int k = 0; k < 20; ++k)
         files.push_back(DesignFile{randomDesignFile(rng), Json::object()});
-    for (const char* name : {"symmetric-extras.stewart.json", "general.stewart.json"})
+    for (const char* name :
+         {"symmetric-extras.stewart.json", "general.stewart.json", "full-inertia.stewart.json"})
         files.push_back(*readDesignFile(dataDir() / name).value);
     // Doubles that need all 17 digits.
     Design awkward = tabletopDesign();
@@ -637,6 +653,57 @@ void TestDesignIo::invalidDesignIsNotWritten() {
     QVERIFY(!p.empty());
     QVERIFY(problemAt(p, "geometry.base_radius"));
     QVERIFY(!fs::exists(path));
+}
+
+void TestDesignIo::inertiaIsADiagonalOrAFullMatrix() {
+    // `payload.inertia` is [I_xx, I_yy, I_zz] (a diagonal matrix) or the whole 3×3 matrix; the writer uses
+    // the vector exactly when the matrix is diagonal, and both forms read back to the same Design.
+    const auto full = readDesignFile(dataDir() / "full-inertia.stewart.json");
+    QVERIFY2(full.ok(), qPrintable(describe(full.problems)));
+    Matrix3 expected;
+    expected << 0.02, -0.001, 0.0005, -0.001, 0.03, 0.002, 0.0005, 0.002, 0.025;
+    QVERIFY(full.value->design.payload.inertia == expected);
+    QCOMPARE(findParameter("payload_inertia_yz")->get(full.value->design), 0.002);
+    const Json written = designToJson(*full.value);
+    QCOMPARE(written["payload"]["inertia"], Json::parse("[[0.02, -0.001, 0.0005], [-0.001, 0.03, 0.002], "
+                                                        "[0.0005, 0.002, 0.025]]"));
+    // The products set to 0 through the table: the file's vector form again.
+    DesignFile diagonal = *full.value;
+    for (const char* row : {"payload_inertia_xy", "payload_inertia_xz", "payload_inertia_yz"})
+        QVERIFY(!setParameter(diagonal.design, *findParameter(row), 0.0));
+    QVERIFY(diagonal.design.payload.inertia == Matrix3(Vector3(0.02, 0.03, 0.025).asDiagonal()));
+    const Json vector = designToJson(diagonal);
+    QCOMPARE(vector["payload"]["inertia"], Json::parse("[0.02, 0.03, 0.025]"));
+    const auto back = parseDesign(vector.dump(), "<vector>");
+    QVERIFY2(back.ok(), qPrintable(describe(back.problems)));
+    QVERIFY(back.value->design.payload.inertia == diagonal.design.payload.inertia);
+    // A whole matrix that happens to be diagonal reads as the vector does.
+    Json whole = vector;
+    whole["payload"]["inertia"] = Json::parse("[[0.02, 0, 0], [0, 0.03, 0], [0, 0, 0.025]]");
+    const auto same = parseDesign(whole.dump(), "<whole>");
+    QVERIFY(same.ok() && same.value->design.payload.inertia == diagonal.design.payload.inertia);
+
+    // Refused, naming the field and the value.
+    struct Bad {
+        const char* file;
+        const char* path;
+        const char* fragment;
+    };
+    for (const Bad& bad :
+         {Bad{"inertia-not-symmetric", "payload.inertia[1][0]", "must equal payload.inertia[0][1] (-0.001)"},
+          Bad{"inertia-not-positive-definite", "payload.inertia", "-0.002"},
+          Bad{"inertia-triangle", "payload.inertia", "triangle inequality"},
+          Bad{"inertia-shape", "payload.inertia", "an array of 2"}}) {
+        const auto r = readDesignFile(dataDir() / "bad" / (std::string(bad.file) + ".stewart.json"));
+        QVERIFY2(!r.ok(), bad.file);
+        const Problem* p = problemAt(r.problems, bad.path);
+        QVERIFY2(p && p->message.find(bad.fragment) != std::string::npos,
+                 qPrintable(QString("%1: %2").arg(bad.file, describe(r.problems))));
+    }
+    const auto r = readDesignFile(dataDir() / "bad" / "inertia-not-symmetric.stewart.json");
+    QVERIFY2(describe(r.problems).contains("got 0.001"), qPrintable(describe(r.problems)));
+    const auto t = readDesignFile(dataDir() / "bad" / "inertia-triangle.stewart.json");
+    QVERIFY2(describe(t.problems).contains("0.05"), qPrintable(describe(t.problems)));
 }
 
 QTEST_APPLESS_MAIN(TestDesignIo)

@@ -3,6 +3,7 @@
 //! symmetric design's vertical mode, and free motion at the linearised frequencies.
 
 #include "stewart/dynamics/modes.h"
+#include "stewart/io/design_file.h"
 #include "stewart/test/random_designs.h"
 
 #include <Eigen/Cholesky>
@@ -19,17 +20,21 @@ using namespace stewart::dynamics;
 
 namespace {
 
-//! The tabletop design at a rotated, off-centre pose with an offset centre of mass, unequal principal moments
-//! (a full inertia matrix in B once rotated) and both strut bodies.
+//! The tabletop design at a rotated, off-centre pose with an offset centre of mass, a full inertia matrix
+//! (products of inertia about P's axes, read through the design file's 3×3 form) and both strut bodies.
 Design heavyStrutDesign() {
     Design d = tabletopDesign();
     d.payload.mass = 4.0;
-    d.payload.inertia = Vector3(0.02, 0.035, 0.05);
     d.payload.center_of_mass = Vector3(0.012, -0.02, 0.03);
     d.struts.lower = {.mass = 0.3, .center_of_mass = 0.08, .inertia = 2e-3};
     d.struts.upper = {.mass = 0.2, .center_of_mass = 0.05, .inertia = 1e-3};
     d.struts.damping = 0.0;
-    return d;
+    nlohmann::ordered_json file = designToJson(DesignFile{d, {}});
+    file["payload"]["inertia"] = {{0.03, 0.004, -0.003}, {0.004, 0.04, 0.005}, {-0.003, 0.005, 0.035}};
+    const auto read = parseDesign(file.dump(), "<heavy strut design>");
+    if (!read.ok())
+        qFatal("%s", formatProblem(read.problems.front()).c_str());
+    return read.value->design;
 }
 
 const Pose kRotatedPose{0.01, -0.008, 0.265, 0.03, -0.02, 0.05};
@@ -101,6 +106,7 @@ private slots:
     void stiffnessIsTheStrutStiffnessWithoutPreload();
     void massMatrixMatchesTheRigidBodyFormula();
     void cubicConfigurationStiffnessMatchesStewartSimscape();
+    void modesUseTheFullInertiaMatrix();
 };
 
 void TestDynamics::massMatrixIsSymmetricPositiveDefinite() {
@@ -304,7 +310,8 @@ void TestDynamics::massMatrixMatchesTheRigidBodyFormula() {
     evaluateEquationOfMotion(d, x, v, eom);
     const Vector3 c = x.rotation * d.payload.center_of_mass;
     const Vector3 vc = v.head<3>() + v.tail<3>().cross(c);
-    const Matrix3 I = x.rotation * d.payload.inertia.asDiagonal() * x.rotation.transpose();
+    QVERIFY(d.payload.inertia(0, 1) == 0.004 && d.payload.inertia(2, 1) == 0.005); // the file's matrix
+    const Matrix3 I = x.rotation * d.payload.inertia * x.rotation.transpose();
     const double expected = 0.5 * d.payload.mass * vc.squaredNorm() + 0.5 * v.tail<3>().dot(I * v.tail<3>());
     QVERIFY(std::abs(kineticEnergy(eom, v) - expected) <= 1e-14 * expected);
     QVERIFY(std::abs(x.pose().rx - kRotatedPose.rx) < 1e-15 &&
@@ -392,6 +399,34 @@ void TestDynamics::cubicConfigurationStiffnessMatchesStewartSimscape() {
               m.stiffness_matrix(0, 0), m.stiffness_matrix(3, 3), m.stiffness_matrix(5, 5),
               m.stiffness_matrix(0, 4));
     }
+}
+
+void TestDynamics::modesUseTheFullInertiaMatrix() {
+    // The symmetric design is invariant under a turn of 120° about z, so a payload whose inertia matrix is
+    // turned by it, Q I Qᵀ, has the same natural frequencies; the products of inertia matter: dropping them
+    // changes the frequencies.
+    Design d = tabletopDesign();
+    d.environment.gravity = Vector3::Zero();
+    Matrix3 inertia;
+    inertia << 0.03, 0.006, -0.004, 0.006, 0.02, 0.005, -0.004, 0.005, 0.035;
+    d.payload.inertia = inertia;
+    QVERIFY(validate(d).empty());
+    const Matrix3 q = Eigen::AngleAxisd(2 * std::numbers::pi / 3, Vector3::UnitZ()).toRotationMatrix();
+    Design turned = d;
+    turned.payload.inertia = q * inertia * q.transpose();
+    turned.payload.inertia.triangularView<Eigen::StrictlyLower>() =
+        turned.payload.inertia.transpose().triangularView<Eigen::StrictlyLower>();
+    Design principal = d;
+    principal.payload.inertia = Matrix3(inertia.diagonal().asDiagonal());
+    const Vector6 f = naturalModes(linearise(d, d.homePose())).frequencies;
+    const Vector6 f_turned = naturalModes(linearise(turned, turned.homePose())).frequencies;
+    const Vector6 f_principal = naturalModes(linearise(principal, principal.homePose())).frequencies;
+    qInfo("frequencies %.6f %.6f %.6f %.6f %.6f %.6f Hz; turned: largest difference %.3g Hz; products "
+          "dropped: %.3g Hz",
+          f[0], f[1], f[2], f[3], f[4], f[5], (f - f_turned).cwiseAbs().maxCoeff(),
+          (f - f_principal).cwiseAbs().maxCoeff());
+    QVERIFY((f - f_turned).cwiseAbs().maxCoeff() <= 1e-9 * f.maxCoeff());
+    QVERIFY((f - f_principal).cwiseAbs().maxCoeff() > 1.0);
 }
 
 QTEST_APPLESS_MAIN(TestDynamics)

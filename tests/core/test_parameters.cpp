@@ -32,7 +32,8 @@ bool sameDesign(const Design& a, const Design& b) {
            a.platform_joints == b.platform_joints && a.payload.inertia == b.payload.inertia;
 }
 
-//! The node at a table path: keys separated by dots, a component of an array as `key[k]`.
+//! The node at a table path: keys separated by dots, a component of an array as `key[k]` (of a matrix
+//! `key[i][j]`).
 const nlohmann::ordered_json* lookup(const nlohmann::ordered_json& root, std::string_view path) {
     const nlohmann::ordered_json* node = &root;
     size_t start = 0;
@@ -40,15 +41,16 @@ const nlohmann::ordered_json* lookup(const nlohmann::ordered_json& root, std::st
         const size_t dot = path.find('.', start);
         std::string key(
             path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
-        int index = -1;
+        std::vector<int> indices; // `key[k]`, `key[i][j]`
         if (const auto open = key.find('['); open != std::string::npos) {
-            index = std::stoi(key.substr(open + 1));
+            for (size_t at = open; at < key.size() && key[at] == '['; at = key.find(']', at) + 1)
+                indices.push_back(std::stoi(key.substr(at + 1)));
             key.resize(open);
         }
         if (!node->is_object() || !node->contains(key))
             return nullptr;
         node = &(*node)[key];
-        if (index >= 0) {
+        for (const int index : indices) {
             if (!node->is_array() || static_cast<int>(node->size()) <= index)
                 return nullptr;
             node = &(*node)[static_cast<size_t>(index)];

@@ -107,7 +107,7 @@ void TestSizing::wrenchRequirementReproducesTable1() {
 void TestSizing::wrenchRequirementPerAxis() {
     Payload p;
     p.mass = 2.0;
-    p.inertia = Vector3(0.01, 0.04, 0.02);
+    p.inertia = Vector3(0.01, 0.04, 0.02).asDiagonal();
     Requirements r;
     r.linear_travel_pp = 1e-3;
     r.angular_travel_pp = 2e-3;
@@ -116,7 +116,7 @@ void TestSizing::wrenchRequirementPerAxis() {
     const double omega2 = std::pow(2 * pi * 10.0, 2);
     QVERIFY(std::abs(w.net_force_peak - 0.5 * 2.0 * 1e-3 * omega2) < 1e-12);
     for (int k = 0; k < 3; ++k)
-        QVERIFY(std::abs(w.net_torque_peak_axes[k] - 0.5 * p.inertia[k] * 2e-3 * omega2) < 1e-12);
+        QVERIFY(std::abs(w.net_torque_peak_axes[k] - 0.5 * p.inertia(k, k) * 2e-3 * omega2) < 1e-12);
     QVERIFY(std::abs(w.net_torque_peak - 0.5 * 0.04 * 2e-3 * omega2) < 1e-12);
     QVERIFY(std::abs(w.torque_to_force_ratio - w.net_torque_peak / w.net_force_peak) < 1e-15);
 }
@@ -135,7 +135,7 @@ void TestSizing::studyPlatformReproducesTable1() {
     QCOMPARE(std::round(s.actuator_force_peak / 10.0) / 100.0, 0.87);
     // Half again the payload: everything scales with the ratio I Δφ / (m Δx).
     Payload heavy;
-    heavy.inertia = Vector3::Constant(0.02);
+    heavy.inertia = 0.02 * Matrix3::Identity();
     QVERIFY(std::abs(studyPlatform(heavy, Requirements{}).platform_radius - 0.30) < 1e-15);
 }
 

@@ -46,7 +46,7 @@ void evaluateEquationOfMotion(const Design& design, const BodyPose& x, const Vec
     const Vector3& g = design.environment.gravity;
     const double m = p.mass;
     const Vector3 c = x.rotation * p.center_of_mass;
-    const Matrix3 Ic = x.rotation * p.inertia.asDiagonal() * x.rotation.transpose();
+    const Matrix3 Ic = x.rotation * p.inertia * x.rotation.transpose();
     const Matrix3 IO = Ic + m * (c.squaredNorm() * Matrix3::Identity() - c * c.transpose());
     const Matrix3 C = skew(c);
     const Vector3 w = v.tail<3>();

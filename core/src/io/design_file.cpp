@@ -14,6 +14,7 @@
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 namespace stewart {
 
@@ -50,29 +51,37 @@ std::vector<std::string> splitPath(std::string_view path) {
     return keys;
 }
 
-//! "inertia[2]" -> {"inertia", 2}; "mass" -> {"mass", -1}.
-std::pair<std::string, int> splitIndex(const std::string& key) {
+//! "center_of_mass[2]" -> {"center_of_mass", {2}}; "inertia[0][1]" -> {"inertia", {0, 1}}; "mass" -> {"mass",
+//! {}}.
+std::pair<std::string, std::vector<size_t>> splitIndex(const std::string& key) {
     const auto open = key.find('[');
     if (open == std::string::npos || key.back() != ']')
-        return {key, -1};
-    return {key.substr(0, open), std::stoi(key.substr(open + 1, key.size() - open - 2))};
+        return {key, {}};
+    std::vector<size_t> indices;
+    for (size_t at = open; at < key.size() && key[at] == '[';) {
+        const size_t close = key.find(']', at);
+        indices.push_back(static_cast<size_t>(std::stoul(key.substr(at + 1, close - at - 1))));
+        at = close + 1;
+    }
+    return {key.substr(0, open), indices};
 }
 
-//! The node at a parameter-table path (`payload.mass`, `payload.inertia[1]`), or nullptr.
+//! The node at a parameter-table path (`payload.mass`, `payload.center_of_mass[1]`, `payload.inertia[0][1]`),
+//! or nullptr.
 const Json* lookup(const Json& root, std::string_view path) {
     const Json* node = &root;
     for (const auto& part : splitPath(path)) {
-        const auto [key, index] = splitIndex(part);
+        const auto [key, indices] = splitIndex(part);
         if (!node->is_object())
             return nullptr;
         auto it = node->find(key);
         if (it == node->end())
             return nullptr;
         node = &*it;
-        if (index >= 0) {
-            if (!node->is_array() || static_cast<size_t>(index) >= node->size())
+        for (const size_t index : indices) {
+            if (!node->is_array() || index >= node->size())
                 return nullptr;
-            node = &(*node)[static_cast<size_t>(index)];
+            node = &(*node)[index];
         }
     }
     return node;
@@ -82,25 +91,32 @@ const Json* lookup(const Json& root, std::string_view path) {
 Json& ensure(Json& root, std::string_view path) {
     Json* node = &root;
     for (const auto& part : splitPath(path)) {
-        const auto [key, index] = splitIndex(part);
+        const auto [key, indices] = splitIndex(part);
         if (!node->is_object())
             *node = Json::object();
         node = &(*node)[key];
-        if (index >= 0) {
+        for (const size_t index : indices) {
             if (!node->is_array())
                 *node = Json::array();
-            while (node->size() <= static_cast<size_t>(index))
+            while (node->size() <= index)
                 node->push_back(0.0);
-            node = &(*node)[static_cast<size_t>(index)];
+            node = &(*node)[index];
         }
     }
     return *node;
 }
 
-//! "payload.inertia[1]" -> "payload.inertia" (the array a component row lives in), or "" for a scalar path.
+//! "payload.center_of_mass[1]" and "payload.inertia[0][1]" -> "payload.center_of_mass", "payload.inertia"
+//! (the array a component row lives in), or "" for a scalar path.
 std::string arrayOf(std::string_view path) {
-    const auto open = path.rfind('[');
+    const auto open = path.find('[');
     return open == std::string_view::npos ? std::string() : std::string(path.substr(0, open));
+}
+
+//! True for a row of a symmetric matrix (two indices, `payload.inertia[0][1]`): the table holds its diagonal
+//! and upper triangle, the file either the diagonal alone (a vector) or the whole matrix.
+bool isMatrixRow(std::string_view path) {
+    return std::count(path.begin(), path.end(), '[') == 2;
 }
 
 //! Number of table rows that are components of the array at `array_path`.
@@ -109,6 +125,35 @@ size_t componentCount(const std::string& array_path) {
     for (const ParameterSpec& spec : designParameters())
         n += arrayOf(spec.json_path) == array_path ? 1 : 0;
     return n;
+}
+
+//! The order n of the symmetric matrix at `array_path` (its table rows are the n(n+1)/2 entries i <= j).
+size_t matrixOrder(const std::string& array_path) {
+    size_t n = 0;
+    while (n * (n + 1) / 2 < componentCount(array_path))
+        ++n;
+    return n;
+}
+
+//! The symmetric matrix at `array_path` from its table rows, as the file writes it: the diagonal alone when
+//! every off-diagonal entry is 0, else the whole matrix (rows of numbers).
+Json matrixJson(const Design& d, const std::string& array_path) {
+    const size_t n = matrixOrder(array_path);
+    std::vector<std::vector<double>> m(n, std::vector<double>(n, 0.0));
+    bool diagonal = true;
+    for (const ParameterSpec& spec : designParameters()) {
+        if (arrayOf(spec.json_path) != array_path)
+            continue;
+        const auto [key, ij] = splitIndex(std::string(splitPath(spec.json_path).back()));
+        m[ij[0]][ij[1]] = m[ij[1]][ij[0]] = spec.get(d);
+        diagonal = diagonal && (ij[0] == ij[1] || spec.get(d) == 0.0);
+    }
+    if (!diagonal)
+        return Json(m);
+    std::vector<double> v(n);
+    for (size_t i = 0; i < n; ++i)
+        v[i] = m[i][i];
+    return Json(v);
 }
 
 //! "pid" or "none".
@@ -393,9 +438,67 @@ Result<DesignFile> parseDesign(std::string_view text, const std::string& source)
                       "expected " + enumNameList<GeometryKind>(", ", " or ", "\"") + ", got " + typeName(*k));
     }
 
-    // Every row of the parameter table: type, presence and range. A component row (`payload.inertia[1]`)
-    // needs its array to hold one number per component; a wrong array is reported once, for the array.
-    std::vector<std::string> bad_arrays;
+    // A symmetric matrix (`payload.inertia`) is read as its whole n×n form: a vector of n numbers is its
+    // diagonal; a whole matrix must be symmetric. A wrong one is reported once and read as the defaults.
+    std::vector<std::string> bad_arrays, matrices;
+    Json rows = root;
+    for (const ParameterSpec& spec : designParameters()) {
+        const std::string array = arrayOf(spec.json_path);
+        if (!isMatrixRow(spec.json_path) || !appliesTo(spec, d.kind) ||
+            std::find(matrices.begin(), matrices.end(), array) != matrices.end())
+            continue;
+        matrices.push_back(array);
+        const Json* node = lookup(root, array);
+        if (!node)
+            continue;
+        const size_t n = matrixOrder(array);
+        const auto at = [&](size_t i) { return array + "[" + std::to_string(i) + "]"; };
+        const auto at2 = [&](size_t i, size_t j) { return at(i) + "[" + std::to_string(j) + "]"; };
+        auto sized = [n](const Json& a) { return a.is_array() && a.size() == n; };
+        const bool vector = sized(*node) && std::none_of(node->begin(), node->end(),
+                                                         [](const Json& x) { return x.is_array(); });
+        const bool whole = sized(*node) && std::all_of(node->begin(), node->end(), sized);
+        if (!vector && !whole) {
+            r.problem(array, "expected " + std::to_string(n) + " numbers (the diagonal) or a " +
+                                 std::to_string(n) + "×" + std::to_string(n) + " matrix, got " +
+                                 typeName(*node));
+            bad_arrays.push_back(array);
+            continue;
+        }
+        bool ok = true;
+        auto entry = [&](const Json& x, const std::string& path) {
+            if (!x.is_number())
+                r.problem(path, "expected a number, got " + typeName(x)), ok = false;
+        };
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = 0; j < (vector ? 1 : n); ++j)
+                entry(vector ? (*node)[i] : (*node)[i][j], vector ? at(i) : at2(i, j));
+        for (size_t i = 0; ok && whole && i < n; ++i)
+            for (size_t j = i + 1; j < n; ++j)
+                if ((*node)[i][j].get<double>() != (*node)[j][i].get<double>()) {
+                    r.problem(at2(j, i), "must equal " + at2(i, j) + " (" +
+                                             formatValue((*node)[i][j].get<double>()) +
+                                             "): the matrix is symmetric, got " +
+                                             formatValue((*node)[j][i].get<double>()));
+                    ok = false;
+                }
+        if (!ok) {
+            bad_arrays.push_back(array);
+            continue;
+        }
+        if (vector) {
+            Json m = Json::array();
+            for (size_t i = 0; i < n; ++i) {
+                m.push_back(Json(std::vector<double>(n, 0.0)));
+                m[i][i] = (*node)[i];
+            }
+            ensure(rows, array) = m;
+        }
+    }
+
+    // Every row of the parameter table: type, presence and range. A vector component row
+    // (`payload.center_of_mass[1]`) needs its array to hold one number per component; a wrong array is
+    // reported once, for the array.
     for (const ParameterSpec& spec : designParameters()) {
         if (!appliesTo(spec, d.kind))
             continue;
@@ -405,9 +508,9 @@ Result<DesignFile> parseDesign(std::string_view text, const std::string& source)
                 spec.set(d, spec.default_value);
                 continue;
             }
-            const Json* node = lookup(root, array);
+            const Json* node = lookup(rows, array);
             const size_t n = componentCount(array);
-            if (node && (!node->is_array() || node->size() != n)) {
+            if (node && !isMatrixRow(path) && (!node->is_array() || node->size() != n)) {
                 r.problem(array, "expected an array of " + std::to_string(n) + " numbers" +
                                      (n == 3 ? " [x, y, z]" : "") + ", got " + typeName(*node));
                 bad_arrays.push_back(array);
@@ -415,7 +518,7 @@ Result<DesignFile> parseDesign(std::string_view text, const std::string& source)
                 continue;
             }
         }
-        const Json* node = lookup(root, path);
+        const Json* node = lookup(rows, path);
         if (!node) {
             if (spec.required && lookup(root, "geometry"))
                 r.problem(path, "missing: expected a number in " + std::string(spec.si_unit));
@@ -529,6 +632,10 @@ Json designToJson(const DesignFile& file) {
     for (const ParameterSpec& spec : designParameters()) {
         if (!appliesTo(spec, d.kind))
             continue;
+        if (isMatrixRow(spec.json_path)) {
+            ensure(root, arrayOf(spec.json_path)) = matrixJson(d, arrayOf(spec.json_path));
+            continue;
+        }
         // An array of the wrong shape (kept from the document) is replaced by the design's values.
         if (const std::string array = arrayOf(spec.json_path); !array.empty()) {
             Json& node = ensure(root, array);

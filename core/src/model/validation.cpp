@@ -1,5 +1,8 @@
 #include "stewart/model/validation.h"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -43,6 +46,44 @@ void checkSymmetricJoints(Problems& out, const Design& d, bool geometry_valid) {
     }
 }
 
+//! The payload's inertia matrix I_c [kg m²] must be a real body's: symmetric, positive definite, and its
+//! principal moments I_1 ≤ I_2 ≤ I_3 must satisfy I_3 ≤ I_1 + I_2 (every body's do; a point mass has no
+//! inertia here). Checked only when every entry is finite (the rows report the others).
+void checkInertia(Problems& out, const Matrix3& inertia) {
+    if (!inertia.allFinite())
+        return;
+    const std::string path = "payload.inertia";
+    for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j)
+            if (inertia(i, j) != inertia(j, i)) {
+                out.push_back({"", path + "[" + std::to_string(j) + "][" + std::to_string(i) + "]",
+                               "must equal payload.inertia[" + std::to_string(i) + "][" + std::to_string(j) +
+                                   "] (" + formatValue(inertia(i, j)) +
+                                   " kg·m²): the inertia matrix is symmetric, got " +
+                                   formatValue(inertia(j, i))});
+                return;
+            }
+    const Eigen::SelfAdjointEigenSolver<Matrix3> eigen(inertia, Eigen::EigenvaluesOnly);
+    const Vector3 moments = eigen.eigenvalues(); // ascending
+    auto list = [&] {
+        return "[" + formatValue(moments[0]) + ", " + formatValue(moments[1]) + ", " +
+               formatValue(moments[2]) + "] kg·m²";
+    };
+    if (moments[0] <= 0.0) {
+        out.push_back({"", path,
+                       "must be positive definite (a body has a positive moment about every axis), got "
+                       "principal moments " +
+                           list()});
+        return;
+    }
+    // A relative tolerance so a thin plate (I_3 = I_1 + I_2 exactly, up to rounding) is accepted.
+    if (moments[2] > (moments[0] + moments[1]) * (1.0 + 1e-12))
+        out.push_back({"", path,
+                       "principal moments must satisfy the triangle inequality I_3 <= I_1 + I_2 (no mass "
+                       "distribution has others), got " +
+                           list()});
+}
+
 } // namespace
 
 Problems validate(const Design& d) {
@@ -69,6 +110,7 @@ Problems validate(const Design& d) {
         out.push_back({"", "limits.leg_length_max",
                        "must be greater than limits.leg_length_min (" + formatValue(d.limits.leg_length_min) +
                            "), got " + formatValue(d.limits.leg_length_max)});
+    checkInertia(out, d.payload.inertia);
     return out;
 }
 

@@ -20,7 +20,9 @@ WrenchRequirement wrenchRequirement(const Payload& payload, const Requirements& 
     WrenchRequirement w;
     const double w2 = omegaSquared(req.bandwidth);
     w.net_force_peak = 0.5 * payload.mass * req.linear_travel_pp * w2;
-    w.net_torque_peak_axes = 0.5 * payload.inertia * req.angular_travel_pp * w2;
+    // The torque that swings the payload about axis k alone is I_c e_k α: its size is column k's norm (I_kk
+    // for a diagonal inertia).
+    w.net_torque_peak_axes = 0.5 * payload.inertia.colwise().norm().transpose() * req.angular_travel_pp * w2;
     w.net_torque_peak = w.net_torque_peak_axes.maxCoeff();
     w.torque_to_force_ratio = w.net_force_peak > 0.0 ? w.net_torque_peak / w.net_force_peak : 0.0;
     return w;

@@ -58,8 +58,9 @@ struct Limits {
 //! The payload carried by the top plate: everything fixed to P moves as one rigid body.
 struct Payload {
     double mass = 5.0; //!< m [kg]
-    //! Principal moments of inertia [Ixx, Iyy, Izz] about the centre of mass, along P's axes [kg m²].
-    Vector3 inertia = Vector3::Constant(0.01);
+    //! Inertia matrix I_c about the centre of mass, along P's axes [kg m²]: symmetric, positive definite,
+    //! its principal moments obeying the triangle inequality (validate). Diagonal: [Ixx, Iyy, Izz].
+    Matrix3 inertia = Matrix3::Identity() * 0.01;
     Vector3 center_of_mass = Vector3::Zero(); //!< centre of mass c_P in P [m]
 };
 

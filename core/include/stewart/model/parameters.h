@@ -8,7 +8,9 @@
 //! - the command line (`map` axes are row names),
 //! - docs/design-file.md (its key table is checked against this one by tests/core/test_parameters).
 //! A new parameter is one row here (plus its field in Design). A vector value is one row per component, with
-//! the component's index in the JSON path (`payload.inertia[0]`).
+//! the component's index in the JSON path (`payload.center_of_mass[0]`); a symmetric matrix one row per entry
+//! of its diagonal and upper triangle (`payload.inertia[0][1]`; set writes both [i][j] and [j][i]), which the
+//! file spells as the diagonal alone (a vector) when the rest is 0, else as the whole matrix.
 //!
 //! Every row's value is a double through `get`/`set`; `type` says which doubles are meaningful and how the
 //! design file spells them: a real number, an integer, a boolean (0 or 1, JSON true/false) or a choice (the

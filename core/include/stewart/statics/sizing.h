@@ -16,7 +16,7 @@ namespace stewart {
 //! Net wrench the payload requires.
 struct WrenchRequirement {
     double net_force_peak = 0.0;                    //!< ½ m Δx_pp (2πf)² [N]
-    Vector3 net_torque_peak_axes = Vector3::Zero(); //!< ½ I_k Δφ_pp (2πf)² about each of P's axes [N m]
+    Vector3 net_torque_peak_axes = Vector3::Zero(); //!< ½ |I_c e_k| Δφ_pp (2πf)² about each P axis k [N m]
     double net_torque_peak = 0.0;                   //!< the largest of net_torque_peak_axes [N m]
     double torque_to_force_ratio =
         0.0; //!< net_torque_peak / net_force_peak, the study's first guess for w [m]
