@@ -107,6 +107,7 @@ private slots:
     void massMatrixMatchesTheRigidBodyFormula();
     void cubicConfigurationStiffnessMatchesStewartSimscape();
     void modesUseTheFullInertiaMatrix();
+    void naturalFrequenciesMatchStewartSimscape();
 };
 
 void TestDynamics::massMatrixIsSymmetricPositiveDefinite() {
@@ -427,6 +428,64 @@ void TestDynamics::modesUseTheFullInertiaMatrix() {
           (f - f_principal).cwiseAbs().maxCoeff());
     QVERIFY((f - f_turned).cwiseAbs().maxCoeff() <= 1e-9 * f.maxCoeff());
     QVERIFY((f - f_principal).cwiseAbs().maxCoeff() > 1.0);
+}
+
+void TestDynamics::naturalFrequenciesMatchStewartSimscape() {
+    // Published: tdehaeze/stewart-simscape (commit 32330b92), org/identification.org, "Modal Analysis of the
+    // Stewart Platform", the table after "[V,D] = eig(Gt.A)" (also docs/identification.html): the Simscape
+    // model linearised at rest, resonance frequencies 780.6, 780.6, 903.9, 1061.4, 1061.4, 1269.6 Hz (%.1f).
+    // Their design is the defaults of their src/ functions, called as that section does:
+    //  - generateGeneralConfiguration: base joints at radius 115 mm, angles -10, 10, 110, 130, 230, 250°,
+    //    15 mm above {F}; platform joints at radius 90 mm, angles -50, 50, 70, 170, 190, -70°, 15 mm below
+    //    {M}; initializeFramesPositions: {M} 90 mm above {F} (our B = {F}, P = {M}, home height 90 mm);
+    //  - initializeStrutDynamics: k = 20e6 N/m, c = 20 N·s/m per strut;
+    //  - initializeJointDynamics 'universal_p' / 'spherical_p': perfect joints (no joint stiffness);
+    //  - initializeCylindricalPlatforms: mobile plate 1 kg, radius 100 mm, height 10 mm, I =
+    //  diag(m(3r²+h²)/12,
+    //    m(3r²+h²)/12, m r²/2); its centre of mass half its height below {M} (the plate hangs under {M}; the
+    //    model's geometry is in the .slx, not printed: this is the one reading that is not in their text);
+    //  - initializeCylindricalStruts: two cylinders per strut, 0.1 kg, 50 mm long, radius 5 mm, each centred
+    //    25 mm from its joint along the strut, inertia m(3r² + h²)/12 perpendicular to it.
+    // No payload, gravity on. They publish no table for massless struts; ours is printed for comparison.
+    constexpr double deg = std::numbers::pi / 180;
+    const std::array<double, 6> base_angles{-10, 10, 110, 130, 230, 250},
+        platform_angles{-50, 50, 70, 170, 190, -70};
+    Joints base, platform;
+    for (int i = 0; i < 6; ++i) {
+        base.col(i) =
+            Vector3(0.115 * std::cos(base_angles[i] * deg), 0.115 * std::sin(base_angles[i] * deg), 0.015);
+        platform.col(i) = Vector3(0.09 * std::cos(platform_angles[i] * deg),
+                                  0.09 * std::sin(platform_angles[i] * deg), -0.015);
+    }
+    Result<Design> made = makeGeneralDesign(base, platform, 0.09, 0.1);
+    QVERIFY(made.ok());
+    Design d = *made.value;
+    d.limits.leg_length_min = 0.01;
+    d.limits.leg_length_max = 1.0;
+    d.payload.mass = 1.0;
+    const double plate_tilt = 1.0 / 12 * (3 * 0.1 * 0.1 + 0.01 * 0.01);
+    d.payload.inertia = Vector3(plate_tilt, plate_tilt, 0.5 * 0.1 * 0.1).asDiagonal();
+    d.payload.center_of_mass = Vector3(0, 0, -0.005);
+    d.struts.stiffness = 20e6;
+    d.struts.damping = 20.0;
+    const Vector6 massless = naturalModes(linearise(d, d.homePose())).frequencies;
+    const double strut_inertia = 1.0 / 12 * 0.1 * (3 * 0.005 * 0.005 + 0.05 * 0.05);
+    d.struts.lower = {.mass = 0.1, .center_of_mass = 0.025, .inertia = strut_inertia};
+    d.struts.upper = {.mass = 0.1, .center_of_mass = 0.025, .inertia = strut_inertia};
+    QVERIFY(validate(d).empty());
+    const Vector6 f = naturalModes(linearise(d, d.homePose())).frequencies;
+    qInfo("with strut inertia %.3f %.3f %.3f %.3f %.3f %.3f Hz; massless struts %.3f %.3f %.3f %.3f %.3f "
+          "%.3f Hz",
+          f[0], f[1], f[2], f[3], f[4], f[5], massless[0], massless[1], massless[2], massless[3], massless[4],
+          massless[5]);
+    const Vector6 published = (Vector6() << 780.6, 780.6, 903.9, 1061.4, 1061.4, 1269.6).finished();
+    for (int k = 0; k < 6; ++k) // their %.1f: within 0.1 Hz (rounding of theirs plus ours' last digit)
+        QVERIFY2(
+            std::abs(f[k] - published[k]) <= 0.1 + 1e-9,
+            qPrintable(QString("mode %1: %2 Hz, published %3 Hz").arg(k + 1).arg(f[k]).arg(published[k])));
+    // The strut bodies matter: without them every mode is well above the published ones.
+    for (int k = 0; k < 6; ++k)
+        QVERIFY(massless[k] > published[k] + 100.0);
 }
 
 QTEST_APPLESS_MAIN(TestDynamics)
