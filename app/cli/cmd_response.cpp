@@ -3,6 +3,7 @@
 #include "dynamics_output.h"
 #include "options.h"
 #include "output.h"
+#include "stewart/control/request_limits.h"
 
 #include <filesystem>
 #include <iomanip>
@@ -41,13 +42,14 @@ int run(const Invocation& in) {
     control::ResponseKind kind = control::ResponseKind::Reference;
     read.number("from", 0.0, from);
     read.number("to", 0.0, to);
-    read.integer("points", IntegerRange{2, 100000, "an integer from 2 to 100000"}, points);
+    read.integer("points",
+                 IntegerRange{2, control::kMaxResponsePoints, "an integer from 2 to 100000 (the limit)"},
+                 points);
     read.choice("kind", kind);
     if (!pose || !read.ok())
         return kExitInvalid;
-    if (!(from > 0) || !(to > from)) {
-        in.err << in.design_path << ": --from/--to: expected 0 < from < to [Hz], got " << from << " and "
-               << to << "\n";
+    if (auto p = control::checkResponseRequest(from, to, points)) {
+        printOptionProblems(in.err, in.design_path, {*p}, "from");
         return kExitInvalid;
     }
     const auto csv = in.args.value("csv");

@@ -3,6 +3,7 @@
 #include "dynamics_output.h"
 #include "options.h"
 #include "output.h"
+#include "stewart/control/request_limits.h"
 
 #include <filesystem>
 #include <ostream>
@@ -56,6 +57,13 @@ int run(const Invocation& in) {
             in.err << "--csv: " << *csv << ": exists already; not overwritten (add --force)\n";
             return kExitInvalid;
         }
+    }
+    // The limits first: a run beyond them is refused before its reference file is read.
+    if (auto p = control::checkSimulationRequest(options.duration, options.output_rate)) {
+        if (p->path == "output_rate")
+            p->path = "output-rate";
+        printOptionProblems(in.err, in.design_path, {*p}, "duration");
+        return kExitInvalid;
     }
     auto reference = control::parseReference(*in.args.value("reference"), *pose, options.duration);
     if (!reference.ok()) {

@@ -161,6 +161,48 @@ private slots:
         for (const QString& e : {r.err})
             QVERIFY(!e.contains("nan"));
     }
+
+    void requestsBeyondTheLimitsAreRefused() {
+        // docs/dynamics.md "Limits": refused up front (exit status 3), the message naming the limit.
+        struct Case {
+            QStringList args;
+            const char* option;
+            const char* limit;
+        };
+        const QString d = shippedDesign();
+        for (const Case& c : {
+                 Case{{"simulate", d, "--reference", "step:z:1e-6", "--duration", "1000"},
+                      "--duration",
+                      "100 s"},
+                 Case{{"simulate", d, "--reference", "step:z:1e-6", "--output-rate", "2e6"},
+                      "--output-rate",
+                      "1000000 Hz"},
+                 Case{{"simulate", d, "--reference", "step:z:1e-6", "--duration", "50"},
+                      "--output-rate",
+                      "limit of 200000"},
+                 Case{{"response", d, "--to", "1e8"}, "--to", "10000000 Hz"},
+                 Case{{"response", d, "--points", "100001"}, "--points", "100000"},
+                 Case{{"tune", d, "--bandwidth", "0.01"}, "--bandwidth", "0.2 to 100000 Hz"},
+                 Case{{"tune", d, "--bandwidth", "1e6"}, "--bandwidth", "0.2 to 100000 Hz"},
+             }) {
+            const auto r = runCli(c.args);
+            QCOMPARE(r.exit_code, 3);
+            QVERIFY2(r.err.contains(c.option) && r.err.contains(c.limit),
+                     qPrintable(c.args.join(' ') + ": " + r.err));
+            QVERIFY(r.out.isEmpty() || !r.out.contains("nan"));
+        }
+        // A reference CSV beyond its size limit is refused unread (a sparse file: nothing is written).
+        QTemporaryDir dir;
+        const QString big = dir.filePath("big.csv");
+        {
+            QFile f(big);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QVERIFY(f.resize(static_cast<qint64>(64) * 1024 * 1024 + 1));
+        }
+        const auto r = runCli({"simulate", d, "--reference", "file:" + big});
+        QCOMPARE(r.exit_code, 3);
+        QVERIFY2(r.err.contains("big.csv") && r.err.contains("limit of 67108864 bytes"), qPrintable(r.err));
+    }
 };
 
 QTEST_APPLESS_MAIN(TestCliDynamics)

@@ -2,6 +2,7 @@
 //! integral action, linear vs nonlinear at small amplitude, digital → analog, saturation and anti-windup,
 //! the tuned bandwidth, and the refusals (reference outside the workspace, unstable gains, bad CSV).
 
+#include "stewart/control/request_limits.h"
 #include "stewart/control/response.h"
 #include "stewart/control/tuning.h"
 
@@ -69,6 +70,7 @@ private slots:
     void unstableGainsAreRefused();
     void malformedCsvNamesTheLine();
     void cancelStopsTheRun();
+    void requestLimitsAreNamed();
 };
 
 void TestDynamicsControl::staticSagIsTheStiffnessInverseTimesTheWeight() {
@@ -263,6 +265,52 @@ void TestDynamicsControl::cancelStopsTheRun() {
     QCOMPARE(r.value->status, SimulationStatus::Cancelled);
     QVERIFY(r.value->stop_time < 1.0);
     QVERIFY(calls >= 3);
+}
+
+void TestDynamicsControl::requestLimitsAreNamed() {
+    // control/request_limits.h: inside every limit nothing is said; beyond one the problem names it.
+    QVERIFY(!checkSimulationRequest(kMaxSimulationDuration, 1000.0));
+    QVERIFY(!checkSimulationRequest(1.0, 1e4));
+    auto p = checkSimulationRequest(std::nextafter(kMaxSimulationDuration, 1e9), 1000.0);
+    QVERIFY(p && p->path == "duration" && p->message.find("100 s") != std::string::npos);
+    p = checkSimulationRequest(1.0, 2e6);
+    QVERIFY(p && p->path == "output_rate" && p->message.find("1000000 Hz") != std::string::npos);
+    // 20 s at 10 kHz: 200001 samples, one beyond.
+    p = checkSimulationRequest(20.0, 1e4);
+    QVERIFY2(p && p->message.find("200001") != std::string::npos, p ? p->message.c_str() : "none");
+    QVERIFY(!checkSimulationRequest(20.0 - 1e-4, 1e4));
+    for (double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()})
+        QVERIFY(checkSimulationRequest(bad, 1e4) && checkSimulationRequest(1.0, bad));
+    // simulate() itself refuses, before anything runs.
+    const Design d = tabletopDesign();
+    SimulationOptions options;
+    options.duration = 1000.0;
+    const auto run = simulate(d, *parseReference("step:z:1e-6", d.homePose(), 1.0).value, options);
+    QVERIFY(!run.ok() && run.problems.front().path == "duration");
+    // Responses and tuning.
+    QVERIFY(!checkResponseRequest(1.0, kMaxResponseFrequency, kMaxResponsePoints));
+    QVERIFY(checkResponseRequest(1.0, 2 * kMaxResponseFrequency, 10)->path == "to");
+    QVERIFY(checkResponseRequest(1.0, 10.0, kMaxResponsePoints + 1)->path == "points");
+    QVERIFY(checkResponseRequest(10.0, 10.0, 10)->path == "to");
+    QVERIFY(checkTuneRequest(0.1)->message.find("0.2 to 100000 Hz") != std::string::npos);
+    QVERIFY(!checkTuneRequest(500.0));
+    QVERIFY(!tune(d, 0.1).ok());
+    // CSV: problems listed up to the limit, then counted; rows beyond the limit refused.
+    std::string text;
+    for (int i = 0; i < 100; ++i)
+        text += "x\n";
+    auto csv = parseReferenceCsv(text, "many.csv", d.homePose());
+    QCOMPARE(csv.problems.size(), kMaxReferenceCsvProblems + 1);
+    QVERIFY(csv.problems.back().message.find("and 80 more problems") != std::string::npos);
+    const std::string long_line = "0," + std::string(100000, '1') + "x,0,0,0,0,0\n";
+    csv = parseReferenceCsv(long_line, "long.csv", d.homePose());
+    QVERIFY(!csv.ok() && csv.problems.front().message.size() < 300); // the line is quoted, cut short
+    text.clear();
+    for (std::size_t i = 0; i <= kMaxReferenceCsvRows; ++i)
+        text += std::to_string(i) + ",0,0,0.26,0,0,0\n";
+    csv = parseReferenceCsv(text, "rows.csv", d.homePose());
+    QVERIFY(!csv.ok() && csv.problems.front().message.find("1000000 rows") != std::string::npos);
+    QCOMPARE(csv.problems.front().line, static_cast<int>(kMaxReferenceCsvRows) + 1);
 }
 
 QTEST_APPLESS_MAIN(TestDynamicsControl)

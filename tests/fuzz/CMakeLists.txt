@@ -49,3 +49,5 @@ stewart_add_fuzzer(fuzz_design_file LIBS Stewart::core SEEDS ${PROJECT_SOURCE_DI
 stewart_add_fuzzer(fuzz_cli_options LIBS Stewart::cli)
 # stewart-cli's command-line parser (arguments.h): any words against every command's option table.
 stewart_add_fuzzer(fuzz_arguments LIBS Stewart::cli)
+# The reference-trajectory CSV parser (control/reference.h): any bytes, read as simulate's file:PATH.csv.
+stewart_add_fuzzer(fuzz_reference_csv LIBS Stewart::core SEEDS ${PROJECT_SOURCE_DIR}/tests/data/references)

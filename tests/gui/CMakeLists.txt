@@ -13,6 +13,8 @@ stewart_add_test(NAME test_gui_leg_lengths SOURCES test_leg_lengths.cpp
 # The Dynamics dock (simulated run, modes, Bode plot, tuning).
 stewart_add_test(NAME test_gui_dynamics SOURCES test_dynamics_panel.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
+# It reads the 3D scene behind the main window's view (widgets/render's headers; off-screen under xvfb-run).
+target_include_directories(test_gui_dynamics PRIVATE ${PROJECT_SOURCE_DIR}/widgets/render)
 stewart_add_test(NAME test_gui_main_window SOURCES test_main_window.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
 # Autosave and recovery, the file watched on disk, saves that cannot be made (widgets/document/autosave.cpp).

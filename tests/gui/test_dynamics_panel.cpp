@@ -8,6 +8,9 @@
 #include "stewart/model/parameters.h"
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/dynamics_panel.h"
+#include "stewart/widgets/main_window.h"
+
+#include "scene_view.h" // widgets/render: the scene behind the 3D view
 
 #include <QChart>
 #include <QChartView>
@@ -194,6 +197,66 @@ private slots:
         QVERIFY(shown.count() > 1);
         m_doc->setPoseCoordinate(0, 1e-3);
         QCOMPARE(ended.count(), 1);
+    }
+
+    void replayMovesTheThreeDPlatform() {
+        // In the main window, the replay draws the magnified pose in the 3D view: the scene's top plate is at
+        // start + magnification × (q − start) of the sample on show, and back at the document's pose when the
+        // replay ends. Needs the off-screen view, so an X server (ctest under xvfb-run).
+        if (qEnvironmentVariableIsEmpty("DISPLAY"))
+            QSKIP("no X server: the 3D view is the 'unavailable' label (run ctest under xvfb-run)");
+        MainWindow::Options options;
+        options.use_settings = false;
+        options.render_mode = RenderMode::Offscreen;
+        MainWindow window(options);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* view = dynamic_cast<ScenePlatformView*>(window.platformView());
+        QVERIFY2(view != nullptr, "the 3D view is not a scene view");
+        auto* panel = window.findChild<DynamicsPanel*>();
+        QVERIFY(panel != nullptr);
+        panel->durationBox()->setValue(2.0);
+        QSignalSpy finished(panel, &DynamicsPanel::runFinished);
+        panel->run();
+        QVERIFY(finished.wait(300000));
+        const auto& samples = panel->lastRun()->simulation->samples;
+        const Pose start = panel->lastRun()->reference.start;
+        // The scene's plate is where the pose puts it: P's origin at t, its axes R (pose conventions).
+        auto expectPlateAt = [&](const Pose& pose, const char* what) {
+            const Eigen::Matrix4d shown = view->scene().platformTransform();
+            const double dt = (shown.block<3, 1>(0, 3) - pose.translation()).norm();
+            const double dr = (shown.block<3, 3>(0, 0) - pose.rotation()).norm();
+            QVERIFY2(dt < 1e-9 && dr < 1e-9,
+                     qPrintable(QString("%1: plate %2 m / %3 from the pose").arg(what).arg(dt).arg(dr)));
+        };
+        expectPlateAt(window.document()->pose(), "before the replay");
+        const double factor = panel->magnificationBox()->value();
+        QVERIFY(factor > 1.0);
+        double moved = 0.0;
+        for (const int index : {static_cast<int>(samples.size()) / 4, static_cast<int>(samples.size()) - 1}) {
+            panel->replaySlider()->setValue(index);
+            Pose magnified = start;
+            for (int k = 0; k < 6; ++k)
+                magnified[k] =
+                    start[k] + factor * (samples[static_cast<std::size_t>(index)].pose[k] - start[k]);
+            expectPlateAt(magnified, "scrubbed");
+            moved = std::max(
+                moved, (view->scene().platformTransform().block<3, 1>(0, 3) - start.translation()).norm());
+        }
+        QVERIFY2(moved > 1e-3, qPrintable(QString("the plate moved only %1 m").arg(moved))); // visible
+        // Play: every frame it draws is a replayed sample's magnified pose.
+        panel->replaySlider()->setValue(0);
+        int frames = 0;
+        connect(panel, &DynamicsPanel::replayPoseChanged, this, [&](const Pose& pose) {
+            ++frames;
+            expectPlateAt(pose, "playing");
+            QCOMPARE(pose, panel->replayPose(panel->replaySlider()->value()));
+        });
+        panel->playButton()->click();
+        QTRY_VERIFY_WITH_TIMEOUT(panel->replaySlider()->value() == panel->replaySlider()->maximum(), 60000);
+        QVERIFY(frames > 1);
+        panel->stopReplay();
+        expectPlateAt(window.document()->pose(), "after the replay");
     }
 
     void everyPlotExports() {

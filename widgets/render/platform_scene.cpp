@@ -604,6 +604,14 @@ bool PlatformScene::hasState() const {
     return impl_->has_state;
 }
 
+Eigen::Matrix4d PlatformScene::platformTransform() const {
+    Eigen::Matrix4d m;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+            m(r, c) = impl_->top_axes_matrix->GetElement(r, c);
+    return m;
+}
+
 void PlatformScene::setView(SceneView view) {
     impl_->view = view;
     impl_->frame(viewDirection(view));

@@ -55,6 +55,9 @@ public:
     void showState(const Design& design, const LegState& legs, const std::array<bool, 6>& violated);
     //! True once showState was called.
     [[nodiscard]] bool hasState() const;
+    //! Where the top plate is drawn: the 4×4 transform of P in B (rotation, translation [m]) of the last
+    //! showState (identity before). For tests (the replay moves the plate).
+    [[nodiscard]] Eigen::Matrix4d platformTransform() const;
 
     //! Look from a preset direction, framed on the design at its home pose.
     void setView(SceneView view);

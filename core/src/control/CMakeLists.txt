@@ -6,6 +6,7 @@ target_sources(stewart_core
   PRIVATE
   pid.cpp
   reference.cpp
+  request_limits.cpp
   response.cpp
   simulation.cpp
   tuning.cpp

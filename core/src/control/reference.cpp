@@ -1,7 +1,10 @@
 #include "stewart/control/reference.h"
+#include "stewart/control/request_limits.h"
 
 #include "stewart/kinematics/limits.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -86,31 +89,32 @@ int Reference::mainAxis() const {
     return static_cast<int>(k);
 }
 
-Result<Reference> readReferenceCsv(const std::filesystem::path& path, const Pose& start) {
+Result<Reference> parseReferenceCsv(std::string_view text, const std::string& name, const Pose& start) {
     Result<Reference> r;
-    const std::string name = path.string();
-    std::ifstream in(path);
-    if (!in) {
-        r.problems.push_back({name, "", "cannot open the reference file"});
-        return r;
-    }
     Reference ref;
     ref.kind = ReferenceKind::File;
     ref.start = start;
-    std::string line;
-    for (int number = 1; std::getline(in, line); ++number) {
-        if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos)
+    size_t refused = 0; // problems beyond the first kMaxReferenceCsvProblems are counted, not listed
+    auto bad = [&](int number, const std::string& what) {
+        if (r.problems.size() < kMaxReferenceCsvProblems)
+            r.problems.push_back(Problem{name, "", what, number, 0});
+        else
+            ++refused;
+    };
+    int number = 0;
+    for (size_t at = 0; at < text.size();) {
+        const size_t end = std::min(text.find('\n', at), text.size());
+        const std::string_view line = text.substr(at, end - at);
+        at = end + 1;
+        ++number;
+        if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string_view::npos)
             continue;
         const auto fields = split(line, ',');
         if (ref.times.empty() && number == 1 && !toNumber(fields[0]))
             continue; // a header
-        auto bad = [&](const std::string& what) {
-            Problem p{name, "", what, number, 0};
-            r.problems.push_back(p);
-        };
         if (fields.size() != 7) {
-            bad("expected 7 comma-separated numbers t,x,y,z,rx,ry,rz, got " + std::to_string(fields.size()) +
-                " fields");
+            bad(number, "expected 7 comma-separated numbers t,x,y,z,rx,ry,rz, got " +
+                            std::to_string(fields.size()) + " fields");
             continue;
         }
         Vector6 q;
@@ -122,22 +126,67 @@ Result<Reference> readReferenceCsv(const std::filesystem::path& path, const Pose
             q[k] = v.value_or(0);
         }
         if (!ok) {
-            bad("expected 7 finite numbers t,x,y,z,rx,ry,rz, got '" + line + "'");
+            // Quote the line, but not a megabyte of it.
+            constexpr size_t kQuoted = 120;
+            const std::string quoted =
+                line.size() <= kQuoted ? std::string(line) : std::string(line.substr(0, kQuoted)) + "...";
+            bad(number, "expected 7 finite numbers t,x,y,z,rx,ry,rz, got '" + quoted + "'");
             continue;
         }
         if (!ref.times.empty() && *t <= ref.times.back()) {
-            bad("time " + formatValue(*t) + " s is not after the previous row's " +
-                formatValue(ref.times.back()) + " s");
+            bad(number, "time " + formatValue(*t) + " s is not after the previous row's " +
+                            formatValue(ref.times.back()) + " s");
             continue;
+        }
+        if (ref.times.size() == kMaxReferenceCsvRows) {
+            bad(number,
+                "more than " + std::to_string(kMaxReferenceCsvRows) + " rows (the reference CSV row limit)");
+            break;
         }
         ref.times.push_back(*t);
         ref.poses.push_back(q);
     }
+    if (refused > 0)
+        r.problems.push_back(Problem{name, "", "and " + std::to_string(refused) + " more problems", 0, 0});
     if (r.problems.empty() && ref.times.empty())
         r.problems.push_back({name, "", "no rows: expected lines t,x,y,z,rx,ry,rz"});
     if (r.problems.empty())
         r.value = std::move(ref);
     return r;
+}
+
+Result<Reference> readReferenceCsv(const std::filesystem::path& path, const Pose& start) {
+    Result<Reference> r;
+    const std::string name = path.string();
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        r.problems.push_back({name, "", "is a directory, not a reference file"});
+        return r;
+    }
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxReferenceCsvBytes) {
+        r.problems.push_back({name, "",
+                              "is " + std::to_string(size) + " bytes, beyond the reference CSV limit of " +
+                                  std::to_string(kMaxReferenceCsvBytes) + " bytes"});
+        return r;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        r.problems.push_back({name, "", "cannot open the reference file"});
+        return r;
+    }
+    // Never more than the limit, whatever the size said (a pipe has none, a file may be growing).
+    std::string text;
+    std::array<char, 1 << 16> chunk{};
+    while (text.size() <= kMaxReferenceCsvBytes && (in.read(chunk.data(), chunk.size()) || in.gcount() > 0))
+        text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxReferenceCsvBytes) {
+        r.problems.push_back(
+            {name, "",
+             "is beyond the reference CSV limit of " + std::to_string(kMaxReferenceCsvBytes) + " bytes"});
+        return r;
+    }
+    return parseReferenceCsv(text, name, start);
 }
 
 Result<Reference> parseReference(std::string_view spec, const Pose& start, double duration) {

@@ -1,6 +1,6 @@
 #include "stewart/control/simulation.h"
-
 #include "stewart/control/pid.h"
+#include "stewart/control/request_limits.h"
 #include "stewart/control/response.h"
 #include "stewart/kinematics/limits.h"
 
@@ -178,12 +178,10 @@ Result<SimulationResult> simulate(const Design& design, const Reference& referen
     auto problem = [&](const std::string& path, const std::string& what) {
         out.problems.push_back({"", path, what});
     };
-    if (!(options.duration > 0) || !std::isfinite(options.duration))
-        problem("duration", "must be > 0 s, got " + formatValue(options.duration));
-    if (!(options.output_rate > 0) || !std::isfinite(options.output_rate))
-        problem("output_rate", "must be > 0 Hz, got " + formatValue(options.output_rate));
-    if (!out.problems.empty())
+    if (auto p = checkSimulationRequest(options.duration, options.output_rate)) {
+        out.problems.push_back(*p);
         return out;
+    }
     const Controller& c = design.control;
     const bool control = c.kind == ControllerKind::Pid;
     const bool analog = c.sample_rate <= 0;

@@ -1,5 +1,5 @@
 #include "stewart/control/tuning.h"
-
+#include "stewart/control/request_limits.h"
 #include "stewart/control/response.h"
 
 #include <Eigen/Cholesky>
@@ -72,8 +72,8 @@ double simulatedRatio(const Design& d, int axis, double amplitude, double f, Sim
 
 Result<TuningResult> tune(const Design& design, double bandwidth) {
     Result<TuningResult> out;
-    if (!(bandwidth > 0) || !std::isfinite(bandwidth)) {
-        out.problems.push_back({"", "bandwidth", "must be > 0 Hz, got " + formatValue(bandwidth)});
+    if (auto p = checkTuneRequest(bandwidth)) {
+        out.problems.push_back(*p);
         return out;
     }
     Design d = design;

@@ -6,6 +6,7 @@
 #include "stewart/dynamics/equation_of_motion.h"
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -44,7 +45,13 @@ struct Reference {
 Result<Reference> parseReference(std::string_view spec, const Pose& start, double duration);
 
 //! Reads `t,x,y,z,rx,ry,rz` rows (a header line and `#` comments allowed); problems name the file and line.
+//! A file beyond kMaxReferenceCsvBytes is refused unread, beyond kMaxReferenceCsvRows rows refused
+//! (control/request_limits.h).
 Result<Reference> readReferenceCsv(const std::filesystem::path& path, const Pose& start);
+
+//! The rows of CSV `text` as readReferenceCsv reads a file's; `name` is the file named in problems. At most
+//! kMaxReferenceCsvProblems problems are listed, then their count.
+Result<Reference> parseReferenceCsv(std::string_view text, const std::string& name, const Pose& start);
 
 //! A problem when q_ref leaves the workspace in [0, duration] (checked every `step` s and at every file row):
 //! "at t = 0.0123 s the reference needs leg 3 length 0.41 m, beyond limits.leg_length_max 0.4 m".
