@@ -12,3 +12,11 @@ if(STEWART_BUILD_GUI)
   target_compile_definitions(stewart-gui-benchmarks PRIVATE STEWART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   stewart_set_warnings(stewart-gui-benchmarks)
 endif()
+
+# The GUI thread's event-loop latency while a simulation runs on the JobRunner (docs/dynamics.md). Built, not
+# run by ctest: build/release/tests/benchmarks/stewart-gui-latency-dynamics
+if(STEWART_BUILD_GUI)
+  add_executable(stewart-gui-latency-dynamics gui_latency_dynamics.cpp)
+  target_link_libraries(stewart-gui-latency-dynamics PRIVATE stewart_gui_test_support)
+  stewart_set_warnings(stewart-gui-latency-dynamics)
+endif()
