@@ -296,7 +296,7 @@ void TestDynamicsControl::requestLimitsAreNamed() {
     QVERIFY(!checkTuneRequest(500.0));
     QVERIFY(!tune(d, 0.1).ok());
     // CSV: problems listed up to the limit, then counted; rows beyond the limit refused.
-    std::string text;
+    std::string text = "0,0,0,0.26,0,0,0\n"; // a row first, so the next line is not taken for a header
     for (int i = 0; i < 100; ++i)
         text += "x\n";
     auto csv = parseReferenceCsv(text, "many.csv", d.homePose());

@@ -1,5 +1,6 @@
 #include "stewart/widgets/dynamics_panel.h"
 
+#include "stewart/control/request_limits.h"
 #include "stewart/widgets/design_panel.h"
 #include "stewart/widgets/format.h"
 
@@ -424,6 +425,8 @@ void DynamicsPanel::run() {
     const control::Reference ref = reference();
     control::SimulationOptions options;
     options.duration = m_duration->value() / kMilliseconds.scale;
+    // A long run is sampled less often, so it stays within the output-sample limit (request_limits.h).
+    options.output_rate = std::min(options.output_rate, (control::kMaxOutputSamples - 1) / options.duration);
     setBusy(true, tr("Simulating"));
     const quint64 designGeneration = m_designGeneration, documentGeneration = m_documentGeneration;
     m_runner.start<double>(
