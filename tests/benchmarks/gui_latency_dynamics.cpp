@@ -1,7 +1,8 @@
 // The GUI thread's event-loop latency while the Dynamics dock runs a simulation on its JobRunner (issue 10):
 // a 1 ms PreciseTimer on the GUI thread, its lateness (interval between timeouts − 1 ms) recorded during an
-// idle second and during a 1 s run of the default design (10 kHz digital PID, 20 kHz RK4 step). Offscreen Qt,
-// no X server. Prints the count, median, 99th percentile and maximum [ms]. A measurement, not a test:
+// idle second and during a 1 s run of the default design (10 kHz digital PID, 20 kHz RK4 step) and 300 ms
+// after it. Offscreen Qt, no X server. Prints the count, median, 99th percentile and maximum [ms]. A
+// measurement, not a test:
 //   build/release/tests/benchmarks/stewart-gui-latency-dynamics
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/dynamics_panel.h"
@@ -63,8 +64,11 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     DesignDocument document;
     DynamicsPanel panel(&document);
-    panel.durationBox()->setValue(1.0);
-    QObject::connect(&panel, &DynamicsPanel::runFinished, &app, &QCoreApplication::quit);
+    panel.durationBox()->setValue(1000.0); // [ms]: 1 s
+    // Measured until 300 ms after the run finished, so the GUI thread's handling of the results (the plots of
+    // 10 001 samples) counts too.
+    QObject::connect(&panel, &DynamicsPanel::runFinished, &app,
+                     [&app] { QTimer::singleShot(300, &app, &QCoreApplication::quit); });
 
     report("idle, 1 s", measure(app, [&] { QTimer::singleShot(1000, &app, &QCoreApplication::quit); }));
     report("during a 1 s / 10 kHz simulation", measure(app, [&] { panel.run(); }));
