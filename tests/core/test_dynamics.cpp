@@ -3,6 +3,7 @@
 //! symmetric design's vertical mode, and free motion at the linearised frequencies.
 
 #include "stewart/dynamics/modes.h"
+#include "stewart/io/design_file.h"
 #include "stewart/test/random_designs.h"
 
 #include <Eigen/Cholesky>
@@ -19,17 +20,21 @@ using namespace stewart::dynamics;
 
 namespace {
 
-//! The tabletop design at a rotated, off-centre pose with an offset centre of mass, unequal principal moments
-//! (a full inertia matrix in B once rotated) and both strut bodies.
+//! The tabletop design at a rotated, off-centre pose with an offset centre of mass, a full inertia matrix
+//! (products of inertia about P's axes, read through the design file's 3×3 form) and both strut bodies.
 Design heavyStrutDesign() {
     Design d = tabletopDesign();
     d.payload.mass = 4.0;
-    d.payload.inertia = Vector3(0.02, 0.035, 0.05);
     d.payload.center_of_mass = Vector3(0.012, -0.02, 0.03);
     d.struts.lower = {.mass = 0.3, .center_of_mass = 0.08, .inertia = 2e-3};
     d.struts.upper = {.mass = 0.2, .center_of_mass = 0.05, .inertia = 1e-3};
     d.struts.damping = 0.0;
-    return d;
+    nlohmann::ordered_json file = designToJson(DesignFile{d, {}});
+    file["payload"]["inertia"] = {{0.03, 0.004, -0.003}, {0.004, 0.04, 0.005}, {-0.003, 0.005, 0.035}};
+    const auto read = parseDesign(file.dump(), "<heavy strut design>");
+    if (!read.ok())
+        qFatal("%s", formatProblem(read.problems.front()).c_str());
+    return read.value->design;
 }
 
 const Pose kRotatedPose{0.01, -0.008, 0.265, 0.03, -0.02, 0.05};
@@ -101,6 +106,8 @@ private slots:
     void stiffnessIsTheStrutStiffnessWithoutPreload();
     void massMatrixMatchesTheRigidBodyFormula();
     void cubicConfigurationStiffnessMatchesStewartSimscape();
+    void modesUseTheFullInertiaMatrix();
+    void naturalFrequenciesMatchStewartSimscape();
 };
 
 void TestDynamics::massMatrixIsSymmetricPositiveDefinite() {
@@ -304,7 +311,8 @@ void TestDynamics::massMatrixMatchesTheRigidBodyFormula() {
     evaluateEquationOfMotion(d, x, v, eom);
     const Vector3 c = x.rotation * d.payload.center_of_mass;
     const Vector3 vc = v.head<3>() + v.tail<3>().cross(c);
-    const Matrix3 I = x.rotation * d.payload.inertia.asDiagonal() * x.rotation.transpose();
+    QVERIFY(d.payload.inertia(0, 1) == 0.004 && d.payload.inertia(2, 1) == 0.005); // the file's matrix
+    const Matrix3 I = x.rotation * d.payload.inertia * x.rotation.transpose();
     const double expected = 0.5 * d.payload.mass * vc.squaredNorm() + 0.5 * v.tail<3>().dot(I * v.tail<3>());
     QVERIFY(std::abs(kineticEnergy(eom, v) - expected) <= 1e-14 * expected);
     QVERIFY(std::abs(x.pose().rx - kRotatedPose.rx) < 1e-15 &&
@@ -392,6 +400,92 @@ void TestDynamics::cubicConfigurationStiffnessMatchesStewartSimscape() {
               m.stiffness_matrix(0, 0), m.stiffness_matrix(3, 3), m.stiffness_matrix(5, 5),
               m.stiffness_matrix(0, 4));
     }
+}
+
+void TestDynamics::modesUseTheFullInertiaMatrix() {
+    // The symmetric design is invariant under a turn of 120° about z, so a payload whose inertia matrix is
+    // turned by it, Q I Qᵀ, has the same natural frequencies; the products of inertia matter: dropping them
+    // changes the frequencies.
+    Design d = tabletopDesign();
+    d.environment.gravity = Vector3::Zero();
+    Matrix3 inertia;
+    inertia << 0.03, 0.006, -0.004, 0.006, 0.02, 0.005, -0.004, 0.005, 0.035;
+    d.payload.inertia = inertia;
+    QVERIFY(validate(d).empty());
+    const Matrix3 q = Eigen::AngleAxisd(2 * std::numbers::pi / 3, Vector3::UnitZ()).toRotationMatrix();
+    Design turned = d;
+    turned.payload.inertia = q * inertia * q.transpose();
+    turned.payload.inertia.triangularView<Eigen::StrictlyLower>() =
+        turned.payload.inertia.transpose().triangularView<Eigen::StrictlyLower>();
+    Design principal = d;
+    principal.payload.inertia = Matrix3(inertia.diagonal().asDiagonal());
+    const Vector6 f = naturalModes(linearise(d, d.homePose())).frequencies;
+    const Vector6 f_turned = naturalModes(linearise(turned, turned.homePose())).frequencies;
+    const Vector6 f_principal = naturalModes(linearise(principal, principal.homePose())).frequencies;
+    qInfo("frequencies %.6f %.6f %.6f %.6f %.6f %.6f Hz; turned: largest difference %.3g Hz; products "
+          "dropped: %.3g Hz",
+          f[0], f[1], f[2], f[3], f[4], f[5], (f - f_turned).cwiseAbs().maxCoeff(),
+          (f - f_principal).cwiseAbs().maxCoeff());
+    QVERIFY((f - f_turned).cwiseAbs().maxCoeff() <= 1e-9 * f.maxCoeff());
+    QVERIFY((f - f_principal).cwiseAbs().maxCoeff() > 1.0);
+}
+
+void TestDynamics::naturalFrequenciesMatchStewartSimscape() {
+    // Published: tdehaeze/stewart-simscape (commit 32330b92), org/identification.org, "Modal Analysis of the
+    // Stewart Platform", the table after "[V,D] = eig(Gt.A)" (also docs/identification.html): the Simscape
+    // model linearised at rest, resonance frequencies 780.6, 780.6, 903.9, 1061.4, 1061.4, 1269.6 Hz (%.1f).
+    // Their design is the defaults of their src/ functions, called as that section does:
+    //  - generateGeneralConfiguration: base joints at radius 115 mm, angles -10, 10, 110, 130, 230, 250°,
+    //    15 mm above {F}; platform joints at radius 90 mm, angles -50, 50, 70, 170, 190, -70°, 15 mm below
+    //    {M}; initializeFramesPositions: {M} 90 mm above {F} (our B = {F}, P = {M}, home height 90 mm);
+    //  - initializeStrutDynamics: k = 20e6 N/m, c = 20 N·s/m per strut;
+    //  - initializeJointDynamics 'universal_p' / 'spherical_p': perfect joints (no joint stiffness);
+    //  - initializeCylindricalPlatforms: mobile plate 1 kg, radius 100 mm, height 10 mm, I =
+    //  diag(m(3r²+h²)/12,
+    //    m(3r²+h²)/12, m r²/2); its centre of mass half its height below {M} (the plate hangs under {M}; the
+    //    model's geometry is in the .slx, not printed: this is the one reading that is not in their text);
+    //  - initializeCylindricalStruts: two cylinders per strut, 0.1 kg, 50 mm long, radius 5 mm, each centred
+    //    25 mm from its joint along the strut, inertia m(3r² + h²)/12 perpendicular to it.
+    // No payload, gravity on. They publish no table for massless struts; ours is printed for comparison.
+    constexpr double deg = std::numbers::pi / 180;
+    const std::array<double, 6> base_angles{-10, 10, 110, 130, 230, 250},
+        platform_angles{-50, 50, 70, 170, 190, -70};
+    Joints base, platform;
+    for (int i = 0; i < 6; ++i) {
+        base.col(i) =
+            Vector3(0.115 * std::cos(base_angles[i] * deg), 0.115 * std::sin(base_angles[i] * deg), 0.015);
+        platform.col(i) = Vector3(0.09 * std::cos(platform_angles[i] * deg),
+                                  0.09 * std::sin(platform_angles[i] * deg), -0.015);
+    }
+    Result<Design> made = makeGeneralDesign(base, platform, 0.09, 0.1);
+    QVERIFY(made.ok());
+    Design d = *made.value;
+    d.limits.leg_length_min = 0.01;
+    d.limits.leg_length_max = 1.0;
+    d.payload.mass = 1.0;
+    const double plate_tilt = 1.0 / 12 * (3 * 0.1 * 0.1 + 0.01 * 0.01);
+    d.payload.inertia = Vector3(plate_tilt, plate_tilt, 0.5 * 0.1 * 0.1).asDiagonal();
+    d.payload.center_of_mass = Vector3(0, 0, -0.005);
+    d.struts.stiffness = 20e6;
+    d.struts.damping = 20.0;
+    const Vector6 massless = naturalModes(linearise(d, d.homePose())).frequencies;
+    const double strut_inertia = 1.0 / 12 * 0.1 * (3 * 0.005 * 0.005 + 0.05 * 0.05);
+    d.struts.lower = {.mass = 0.1, .center_of_mass = 0.025, .inertia = strut_inertia};
+    d.struts.upper = {.mass = 0.1, .center_of_mass = 0.025, .inertia = strut_inertia};
+    QVERIFY(validate(d).empty());
+    const Vector6 f = naturalModes(linearise(d, d.homePose())).frequencies;
+    qInfo("with strut inertia %.3f %.3f %.3f %.3f %.3f %.3f Hz; massless struts %.3f %.3f %.3f %.3f %.3f "
+          "%.3f Hz",
+          f[0], f[1], f[2], f[3], f[4], f[5], massless[0], massless[1], massless[2], massless[3], massless[4],
+          massless[5]);
+    const Vector6 published = (Vector6() << 780.6, 780.6, 903.9, 1061.4, 1061.4, 1269.6).finished();
+    for (int k = 0; k < 6; ++k) // their %.1f: within 0.1 Hz (rounding of theirs plus ours' last digit)
+        QVERIFY2(
+            std::abs(f[k] - published[k]) <= 0.1 + 1e-9,
+            qPrintable(QString("mode %1: %2 Hz, published %3 Hz").arg(k + 1).arg(f[k]).arg(published[k])));
+    // The strut bodies matter: without them every mode is well above the published ones.
+    for (int k = 0; k < 6; ++k)
+        QVERIFY(massless[k] > published[k] + 100.0);
 }
 
 QTEST_APPLESS_MAIN(TestDynamics)
