@@ -8,6 +8,7 @@
 #   jobs/     — the background-job runner (one worker thread, coalesced requests, delivery on the GUI thread)
 #   workspace/ — the constant-orientation workspace in the 3D view (computed off the GUI thread)
 #   dynamics/ — the Dynamics dock: simulated run, modes, frequency response, tuning (Qt Charts)
+#   components/ — the Components dock: catalogue entries, their verdicts, choosing one (catalogue layer)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingUI InteractionStyle
   FiltersSources FiltersCore FiltersGeneral RenderingAnnotation RenderingFreeType IOImage)
@@ -22,7 +23,7 @@ target_link_libraries(stewart_widgets
   PUBLIC Stewart::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
   PRIVATE ${VTK_LIBRARIES} X11::X11 OpenGL::GLX)
 stewart_set_warnings(stewart_widgets)
-foreach(part jobs render document panels window heatmap workspace dynamics)
+foreach(part jobs render document panels window heatmap workspace dynamics components)
   add_subdirectory(${part})
 endforeach()
 vtk_module_autoinit(TARGETS stewart_widgets MODULES ${VTK_LIBRARIES})

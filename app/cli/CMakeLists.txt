@@ -17,6 +17,7 @@ add_library(stewart_cli STATIC
   cmd_modes.cpp
   cmd_response.cpp
   cmd_tune.cpp
+  cmd_choose.cpp
   dynamics_output.cpp
 )
 add_library(Stewart::cli ALIAS stewart_cli)

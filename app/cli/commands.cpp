@@ -19,11 +19,13 @@ Command simulateCommand();  // cmd_simulate.cpp
 Command modesCommand();     // cmd_modes.cpp
 Command responseCommand();  // cmd_response.cpp
 Command tuneCommand();      // cmd_tune.cpp
+Command chooseCommand();    // cmd_choose.cpp
 
 const std::vector<Command>& allCommands() {
     static const std::vector<Command> all{
         analyzeCommand(), sizeCommand(),     mapCommand(),   workspaceCommand(), dexterityCommand(),
         fkCommand(),      simulateCommand(), modesCommand(), responseCommand(),  tuneCommand(),
+        chooseCommand(),
     };
     return all;
 }

@@ -27,7 +27,7 @@ private slots:
             QCOMPARE(cli::findCommand(c.name), &c);
         }
         QCOMPARE(names, (QStringList{"analyze", "size", "map", "workspace", "dexterity", "fk", "simulate",
-                                     "modes", "response", "tune"})); // the --help order
+                                     "modes", "response", "tune", "choose"})); // the --help order
         QCOMPARE(cli::findCommand("frobnicate"), nullptr);
         // Each cmd_NAME.cpp of app/cli is the command NAME of the table: none is forgotten there.
         const QStringList files =

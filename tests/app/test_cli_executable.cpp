@@ -30,6 +30,7 @@ QList<QStringList> runs() {
         {"modes", design, "--json"},
         {"response", design, "--points", "50", "--json"},
         {"tune", design, "--bandwidth", "10", "--json"},
+        {"choose", design, "--kind", "materials", "--json"},
     };
 }
 

@@ -1,7 +1,10 @@
 # Google Benchmark target; built, not run by ctest. Run: build/release/tests/benchmarks/stewart-benchmarks
 find_package(benchmark REQUIRED)
-add_executable(stewart-benchmarks bench_pose_evaluation.cpp bench_maps.cpp bench_forward.cpp bench_dynamics.cpp)
+add_executable(stewart-benchmarks bench_pose_evaluation.cpp bench_maps.cpp bench_forward.cpp bench_dynamics.cpp
+  bench_catalogue.cpp)
 target_link_libraries(stewart-benchmarks PRIVATE Stewart::core benchmark::benchmark)
+# bench_catalogue reads the shipped catalogue from the source tree.
+target_compile_definitions(stewart-benchmarks PRIVATE STEWART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 stewart_set_warnings(stewart-benchmarks)
 
 # The GUI's heat-map latency (docs/heatmap.md); offscreen Qt, no X server needed. Built, not run by ctest:

@@ -49,3 +49,6 @@ stewart_add_fuzzer(fuzz_design_file LIBS Stewart::core SEEDS ${PROJECT_SOURCE_DI
 stewart_add_fuzzer(fuzz_cli_options LIBS Stewart::cli)
 # stewart-cli's command-line parser (arguments.h): any words against every command's option table.
 stewart_add_fuzzer(fuzz_arguments LIBS Stewart::cli)
+# The component catalogue reader (catalogue/catalogue.h): any bytes as a catalogue file; what loads is judged
+# and chosen into the study's design.
+stewart_add_fuzzer(fuzz_catalogue LIBS Stewart::core SEEDS ${PROJECT_SOURCE_DIR}/resources/catalogue)

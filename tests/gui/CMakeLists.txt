@@ -30,3 +30,6 @@ stewart_add_test(NAME test_gui_workspace_shape SOURCES test_workspace_shape.cpp
 # The background-job runner (widgets/jobs).
 stewart_add_test(NAME test_job_runner SOURCES test_job_runner.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# The Components dock (catalogue verdicts, choosing an entry).
+stewart_add_test(NAME test_gui_components SOURCES test_components_panel.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})

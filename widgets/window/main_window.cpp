@@ -3,6 +3,7 @@
 #include "stewart/widgets/analysis_panel.h"
 #include "stewart/widgets/autosave.h"
 #include "stewart/widgets/design_panel.h"
+#include "stewart/widgets/components_panel.h"
 #include "stewart/widgets/dynamics_panel.h"
 #include "stewart/widgets/heatmap_panel.h"
 #include "stewart/widgets/help.h"
@@ -273,6 +274,13 @@ void MainWindow::createDocks() {
     });
     connect(dynamicsPanel, &DynamicsPanel::replayEnded, this, &MainWindow::updateView);
     tabifyDockWidget(analysisDock, dynamicsDock);
+    // The components (catalogue entries and their verdicts, choose one): a tab beside the dynamics.
+    auto* componentsPanel = new ComponentsPanel(m_document);
+    auto* componentsDock =
+        makeDock(tr("Components"), QStringLiteral("componentsDock"), componentsPanel, this, Scroll::No);
+    tabifyDockWidget(dynamicsDock, componentsDock);
+    connect(componentsPanel, &ComponentsPanel::problemReported, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 10000); });
     readoutsDock->raise();
     resizeDocks({designDock, readoutsDock}, {370, 420}, Qt::Horizontal);
     connect(m_designPanel, &DesignPanel::problemReported, this,

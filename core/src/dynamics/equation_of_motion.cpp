@@ -1,4 +1,5 @@
 #include "stewart/dynamics/equation_of_motion.h"
+#include "stewart/dynamics/moving_body.h"
 
 #include "stewart/kinematics/forward.h"
 #include "stewart/kinematics/inverse.h"
@@ -42,11 +43,11 @@ void evaluateEquationOfMotion(const Design& design, const BodyPose& x, const Vec
     jacobian(out.legs, out.jacobian);
     out.leg_speeds.noalias() = out.jacobian * v;
 
-    const Payload& p = design.payload;
+    const RigidBody p = movingBody(design); // the payload, and the top plate when its density is set
     const Vector3& g = design.environment.gravity;
     const double m = p.mass;
     const Vector3 c = x.rotation * p.center_of_mass;
-    const Matrix3 Ic = x.rotation * p.inertia.asDiagonal() * x.rotation.transpose();
+    const Matrix3 Ic = x.rotation * p.inertia * x.rotation.transpose();
     const Matrix3 IO = Ic + m * (c.squaredNorm() * Matrix3::Identity() - c * c.transpose());
     const Matrix3 C = skew(c);
     const Vector3 w = v.tail<3>();
@@ -120,7 +121,8 @@ double potentialEnergy(const Design& design, const BodyPose& x, const EquationOf
     const Struts& s = design.struts;
     const Vector3& g = design.environment.gravity;
     double e = 0.5 * s.stiffness * (eom.legs.lengths - home_lengths).squaredNorm();
-    e -= design.payload.mass * g.dot(x.translation + x.rotation * design.payload.center_of_mass);
+    const RigidBody body = movingBody(design);
+    e -= body.mass * g.dot(x.translation + x.rotation * body.center_of_mass);
     for (int i = 0; i < kLegCount; ++i) {
         const Vector3 n = eom.legs.unit_vectors.col(i);
         const Vector3 b = eom.legs.platform_joints_in_base.col(i) - eom.legs.vectors.col(i);

@@ -302,6 +302,34 @@ std::string tooLarge(std::optional<std::uintmax_t> bytes) {
            " bytes, 4 MiB)";
 }
 
+//! `components` (docs/catalogue.md): an object whose known kinds are {"id": string, "catalogue": string}.
+void readComponents(Reader& r, const Json* node, Components& out) {
+    if (!node)
+        return;
+    if (!node->is_object()) {
+        r.problem("components", "expected an object, got " + typeName(*node));
+        return;
+    }
+    for (const std::string_view kind : kComponentKinds) {
+        const std::string path = "components." + std::string(kind);
+        const Json* choice = lookup(*node, kind);
+        if (!choice)
+            continue;
+        const Json* id = choice->is_object() ? lookup(*choice, "id") : nullptr;
+        if (!id || !id->is_string() || id->get<std::string>().empty()) {
+            r.problem(path + ".id", "expected the chosen entry's id (a string), got " +
+                                        (id ? typeName(*id) : std::string("nothing")));
+            continue;
+        }
+        const Json* from = lookup(*choice, "catalogue");
+        if (from && !from->is_string()) {
+            r.problem(path + ".catalogue", "expected a string, got " + typeName(*from));
+            continue;
+        }
+        out[std::string(kind)] = ComponentChoice{id->get<std::string>(), from ? from->get<std::string>() : ""};
+    }
+}
+
 } // namespace
 
 Result<DesignFile> parseDesign(std::string_view text, const std::string& source) {
@@ -433,6 +461,7 @@ Result<DesignFile> parseDesign(std::string_view text, const std::string& source)
             spec.set(d, *v);
         }
     }
+    readComponents(r, lookup(root, "components"), d.components);
     if (d.kind == GeometryKind::General) {
         auto b = r.joints("geometry.base_joints", lookup(root, "geometry.base_joints"));
         auto a = r.joints("geometry.platform_joints", lookup(root, "geometry.platform_joints"));
@@ -541,6 +570,20 @@ Json designToJson(const DesignFile& file) {
         else
             ensure(root, spec.json_path) = rowJson(spec, spec.get(d));
     }
+    // `components`: the chosen entries; other keys inside it are kept like any unknown key.
+    Json& components = root["components"];
+    if (!components.is_object())
+        components = Json::object();
+    for (const std::string_view kind : kComponentKinds) {
+        const auto chosen = d.components.find(kind);
+        if (chosen == d.components.end())
+            components.erase(std::string(kind));
+        else
+            components[std::string(kind)] =
+                Json{{"id", chosen->second.id}, {"catalogue", chosen->second.catalogue}};
+    }
+    if (components.empty())
+        root.erase("components");
     return root;
 }
 

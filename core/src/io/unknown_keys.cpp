@@ -79,6 +79,9 @@ const std::vector<std::string>& knownDesignKeys() {
             if (std::find(k.begin(), k.end(), path) == k.end())
                 k.push_back(path);
         }
+        for (const std::string_view kind : kComponentKinds)
+            for (const char* field : {".id", ".catalogue"})
+                k.push_back("components." + std::string(kind) + field);
         return k;
     }();
     return keys;

@@ -5,7 +5,8 @@
 //! as for J. u_i = f_i − k (ℓ_i − ℓ0_i) − c ℓ̇_i is the leg force (positive pushing the plates apart), f_i
 //! the actuator force, ℓ0 the home leg lengths.
 //!
-//! Platform (everything fixed to P): mass m, inertia I_c about the centre of mass (P axes), c = R c_P:
+//! Platform (everything fixed to P: the payload and, when its density is set, the top plate; moving_body.h):
+//! mass m, inertia I_c about the centre of mass (P axes), c = R c_P:
 //!     M_P = [[m I, −m[c]×], [m[c]×, I_O]],  I_O = R I_c Rᵀ + m(|c|² I − c cᵀ),
 //!     (C v)_P = [m ω×(ω×c); ω × I_O ω],      G_P = −[m g; m c × g].
 //! Strut i (Tsai 1999 ch. 8; optional): a lower body at b_i and an upper body sliding with the platform joint

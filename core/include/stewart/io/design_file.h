@@ -26,6 +26,9 @@ inline constexpr std::uintmax_t kMaxDesignFileBytes = std::uintmax_t{4} << 20;
 //! The deepest nesting of arrays and objects read (unknown keys included): 64 levels; a design needs 4.
 inline constexpr int kMaxDesignNesting = 64;
 
+//! The kinds of the design file's `components` object (the catalogue kinds, docs/catalogue.md).
+inline constexpr std::string_view kComponentKinds[]{"actuators", "sensors", "joints", "materials"};
+
 //! A design as read from a file, with the keys this version does not know kept for writing back.
 struct DesignFile {
     Design design;

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -132,14 +133,29 @@ struct Controller {
 struct Plate {
     double thickness = 0.015; //!< t, plate thickness [m]
     double rim = 0.02;        //!< radial distance from the outermost joint centre to the plate's edge [m]
+    //! ρ, density of the plate's material [kg/m³] (written by choosing a material, docs/catalogue.md); absent =
+    //! the plate's mass is not modelled. Only the platform plate's is used (it joins the moving body).
+    std::optional<double> density;
 };
 
 //! The two plates: their size sets the drawing, the exported solids, the manufacturing sheets and (with a
 //! material) the plate's mass in the dynamics.
 struct Plates {
-    Plate base{0.015, 0.02};     //!< the fixed plate B
-    Plate platform{0.012, 0.02}; //!< the moving plate P
+    Plate base{0.015, 0.02, std::nullopt};     //!< the fixed plate B
+    Plate platform{0.012, 0.02, std::nullopt}; //!< the moving plate P
 };
+
+//! A catalogue entry chosen for the design (docs/catalogue.md): its `id` and which catalogue it came from
+//! (`shipped`, `user` or the folder given with `--catalogue`).
+struct ComponentChoice {
+    std::string id;
+    std::string catalogue;
+};
+
+//! The entries chosen, by catalogue kind (`actuators`, `sensors`, `joints`, `materials`); the design file's
+//! `components` object. A record only: the chosen figures are in the design's rows (struts, limits, sensors,
+//! plates).
+using Components = std::map<std::string, ComponentChoice, std::less<>>;
 
 //! The study's Table 1 requirements.
 struct Requirements {

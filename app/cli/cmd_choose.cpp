@@ -1,0 +1,220 @@
+// stewart-cli choose: every catalogue entry with its verdict on the design (docs/catalogue.md), and writing
+// a chosen entry into the design.
+#include "command.h"
+#include "options.h"
+#include "output.h"
+
+#include "stewart/catalogue/choose.h"
+#include "stewart/catalogue/verdicts.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <ostream>
+
+namespace stewart::cli {
+namespace {
+
+using namespace stewart::catalogue;
+using Json = nlohmann::ordered_json;
+
+Json optionalJson(const std::optional<double>& x) {
+    return x ? Json(*x) : Json(nullptr);
+}
+
+Json verdictJson(const Verdict& v) {
+    Json j;
+    j["kind"] = std::string(enumName(v.entry->kind));
+    j["id"] = v.entry->id;
+    j["name"] = v.entry->name;
+    j["technology"] = v.entry->technology;
+    j["level"] = v.entry->level;
+    j["catalogue"] = v.entry->catalogue;
+    j["verdict"] = std::string(enumName(v.level));
+    Json reasons = Json::array();
+    for (const Reason& r : v.reasons) {
+        Json x;
+        x["check"] = r.check;
+        x["figure"] = r.figure;
+        x["worst"] = optionalJson(r.worst);
+        x["best"] = optionalJson(r.best);
+        x["relation"] = r.at_least ? ">=" : "<=";
+        x["requirement_name"] = r.requirement_name;
+        x["requirement"] = r.requirement;
+        x["unit"] = r.unit;
+        x["verdict"] = std::string(enumName(r.level));
+        x["note"] = r.note;
+        x["source"] = r.source;
+        x["text"] = formatReason(r);
+        reasons.push_back(x);
+    }
+    j["reasons"] = reasons;
+    j["info"] = v.info;
+    return j;
+}
+
+Json figuresJson(const DesignFigures& f) {
+    Json j;
+    j["force_box"] = optionalJson(f.force_box);
+    j["force_ball"] = optionalJson(f.force_ball);
+    j["stroke"] = f.stroke;
+    j["speed"] = f.speed;
+    j["bandwidth"] = f.bandwidth;
+    j["joint_angle"] = f.joint_angle;
+    j["acceleration"] = f.acceleration;
+    j["angular_rate"] = f.angular_rate;
+    j["plate_radius"] = f.plate_radius;
+    j["plate_thickness"] = f.plate_thickness;
+    j["lowest_mode"] = optionalJson(f.lowest_mode);
+    return j;
+}
+
+std::vector<std::filesystem::path> folders(const Arguments& args) {
+    std::vector<std::filesystem::path> out;
+    if (const auto list = args.value("catalogue")) {
+        std::string rest = *list;
+        for (size_t colon; (colon = rest.find(':')) != std::string::npos; rest.erase(0, colon + 1))
+            if (colon > 0)
+                out.emplace_back(rest.substr(0, colon));
+        if (!rest.empty())
+            out.emplace_back(rest);
+    }
+    return out;
+}
+
+int run(const Invocation& in) {
+    OptionReader read(in.args, in.err);
+    std::optional<Kind> kind;
+    if (in.args.value("kind")) {
+        Kind k{};
+        if (!read.choice("kind", k))
+            return kExitInvalid;
+        kind = k;
+    }
+    const auto write = in.args.value("write");
+    const auto choose = in.args.value("choose");
+    if (write && !choose) {
+        in.err << "--write: needs --choose ID (the entry to write into the design)\n";
+        return kExitUsage;
+    }
+    Stopwatch clock;
+    const Catalogue catalogue = loadCatalogues(folders(in.args));
+    printProblems(in.err, catalogue.errors, "catalogue: ");
+    printProblems(in.err, catalogue.warnings, "catalogue: warning: ");
+
+    DesignFile file = in.file;
+    std::vector<std::string> changes;
+    if (choose) {
+        const Entry* entry = nullptr;
+        for (const Entry& e : catalogue.entries)
+            if (e.id == *choose && (!kind || e.kind == *kind))
+                entry = entry ? entry : &e;
+        if (!entry) {
+            in.err << "--choose: '" << *choose << "': no loaded catalogue entry has this id"
+                   << (kind ? " among the " + std::string(enumName(*kind)) : std::string()) << "\n";
+            return kExitInvalid;
+        }
+        const auto applied = applyChoice(file.design, *entry, catalogue);
+        if (!applied.ok()) {
+            printProblems(in.err, applied.problems, "--choose: ");
+            return kExitInvalid;
+        }
+        file.design = applied.value->design;
+        changes = applied.value->changes;
+        if (write) {
+            const Problems problems = writeDesignFile(*write, file, in.args.flag("force"));
+            printProblems(in.err, problems, "--write: ");
+            if (!problems.empty())
+                return kExitInvalid;
+        }
+    }
+    const DesignFigures figures = designFigures(file.design);
+    std::vector<Verdict> verdicts;
+    for (const Entry& e : catalogue.entries)
+        if (!kind || e.kind == *kind)
+            verdicts.push_back(judgeEntry(e, file.design, figures, catalogue));
+    const double seconds = clock.seconds();
+
+    if (in.args.flag("json")) {
+        Json j;
+        j["design"] = file.design.name;
+        j["figures"] = figuresJson(figures);
+        j["chosen"] = choose ? Json(*choose) : Json(nullptr);
+        j["changes"] = changes;
+        Json entries = Json::array();
+        for (const Verdict& v : verdicts)
+            entries.push_back(verdictJson(v));
+        j["entries"] = entries;
+        Json errors = Json::array();
+        for (const Problem& p : catalogue.errors)
+            errors.push_back(formatProblem(p));
+        j["catalogue_errors"] = errors;
+        in.out << j.dump(2) << "\n";
+    } else {
+        in.out << "design: " << file.design.name << "\n";
+        in.out << "requirements at home: F_box " << human(figures.force_box, 1.0, "N") << ", F_ball "
+               << human(figures.force_ball, 1.0, "N") << ", s_req " << human(figures.stroke, 1e6, "µm")
+               << ", v_req " << human(figures.speed, 1e3, "mm/s") << ", f_req "
+               << human(figures.bandwidth, 1.0, "Hz") << ", θ_req " << human(figures.joint_angle, 1e3, "mrad")
+               << ", lowest mode " << human(figures.lowest_mode, 1.0, "Hz") << "\n";
+        for (const std::string& c : changes)
+            in.out << "chosen: " << c << "\n";
+        std::optional<Kind> shown;
+        for (const Verdict& v : verdicts) {
+            if (shown != v.entry->kind) {
+                shown = v.entry->kind;
+                in.out << "\n" << enumName(*shown) << "\n";
+            }
+            in.out << "  " << enumName(v.level) << "  " << v.entry->id << " — " << v.entry->name << "\n";
+            for (const Reason& r : v.reasons)
+                in.out << "      " << formatReason(r) << "\n";
+            for (const std::string& i : v.info)
+                in.out << "      " << i << "\n";
+        }
+        in.out << "\n" << verdicts.size() << " entries judged in " << milliseconds(seconds) << "\n";
+    }
+    if (kind ? catalogue.ofKind(*kind).empty() : catalogue.entries.empty())
+        return kExitInvalid;
+    return kExitSuccess;
+}
+
+constexpr const char* kDetails =
+    R"(Loads the shipped catalogue (share/stewart-designer/catalogue, or the source tree's resources/catalogue),
+then $XDG_DATA_HOME/stewart-designer/catalogue (default ~/.local/share/...), then --catalogue DIR (several
+folders separated by ':'). Bad catalogue data is reported on stderr (file, entry, field); the rest loads.
+Each entry gets pass, possible (only the favourable end of a range passes), unknown (a figure is missing),
+fail or not_applicable per check, and its worst as its verdict (docs/catalogue.md "Verdicts").
+--choose ID writes the entry's figures into the design (struts, limits.joint_angle_max, sensors,
+plates.platform.density) and records it under "components"; the verdicts are then of the new design.
+
+output (--json keys, SI): design, figures {force_box, force_ball [N], stroke [m], speed [m/s], bandwidth [Hz],
+joint_angle [rad], acceleration [m/s²], angular_rate [rad/s], plate_radius, plate_thickness [m], lowest_mode
+[Hz]}, chosen, changes, entries [{kind, id, name, technology, level, catalogue, verdict, reasons [{check,
+figure, worst, best, relation, requirement_name, requirement, unit, verdict, note, source, text}], info}],
+catalogue_errors.
+
+exit status: 0 success; 2 bad usage; 3 invalid design file or argument, an entry that cannot be chosen, or no
+entry of the requested kind loaded.
+)";
+
+} // namespace
+
+Command chooseCommand() {
+    return {
+        .name = "choose",
+        .synopsis = "DESIGN [--kind actuators|sensors|joints|materials] [--catalogue DIR] [--choose ID] "
+                    "[--write NEW.stewart.json] [--json]",
+        .summary = "Catalogue entries (actuators, sensors, joints, plate materials) judged against the design's "
+                   "requirements; choose one into the design.",
+        .details = kDetails,
+        .options = {{"kind", "KIND", "only this catalogue: actuators, sensors, joints or materials"},
+                    {"catalogue", "DIR", "more catalogue files (folders separated by ':')"},
+                    {"choose", "ID", "write this entry's figures into the design and judge the result"},
+                    {"write", "FILE", "with --choose: write the new design to FILE"},
+                    {"force", "", "with --write: overwrite FILE"},
+                    jsonOption()},
+        .run = run,
+    };
+}
+
+} // namespace stewart::cli

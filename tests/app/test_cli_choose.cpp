@@ -1,0 +1,88 @@
+//! stewart-cli choose (cmd_choose.cpp): the JSON lists every shipped entry with its verdict and reasons,
+//! --kind filters, --choose writes the entry into the design (and --write a file that reads back with the
+//! choice recorded), bad options and a bad user catalogue are reported without stopping the rest.
+
+#include "cli_runner.h"
+
+#include "stewart/catalogue/catalogue.h"
+#include "stewart/io/design_file.h"
+
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+
+#include <fstream>
+
+using namespace stewart;
+using namespace stewart::testing;
+
+class TestCliChoose : public QObject {
+    Q_OBJECT
+
+private slots:
+    void everyEntryWithReasons() {
+        const CliRun r = runCli({"choose", shippedDesign(), "--json"});
+        QCOMPARE(r.exit_code, 0);
+        const auto j = r.json();
+        catalogue::Catalogue shipped;
+        catalogue::addCatalogueFolder(shipped, STEWART_SOURCE_DIR "/resources/catalogue", "shipped", true);
+        QCOMPARE(j["entries"].size(), shipped.entries.size());
+        for (const auto& e : j["entries"]) {
+            QVERIFY(!e["reasons"].empty());
+            const std::string verdict = e["verdict"];
+            QVERIFY(verdict == "pass" || verdict == "possible" || verdict == "unknown" || verdict == "fail");
+            for (const auto& reason : e["reasons"])
+                QVERIFY(reason["text"].is_string() && !reason["unit"].is_null());
+        }
+        // The study's F_box (0.88 kN, Table 1) is the requirement of every force line.
+        QVERIFY(std::abs(j["figures"]["force_box"].get<double>() - 880) < 10);
+        QVERIFY(j["catalogue_errors"].empty());
+    }
+
+    void kindFilters() {
+        const CliRun r = runCli({"choose", shippedDesign(), "--kind", "joints", "--json"});
+        QCOMPARE(r.exit_code, 0);
+        for (const auto& e : r.json()["entries"])
+            QCOMPARE(e["kind"].get<std::string>(), std::string("joints"));
+        const CliRun bad = runCli({"choose", shippedDesign(), "--kind", "wheels"});
+        QCOMPARE(bad.exit_code, 3);
+        QVERIFY2(bad.err.contains("actuators"), qPrintable(bad.err));
+    }
+
+    void chooseWritesTheDesign() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("new.stewart.json");
+        const CliRun r = runCli({"choose", shippedDesign(), "--choose", "piezodrive-sa050510", "--write", out,
+                                 "--kind", "actuators", "--json"});
+        QCOMPARE(r.exit_code, 0);
+        QVERIFY(r.json()["changes"].size() >= 3);
+        const auto read = readDesignFile(out.toStdString());
+        QVERIFY(read.ok());
+        QCOMPARE(read.value->design.struts.stiffness, 108e6);
+        QCOMPARE(read.value->design.struts.force_max, 900.0);
+        QCOMPARE(read.value->design.components.at("actuators").id, std::string("piezodrive-sa050510"));
+        // Unknown id; --write without --choose.
+        QCOMPARE(runCli({"choose", shippedDesign(), "--choose", "no-such"}).exit_code, 3);
+        QCOMPARE(runCli({"choose", shippedDesign(), "--write", out}).exit_code, 2);
+    }
+
+    void badUserCatalogueIsReported() {
+        QTemporaryDir dir;
+        std::ofstream(dir.filePath("mine.json").toStdString())
+            << R"({"format": "stewart-designer/catalogue", "version": 1, "kind": "joints",
+                   "sources": {"s": {"document": "d", "publisher": "p", "url": "u"}},
+                   "entries": [{"id": "mine", "name": "n", "technology": "flexure", "level": "example",
+                                "source": {"ref": "s"}, "angle_max": {"value": 5}},
+                               {"id": "ok", "name": "n", "technology": "flexure", "level": "example",
+                                "source": {"ref": "s"}, "angle_max": {"value": 5, "unit": "deg"}}]})";
+        const CliRun r = runCli({"choose", shippedDesign(), "--kind", "joints", "--catalogue", dir.path(), "--json"});
+        QCOMPARE(r.exit_code, 0);
+        QVERIFY2(r.err.contains("entry \"mine\": angle_max: unit: required"), qPrintable(r.err));
+        bool found = false;
+        for (const auto& e : r.json()["entries"])
+            found = found || e["id"] == "ok";
+        QVERIFY(found);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestCliChoose)
+#include "test_cli_choose.moc"

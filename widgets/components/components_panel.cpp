@@ -1,0 +1,175 @@
+#include "stewart/widgets/components_panel.h"
+
+#include "stewart/catalogue/choose.h"
+
+#include <QBrush>
+#include <QCheckBox>
+#include <QColor>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace stewart::widgets {
+
+namespace {
+
+using catalogue::Kind;
+using catalogue::Level;
+
+QString qstr(std::string_view s) {
+    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
+
+//! Background of a row by verdict (light, so the text stays readable in either palette's text colour).
+QColor levelColour(Level level) {
+    switch (level) {
+    case Level::Pass:
+        return QColor(200, 235, 200);
+    case Level::Possible:
+        return QColor(245, 235, 190);
+    case Level::Unknown:
+        return QColor(225, 225, 225);
+    case Level::Fail:
+        return QColor(245, 200, 200);
+    case Level::NotApplicable:
+        break;
+    }
+    return QColor(255, 255, 255);
+}
+
+enum Column { ColumnVerdict, ColumnId, ColumnName, ColumnReasons, ColumnCount };
+
+} // namespace
+
+ComponentsPanel::ComponentsPanel(DesignDocument* document, const std::vector<std::filesystem::path>& extra_folders,
+                                 QWidget* parent)
+    : QWidget(parent), m_document(document), m_catalogue(catalogue::loadCatalogues(extra_folders)) {
+    auto* layout = new QVBoxLayout(this);
+    m_summary = new QLabel(this);
+    m_summary->setWordWrap(true);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_summary);
+    m_tabs = new QTabWidget(this);
+    for (const Kind kind : enumValues<Kind>()) {
+        auto* table = new QTableWidget(0, ColumnCount, m_tabs);
+        table->setObjectName(QStringLiteral("components_") + qstr(enumName(kind)));
+        table->setHorizontalHeaderLabels({tr("Verdict"), tr("Entry"), tr("Name"), tr("Reasons")});
+        table->setSelectionBehavior(QAbstractItemView::SelectRows);
+        table->setSelectionMode(QAbstractItemView::SingleSelection);
+        table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        table->setWordWrap(true);
+        table->horizontalHeader()->setStretchLastSection(true);
+        table->verticalHeader()->setVisible(false);
+        connect(table, &QTableWidget::cellDoubleClicked, this, [this] { chooseSelected(); });
+        QString title = qstr(enumName(kind));
+        title[0] = title[0].toUpper();
+        m_tabs->addTab(table, title);
+        m_tables.push_back(table);
+    }
+    layout->addWidget(m_tabs, 1);
+    auto* row = new QHBoxLayout;
+    m_hideFailing = new QCheckBox(tr("Hide entries that fail"), this);
+    m_hideFailing->setToolTip(tr("Show only the entries that pass, may pass (a range) or lack a figure."));
+    m_choose = new QPushButton(tr("Choose"), this);
+    m_choose->setToolTip(tr("Write the selected entry's figures into the design (struts, joint angle limit, "
+                            "sensor, plate density) as one undo step."));
+    row->addWidget(m_hideFailing);
+    row->addStretch(1);
+    row->addWidget(m_choose);
+    layout->addLayout(row);
+    m_problems = new QLabel(this);
+    m_problems->setWordWrap(true);
+    m_problems->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_problems);
+    Problems all = m_catalogue.errors;
+    all.insert(all.end(), m_catalogue.warnings.begin(), m_catalogue.warnings.end());
+    m_problems->setText(all.empty() ? QString() : tr("Catalogue problems:\n") + formatProblems(all));
+    m_problems->setVisible(!all.empty());
+
+    connect(m_hideFailing, &QCheckBox::toggled, this, &ComponentsPanel::applyFilter);
+    connect(m_choose, &QPushButton::clicked, this, &ComponentsPanel::chooseSelected);
+    connect(m_document, &DesignDocument::designChanged, this, &ComponentsPanel::refresh);
+    connect(m_document, &DesignDocument::documentReplaced, this, &ComponentsPanel::refresh);
+    refresh();
+}
+
+QTableWidget* ComponentsPanel::table(Kind kind) const {
+    return m_tables[static_cast<size_t>(kind)];
+}
+
+void ComponentsPanel::refresh() {
+    const Design& design = m_document->design();
+    m_verdicts = catalogue::componentVerdicts(design, m_catalogue);
+    const catalogue::DesignFigures f = catalogue::designFigures(design);
+    auto fig = [](std::optional<double> x, const char* unit) {
+        return x ? qstr(catalogue::formatFigure(*x, unit)) : QStringLiteral("—");
+    };
+    m_summary->setText(tr("Requirements at home: F_box %1, F_ball %2, leg stroke s_req %3, leg speed %4, "
+                          "bandwidth %5, joint angle θ_req %6, lowest mode %7.")
+                           .arg(fig(f.force_box, "N"), fig(f.force_ball, "N"), fig(f.stroke, "m"),
+                                fig(f.speed, "m/s"), fig(f.bandwidth, "Hz"), fig(f.joint_angle, "rad"),
+                                fig(f.lowest_mode, "Hz")));
+    for (QTableWidget* t : m_tables)
+        t->setRowCount(0);
+    for (const catalogue::Verdict& v : m_verdicts) {
+        QTableWidget* t = table(v.entry->kind);
+        const int r = t->rowCount();
+        t->insertRow(r);
+        QStringList reasons;
+        for (const catalogue::Reason& reason : v.reasons)
+            reasons << qstr(catalogue::formatReason(reason));
+        for (const std::string& i : v.info)
+            reasons << qstr(i);
+        const auto chosen = design.components.find(enumName(v.entry->kind));
+        const bool is_chosen = chosen != design.components.end() && chosen->second.id == v.entry->id;
+        const QString cells[ColumnCount] = {qstr(enumName(v.level)) + (is_chosen ? tr(" (chosen)") : QString()),
+                                            qstr(v.entry->id), qstr(v.entry->name), reasons.join(QLatin1Char('\n'))};
+        for (int c = 0; c < ColumnCount; ++c) {
+            auto* item = new QTableWidgetItem(cells[c]);
+            item->setBackground(levelColour(v.level));
+            item->setForeground(QBrush(Qt::black));
+            item->setData(Qt::UserRole, static_cast<int>(v.level));
+            if (c == ColumnReasons)
+                item->setToolTip(cells[c]);
+            t->setItem(r, c, item);
+        }
+    }
+    for (QTableWidget* t : m_tables)
+        t->resizeRowsToContents();
+    applyFilter();
+}
+
+void ComponentsPanel::applyFilter() {
+    for (QTableWidget* t : m_tables)
+        for (int r = 0; r < t->rowCount(); ++r)
+            t->setRowHidden(r, m_hideFailing->isChecked() &&
+                                   t->item(r, ColumnVerdict)->data(Qt::UserRole).toInt() ==
+                                       static_cast<int>(Level::Fail));
+}
+
+Problems ComponentsPanel::choose(Kind kind, const std::string& id) {
+    const catalogue::Entry* entry = m_catalogue.find(kind, id);
+    if (!entry)
+        return {Problem{"", "", "no loaded catalogue entry \"" + id + "\"", 0, 0}};
+    const auto applied = catalogue::applyChoice(m_document->design(), *entry, m_catalogue);
+    if (!applied.ok())
+        return applied.problems;
+    return m_document->setDesign(applied.value->design, tr("Choose %1").arg(qstr(entry->id)));
+}
+
+void ComponentsPanel::chooseSelected() {
+    const Kind kind = static_cast<Kind>(m_tabs->currentIndex());
+    QTableWidget* t = table(kind);
+    const int r = t->currentRow();
+    if (r < 0 || t->isRowHidden(r))
+        return;
+    const Problems problems = choose(kind, t->item(r, ColumnId)->text().toStdString());
+    if (!problems.empty())
+        emit problemReported(formatProblems(problems));
+}
+
+} // namespace stewart::widgets

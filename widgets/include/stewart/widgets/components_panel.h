@@ -1,0 +1,65 @@
+#pragma once
+//! The "Components" dock (issue 13, docs/catalogue.md): every catalogue entry — actuators, sensors, joints,
+//! plate materials — with its verdict on the current design and the reasons, each a number against a number
+//! with units, from the core's catalogue layer (verdicts.h). One table per kind, rows coloured by verdict,
+//! "Hide entries that fail", and Choose (the button or a double-click), which writes the entry into the design
+//! through the core's applyChoice as one undo step (the Dynamics dock's results then go stale; its struts
+//! change). The verdicts are recomputed when the design changes (a few milliseconds for the whole catalogue,
+//! tests/benchmarks bench_catalogue), so on the GUI thread.
+
+#include "stewart/catalogue/catalogue.h"
+#include "stewart/catalogue/verdicts.h"
+#include "stewart/widgets/design_document.h"
+
+#include <QWidget>
+
+#include <vector>
+
+class QCheckBox;
+class QLabel;
+class QPushButton;
+class QTabWidget;
+class QTableWidget;
+
+namespace stewart::widgets {
+
+class ComponentsPanel : public QWidget {
+    Q_OBJECT
+public:
+    //! Loads the catalogues (shipped, the user's folder, then `extra_folders`) once.
+    explicit ComponentsPanel(DesignDocument* document,
+                             const std::vector<std::filesystem::path>& extra_folders = {},
+                             QWidget* parent = nullptr);
+
+    // --- for tests and the main window -------------------------------------------------------------
+    [[nodiscard]] const catalogue::Catalogue& catalogue() const { return m_catalogue; }
+    //! The table of `kind` (rows in catalogue order; hidden rows fail while the filter is on).
+    [[nodiscard]] QTableWidget* table(catalogue::Kind kind) const;
+    [[nodiscard]] QTabWidget* tabs() const { return m_tabs; }
+    [[nodiscard]] QCheckBox* hideFailingBox() const { return m_hideFailing; }
+    [[nodiscard]] QPushButton* chooseButton() const { return m_choose; }
+    //! The verdicts shown (every entry, in catalogue order).
+    [[nodiscard]] const std::vector<catalogue::Verdict>& verdicts() const { return m_verdicts; }
+    //! Choose entry `id` of `kind` into the design (one undo step). Returns the problems when refused.
+    Problems choose(catalogue::Kind kind, const std::string& id);
+
+signals:
+    void problemReported(const QString& message);
+
+private:
+    void refresh();
+    void applyFilter();
+    void chooseSelected();
+
+    DesignDocument* m_document;
+    catalogue::Catalogue m_catalogue;
+    std::vector<catalogue::Verdict> m_verdicts;
+    QTabWidget* m_tabs = nullptr;
+    std::vector<QTableWidget*> m_tables;
+    QCheckBox* m_hideFailing = nullptr;
+    QPushButton* m_choose = nullptr;
+    QLabel* m_summary = nullptr;
+    QLabel* m_problems = nullptr;
+};
+
+} // namespace stewart::widgets
