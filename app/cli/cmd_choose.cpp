@@ -204,8 +204,9 @@ Command chooseCommand() {
         .name = "choose",
         .synopsis = "DESIGN [--kind actuators|sensors|joints|materials] [--catalogue DIR] [--choose ID] "
                     "[--write NEW.stewart.json] [--json]",
-        .summary = "Catalogue entries (actuators, sensors, joints, plate materials) judged against the design's "
-                   "requirements; choose one into the design.",
+        .summary =
+            "Catalogue entries (actuators, sensors, joints, plate materials) judged against the design's "
+            "requirements; choose one into the design.",
         .details = kDetails,
         .options = {{"kind", "KIND", "only this catalogue: actuators, sensors, joints or materials"},
                     {"catalogue", "DIR", "more catalogue files (folders separated by ':')"},

@@ -74,7 +74,8 @@ private slots:
                                 "source": {"ref": "s"}, "angle_max": {"value": 5}},
                                {"id": "ok", "name": "n", "technology": "flexure", "level": "example",
                                 "source": {"ref": "s"}, "angle_max": {"value": 5, "unit": "deg"}}]})";
-        const CliRun r = runCli({"choose", shippedDesign(), "--kind", "joints", "--catalogue", dir.path(), "--json"});
+        const CliRun r =
+            runCli({"choose", shippedDesign(), "--kind", "joints", "--catalogue", dir.path(), "--json"});
         QCOMPARE(r.exit_code, 0);
         QVERIFY2(r.err.contains("entry \"mine\": angle_max: unit: required"), qPrintable(r.err));
         bool found = false;

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <regex>
 
 using namespace stewart;
 using namespace stewart::catalogue;
@@ -38,8 +39,9 @@ std::string num(double x) {
 
 //! A catalogue file of `kind` with one source "s" and the given entries (JSON object texts).
 std::string fileText(const std::string& kind, const std::vector<std::string>& entries) {
-    std::string text = R"({"format": "stewart-designer/catalogue", "version": 1, "kind": ")" + kind +
-                       R"(", "sources": {"s": {"document": "d", "publisher": "p", "url": "u"}}, "entries": [)";
+    std::string text =
+        R"({"format": "stewart-designer/catalogue", "version": 1, "kind": ")" + kind +
+        R"(", "sources": {"s": {"document": "d", "publisher": "p", "url": "u"}}, "entries": [)";
     for (size_t i = 0; i < entries.size(); ++i)
         text += (i ? "," : "") + entries[i];
     return text + "]}";
@@ -168,7 +170,8 @@ void TestCatalogue::badEntries_data() {
         R"(actuators.json: entry "bad": name: required)");
     add("missing id", "actuators", R"({"name": "x", "technology": "piezoelectric", "level": "class"})",
         "actuators.json: entry 2 (no id): id: required");
-    add("negative stiffness", "actuators", entryText("bad", "piezoelectric", R"(, "stiffness": )" + q(-108, "N/µm")),
+    add("negative stiffness", "actuators",
+        entryText("bad", "piezoelectric", R"(, "stiffness": )" + q(-108, "N/µm")),
         R"(actuators.json: entry "bad": stiffness: must be > 0 N/m, got -108000000 N/m)");
     add("unit-less string", "actuators", entryText("bad", "inductive", R"(, "stroke": "40 µm")"),
         R"(entry "bad": stroke: expected {"value"|"min"|"max", "unit"}, got a string ("40 µm"): a figure needs a unit)");
@@ -199,8 +202,13 @@ void TestCatalogue::badEntries() {
     QFETCH(QString, message);
     const std::string k = kind.toStdString();
     // A good entry of the same kind before the bad one, which must still load.
-    std::string good_extra = k == "materials" ? R"(, "isotropic": true)" : k == "sensors" ? R"(, "measures": "leg_length")" : "";
-    const std::string technology = k == "actuators" ? "piezoelectric" : k == "sensors" ? "capacitive" : k == "joints" ? "flexure" : "steel";
+    std::string good_extra = k == "materials" ? R"(, "isotropic": true)"
+                             : k == "sensors" ? R"(, "measures": "leg_length")"
+                                              : "";
+    const std::string technology = k == "actuators" ? "piezoelectric"
+                                   : k == "sensors" ? "capacitive"
+                                   : k == "joints"  ? "flexure"
+                                                    : "steel";
     const Catalogue c = load(k, {entryText("good", technology, good_extra), entry.toStdString()});
     QCOMPARE(c.entries.size(), size_t{1});
     QCOMPARE(c.entries[0].id, std::string("good"));
@@ -219,8 +227,10 @@ void TestCatalogue::badFileIsSkippedWhole() {
     QCOMPARE(c.errors.size(), size_t{3});
     QVERIFY(formatProblem(c.errors[0]).starts_with("broken.json:line 1, column "));
     QVERIFY(formatProblem(c.errors[0]).find(": invalid JSON: ") != std::string::npos);
-    QCOMPARE(formatProblem(c.errors[1]),
-             std::string(R"(design.json: format: expected "stewart-designer/catalogue", got a string ("stewart-designer/design"))"));
+    QCOMPARE(
+        formatProblem(c.errors[1]),
+        std::string(
+            R"(design.json: format: expected "stewart-designer/catalogue", got a string ("stewart-designer/design"))"));
     QVERIFY(formatProblem(c.errors[2]).starts_with("wheels.json: kind: expected"));
     QCOMPARE(c.entries.size(), size_t{1});
     // An unknown key or technology is a warning: the entry loads.
@@ -233,13 +243,14 @@ void TestCatalogue::laterFolderReplacesEntry() {
     Catalogue c;
     addCatalogueText(c, fileText("joints", {entryText("j", "flexure", R"(, "angle_max": )" + q(10, "deg"))}),
                      "a.json", "shipped");
-    addCatalogueText(c, fileText("joints", {entryText("j", "flexure", R"(, "angle_max": )" + q(20, "deg")),
-                                            entryText("j", "flexure", "")}),
+    addCatalogueText(c,
+                     fileText("joints", {entryText("j", "flexure", R"(, "angle_max": )" + q(20, "deg")),
+                                         entryText("j", "flexure", "")}),
                      "b.json", "user");
     QCOMPARE(c.entries.size(), size_t{1});
     QCOMPARE(c.entries[0].catalogue, std::string("user"));
     QVERIFY(std::abs(c.entries[0].quantity("angle_max")->low() - 20 * std::numbers::pi / 180) < 1e-15);
-    QCOMPARE(c.errors.size(), size_t{1}); // the same id twice in one file
+    QCOMPARE(c.errors.size(), size_t{1});   // the same id twice in one file
     QCOMPARE(c.warnings.size(), size_t{1}); // replaced
 }
 
@@ -253,13 +264,16 @@ void TestCatalogue::actuatorBoundaries() {
     };
     QCOMPARE(force(*f.force_box * up), Level::Pass);
     QCOMPARE(force(*f.force_box * down), Level::Fail);
-    QCOMPARE(levelOf("actuators", "x", R"(, "force_continuous": )" + range(*f.force_box * 0.9, *f.force_box * 1.1, "N"),
+    QCOMPARE(levelOf("actuators", "x",
+                     R"(, "force_continuous": )" + range(*f.force_box * 0.9, *f.force_box * 1.1, "N"),
                      "force_box"),
              Level::Possible);
-    QCOMPARE(levelOf("actuators", "x", R"(, "force_continuous": )" + q(*f.force_ball * up, "N"), "force_ball"),
-             Level::Pass);
-    QCOMPARE(levelOf("actuators", "x", R"(, "force_continuous": )" + q(*f.force_ball * down, "N"), "force_ball"),
-             Level::Fail);
+    QCOMPARE(
+        levelOf("actuators", "x", R"(, "force_continuous": )" + q(*f.force_ball * up, "N"), "force_ball"),
+        Level::Pass);
+    QCOMPARE(
+        levelOf("actuators", "x", R"(, "force_continuous": )" + q(*f.force_ball * down, "N"), "force_ball"),
+        Level::Fail);
     // Inductive: only the peak force covers it -> possible (short duty).
     QCOMPARE(levelOf("actuators", "inductive",
                      R"(, "force_continuous": )" + q(*f.force_box * down, "N") + R"(, "force_peak": )" +
@@ -267,8 +281,8 @@ void TestCatalogue::actuatorBoundaries() {
                      "force_box"),
              Level::Possible);
     // Piezo stepper: half the stall force.
-    QCOMPARE(levelOf("actuators", "piezoelectric_stepper", R"(, "force_blocked": )" + q(2 * *f.force_box * up, "N"),
-                     "force_box"),
+    QCOMPARE(levelOf("actuators", "piezoelectric_stepper",
+                     R"(, "force_blocked": )" + q(2 * *f.force_box * up, "N"), "force_box"),
              Level::Pass);
     QCOMPARE(levelOf("actuators", "piezoelectric_stepper",
                      R"(, "force_blocked": )" + q(1.9 * *f.force_box, "N"), "force_box"),
@@ -278,15 +292,19 @@ void TestCatalogue::actuatorBoundaries() {
     QCOMPARE(levelOf("actuators", "x", R"(, "stroke": )" + q(s * down, "m"), "stroke"), Level::Fail);
     QCOMPARE(levelOf("actuators", "x", "", "stroke"), Level::Unknown);
     const double eps = 1e-3 * f.stroke;
-    QCOMPARE(levelOf("actuators", "x", R"(, "resolution": )" + q(eps * down, "m"), "resolution"), Level::Pass);
+    QCOMPARE(levelOf("actuators", "x", R"(, "resolution": )" + q(eps * down, "m"), "resolution"),
+             Level::Pass);
     QCOMPARE(levelOf("actuators", "x", R"(, "resolution": )" + q(eps * up, "m"), "resolution"), Level::Fail);
     QCOMPARE(levelOf("actuators", "x", R"(, "step_size": )" + q(eps * up, "m"), "resolution"), Level::Fail);
     QCOMPARE(levelOf("actuators", "x", R"(, "bandwidth": )" + q(500 * up, "Hz"), "bandwidth"), Level::Pass);
     QCOMPARE(levelOf("actuators", "x", R"(, "bandwidth": )" + q(500 * down, "Hz"), "bandwidth"), Level::Fail);
-    QCOMPARE(levelOf("actuators", "x", R"(, "first_resonance": )" + q(1500 * up, "Hz"), "bandwidth"), Level::Pass);
-    QCOMPARE(levelOf("actuators", "x", R"(, "first_resonance": )" + q(1500 * down, "Hz"), "bandwidth"), Level::Fail);
+    QCOMPARE(levelOf("actuators", "x", R"(, "first_resonance": )" + q(1500 * up, "Hz"), "bandwidth"),
+             Level::Pass);
+    QCOMPARE(levelOf("actuators", "x", R"(, "first_resonance": )" + q(1500 * down, "Hz"), "bandwidth"),
+             Level::Fail);
     QCOMPARE(levelOf("actuators", "x", R"(, "speed_max": )" + q(f.speed * up, "m/s"), "speed"), Level::Pass);
-    QCOMPARE(levelOf("actuators", "x", R"(, "speed_max": )" + q(f.speed * down, "m/s"), "speed"), Level::Fail);
+    QCOMPARE(levelOf("actuators", "x", R"(, "speed_max": )" + q(f.speed * down, "m/s"), "speed"),
+             Level::Fail);
     // The piezo's force-stroke line: F/F_b + s/s0 ≤ 1.
     const double fb = 2 * *f.force_box, s0 = 2 * f.stroke; // exactly on the line
     QCOMPARE(levelOf("actuators", "piezoelectric",
@@ -316,12 +334,15 @@ void TestCatalogue::jointBoundaries() {
     }
     QVERIFY(std::abs(brute - f.joint_angle) < 1e-12);
     const double need = 1.1 * f.joint_angle;
-    QCOMPARE(levelOf("joints", "universal_joint", R"(, "angle_max": )" + q(need * (1 + 1e-9), "rad"), "joint_angle"),
+    QCOMPARE(levelOf("joints", "universal_joint", R"(, "angle_max": )" + q(need * (1 + 1e-9), "rad"),
+                     "joint_angle"),
              Level::Pass);
-    QCOMPARE(levelOf("joints", "universal_joint", R"(, "angle_max": )" + q(need * (1 - 1e-9), "rad"), "joint_angle"),
+    QCOMPARE(levelOf("joints", "universal_joint", R"(, "angle_max": )" + q(need * (1 - 1e-9), "rad"),
+                     "joint_angle"),
              Level::Fail);
     // Series stiffness: the reported first mode is that of 1/k = 1/k_A + 2/k_ax.
-    const Catalogue c = load("joints", {entryText("j", "flexure", R"(, "axial_stiffness": )" + q(2.6e7, "N/m"))});
+    const Catalogue c =
+        load("joints", {entryText("j", "flexure", R"(, "axial_stiffness": )" + q(2.6e7, "N/m"))});
     const Verdict v = judgeEntry(c.entries[0], d, f, c);
     const Reason* mode = reason(v, "first_mode");
     QVERIFY(mode && mode->worst);
@@ -338,25 +359,30 @@ void TestCatalogue::sensorBoundaries() {
     // Noise density over B = min(bandwidth, f_req) = 500 Hz: σ = ρ √500.
     const double rho = eps / std::sqrt(500.0);
     const std::string bw = R"(, "measures": "displacement", "bandwidth": )" + q(5000, "Hz");
-    QCOMPARE(levelOf("sensors", "capacitive", bw + R"(, "noise_density": )" + q(rho * (1 - 1e-9), "m/√Hz"), "resolution"),
+    QCOMPARE(levelOf("sensors", "capacitive", bw + R"(, "noise_density": )" + q(rho * (1 - 1e-9), "m/√Hz"),
+                     "resolution"),
              Level::Pass);
-    QCOMPARE(levelOf("sensors", "capacitive", bw + R"(, "noise_density": )" + q(rho * (1 + 1e-9), "m/√Hz"), "resolution"),
+    QCOMPARE(levelOf("sensors", "capacitive", bw + R"(, "noise_density": )" + q(rho * (1 + 1e-9), "m/√Hz"),
+                     "resolution"),
              Level::Fail);
     // The sensor's own bandwidth below f_req narrows B: 250 Hz halves σ².
     const std::string narrow = R"(, "measures": "displacement", "bandwidth": )" + q(250, "Hz");
     QCOMPARE(levelOf("sensors", "capacitive",
-                     narrow + R"(, "noise_density": )" + q(eps / std::sqrt(250.0) * (1 - 1e-9), "m/√Hz"), "resolution"),
+                     narrow + R"(, "noise_density": )" + q(eps / std::sqrt(250.0) * (1 - 1e-9), "m/√Hz"),
+                     "resolution"),
              Level::Pass);
     QCOMPARE(levelOf("sensors", "capacitive", narrow, "bandwidth"), Level::Fail);
-    QCOMPARE(levelOf("sensors", "capacitive", R"(, "measures": "displacement", "range": )" + q(f.stroke * (1 - 1e-9), "m"),
-                     "range"),
+    QCOMPARE(levelOf("sensors", "capacitive",
+                     R"(, "measures": "displacement", "range": )" + q(f.stroke * (1 - 1e-9), "m"), "range"),
              Level::Fail);
     // Accelerometer: range against ½ Δx_pp (2πf)² = 197.4 m/s² for the study.
     QVERIFY(std::abs(f.acceleration - 0.5 * 40e-6 * std::pow(2 * std::numbers::pi * 500, 2)) < 1e-9);
-    QCOMPARE(levelOf("sensors", "accelerometer", R"(, "measures": "acceleration", "range": )" + q(f.acceleration * (1 + 1e-9), "m/s²"),
+    QCOMPARE(levelOf("sensors", "accelerometer",
+                     R"(, "measures": "acceleration", "range": )" + q(f.acceleration * (1 + 1e-9), "m/s²"),
                      "range"),
              Level::Pass);
-    QCOMPARE(levelOf("sensors", "accelerometer", R"(, "measures": "acceleration", "range": )" + q(4, "gn"), "range"),
+    QCOMPARE(levelOf("sensors", "accelerometer", R"(, "measures": "acceleration", "range": )" + q(4, "gn"),
+                     "range"),
              Level::Fail);
 }
 
@@ -426,19 +452,22 @@ void TestCatalogue::bendingFrequency() {
     const double irvine = lambda2 / (2 * std::numbers::pi * 0.15 * 0.15) * std::sqrt(D / (2700 * 0.01));
     QVERIFY(std::abs(f(PlateEdge::Free) - irvine) < 1e-9 * irvine);
     // f_1 ∝ t / R²: double the thickness, double the frequency; double the radius, a quarter.
-    QVERIFY(std::abs(plateBendingFrequency(0.15, 0.02, 68.9e9, 2700, 0.33, PlateEdge::Free) - 2 * f(PlateEdge::Free)) < 1e-9);
-    QVERIFY(std::abs(plateBendingFrequency(0.3, 0.01, 68.9e9, 2700, 0.33, PlateEdge::Free) - f(PlateEdge::Free) / 4) < 1e-9);
+    QVERIFY(std::abs(plateBendingFrequency(0.15, 0.02, 68.9e9, 2700, 0.33, PlateEdge::Free) -
+                     2 * f(PlateEdge::Free)) < 1e-9);
+    QVERIFY(std::abs(plateBendingFrequency(0.3, 0.01, 68.9e9, 2700, 0.33, PlateEdge::Free) -
+                     f(PlateEdge::Free) / 4) < 1e-9);
 }
 
 void TestCatalogue::bendingBoundary() {
     Design d = tabletopDesign();
     const DesignFigures f = designFigures(d);
     // The E at which the free plate's f_1 is exactly k_f f_req (f ∝ √E).
-    const double f_at_1 = plateBendingFrequency(f.plate_radius, f.plate_thickness, 1.0, 2700, 0.3, PlateEdge::Free);
+    const double f_at_1 =
+        plateBendingFrequency(f.plate_radius, f.plate_thickness, 1.0, 2700, 0.3, PlateEdge::Free);
     const double E = std::pow(3 * 500 / f_at_1, 2);
     auto material = [&](double e) {
-        return R"(, "isotropic": true, "density": )" + q(2700, "kg/m³") + R"(, "poissons_ratio": )" + q(0.3, "1") +
-               R"(, "youngs_modulus": )" + q(e, "Pa");
+        return R"(, "isotropic": true, "density": )" + q(2700, "kg/m³") + R"(, "poissons_ratio": )" +
+               q(0.3, "1") + R"(, "youngs_modulus": )" + q(e, "Pa");
     };
     QCOMPARE(levelOf("materials", "steel", material(E * (1 + 1e-6)), "bending_frequency"), Level::Pass);
     QCOMPARE(levelOf("materials", "steel", material(E * (1 - 1e-6)), "bending_frequency"), Level::Fail);
@@ -470,9 +499,11 @@ void TestCatalogue::shippedVerdictsAreFinite() {
         QVERIFY(!v.reasons.empty());
         for (const Reason& r : v.reasons) {
             const std::string text = formatReason(r);
-            QVERIFY2(text.find("nan") == std::string::npos && text.find("inf") == std::string::npos, text.c_str());
+            static const std::regex non_finite(R"(\b(nan|inf|-nan|-inf)\b)");
+            QVERIFY2(!std::regex_search(text, non_finite), text.c_str());
             if (r.worst)
-                QVERIFY2(std::isfinite(*r.worst) && std::isfinite(r.requirement) && !r.unit.empty(), text.c_str());
+                QVERIFY2(std::isfinite(*r.worst) && std::isfinite(r.requirement) && !r.unit.empty(),
+                         text.c_str());
         }
     }
     // The study's 500 Hz rules out the DC–100 Hz accelerometer (docs/catalogue.md).
@@ -504,7 +535,8 @@ void TestCatalogue::choosingWritesTheDesign() {
     QVERIFY(sensor.ok());
     QVERIFY(std::abs(*sensor.value->design.sensors.leg_length.noise_rms - 75e-12 * std::sqrt(500.0)) < 1e-20);
     // A joint angle outside the parameter row's range is a problem naming the row and the entry.
-    const Catalogue wide = load("joints", {entryText("wide", "ball_joint", R"(, "angle_max": )" + q(200, "deg"))});
+    const Catalogue wide =
+        load("joints", {entryText("wide", "ball_joint", R"(, "angle_max": )" + q(200, "deg"))});
     const auto refused = applyChoice(d, wide.entries[0], wide);
     QVERIFY(!refused.ok());
     QVERIFY(formatProblem(refused.problems[0]).find("limits.joint_angle_max") != std::string::npos);

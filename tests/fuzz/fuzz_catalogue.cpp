@@ -44,7 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 fail("a quantity not finite or out of order", key);
         const Verdict v = judgeEntry(e, design, figures, c);
         for (const Reason& r : v.reasons) {
-            if ((r.worst && std::isnan(*r.worst)) || (r.best && std::isnan(*r.best)) || std::isnan(r.requirement))
+            if ((r.worst && std::isnan(*r.worst)) || (r.best && std::isnan(*r.best)) ||
+                std::isnan(r.requirement))
                 fail("a NaN in a reason", formatReason(r));
         }
         const auto chosen = applyChoice(design, e, c);

@@ -40,7 +40,8 @@ private slots:
                 const std::string id = t->item(r, 1)->text().toStdString();
                 for (const auto& v : oracle)
                     if (v.entry->kind == kind && v.entry->id == id)
-                        QVERIFY(t->item(r, 0)->text().startsWith(QString::fromUtf8(enumName(v.level).data())));
+                        QVERIFY(
+                            t->item(r, 0)->text().startsWith(QString::fromUtf8(enumName(v.level).data())));
             }
         }
         QCOMPARE(total, oracle.size());

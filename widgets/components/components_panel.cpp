@@ -45,8 +45,8 @@ enum Column { ColumnVerdict, ColumnId, ColumnName, ColumnReasons, ColumnCount };
 
 } // namespace
 
-ComponentsPanel::ComponentsPanel(DesignDocument* document, const std::vector<std::filesystem::path>& extra_folders,
-                                 QWidget* parent)
+ComponentsPanel::ComponentsPanel(DesignDocument* document,
+                                 const std::vector<std::filesystem::path>& extra_folders, QWidget* parent)
     : QWidget(parent), m_document(document), m_catalogue(catalogue::loadCatalogues(extra_folders)) {
     auto* layout = new QVBoxLayout(this);
     m_summary = new QLabel(this);
@@ -126,8 +126,9 @@ void ComponentsPanel::refresh() {
             reasons << qstr(i);
         const auto chosen = design.components.find(enumName(v.entry->kind));
         const bool is_chosen = chosen != design.components.end() && chosen->second.id == v.entry->id;
-        const QString cells[ColumnCount] = {qstr(enumName(v.level)) + (is_chosen ? tr(" (chosen)") : QString()),
-                                            qstr(v.entry->id), qstr(v.entry->name), reasons.join(QLatin1Char('\n'))};
+        const QString cells[ColumnCount] = {
+            qstr(enumName(v.level)) + (is_chosen ? tr(" (chosen)") : QString()), qstr(v.entry->id),
+            qstr(v.entry->name), reasons.join(QLatin1Char('\n'))};
         for (int c = 0; c < ColumnCount; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             item->setBackground(levelColour(v.level));

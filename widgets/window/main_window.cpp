@@ -2,8 +2,8 @@
 
 #include "stewart/widgets/analysis_panel.h"
 #include "stewart/widgets/autosave.h"
-#include "stewart/widgets/design_panel.h"
 #include "stewart/widgets/components_panel.h"
+#include "stewart/widgets/design_panel.h"
 #include "stewart/widgets/dynamics_panel.h"
 #include "stewart/widgets/heatmap_panel.h"
 #include "stewart/widgets/help.h"

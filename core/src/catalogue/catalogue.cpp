@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 namespace stewart::catalogue {
@@ -107,8 +108,8 @@ std::span<const KeyRow> keysOf(Kind kind) {
 
 //! Keys that are not quantities.
 const std::set<std::string, std::less<>> kTextKeys{
-    "id",    "name",  "technology", "level",         "class_id",        "source", "notes",
-    "drive", "needs", "vacuum",     "relative_cost", "measures",        "isotropic"};
+    "id",    "name",  "technology", "level",         "class_id", "source",   "notes",
+    "drive", "needs", "vacuum",     "relative_cost", "measures", "isotropic"};
 
 const std::array<std::string_view, 6> kTechnologies[] = {
     {"piezoelectric", "piezoelectric_stepper", "inductive", "pneumatic", "hydraulic", "electric_motor"},
@@ -168,8 +169,8 @@ private:
         catalogue_.warnings.push_back(Problem{file_, path, message, 0, 0});
     }
     std::optional<SourceRef> sourceRef(const Json& j, const std::string& path, Problems& out) const;
-    std::optional<Quantity> quantity(const Json& j, const std::string& path, const std::string& key, D dimension,
-                                     bool known, Problems& out) const;
+    std::optional<Quantity> quantity(const Json& j, const std::string& path, const std::string& key,
+                                     D dimension, bool known, Problems& out) const;
     void entry(const Json& j, size_t index, Kind kind, std::set<std::string>& ids);
 
     Catalogue& catalogue_;
@@ -232,7 +233,8 @@ std::optional<Quantity> FileReader::quantity(const Json& j, const std::string& p
                 q.sources.push_back(*ref);
             }
         } else {
-            return bad("unexpected member \"" + member + "\" (a quantity has value, min, max, unit, note, source)");
+            return bad("unexpected member \"" + member +
+                       "\" (a quantity has value, min, max, unit, note, source)");
         }
     }
     if (!q.value && !q.min && !q.max)
@@ -244,14 +246,14 @@ std::optional<Quantity> FileReader::quantity(const Json& j, const std::string& p
     const auto unit = findUnit(q.unit);
     if (!unit) {
         if (known)
-            return bad("unit \"" + q.unit + "\" is not accepted (expected " + std::string(dimensionName(dimension)) +
-                       ": " + unitList(dimension) + ")");
+            return bad("unit \"" + q.unit + "\" is not accepted (expected " +
+                       std::string(dimensionName(dimension)) + ": " + unitList(dimension) + ")");
         return bad("unit \"" + q.unit + "\" is not accepted (docs/catalogue.md lists the units)");
     }
     if (known && unit->dimension != dimension)
         return bad("unit \"" + q.unit + "\" has the wrong dimension (expected " +
-                   std::string(dimensionName(dimension)) + ", got " + std::string(dimensionName(unit->dimension)) +
-                   ")");
+                   std::string(dimensionName(dimension)) + ", got " +
+                   std::string(dimensionName(unit->dimension)) + ")");
     q.dimension = unit->dimension;
     if (q.min && q.max && *q.min > *q.max)
         return bad("min " + formatValue(*q.min) + " is greater than max " + formatValue(*q.max));
@@ -261,9 +263,10 @@ std::optional<Quantity> FileReader::quantity(const Json& j, const std::string& p
     // Signs (docs/catalogue.md "Bad data").
     const std::string si(siUnit(q.dimension));
     const bool signed_ok = key == "cte" || key == "cte_transverse" || key == "drive_voltage";
-    const bool positive = q.dimension == D::Stiffness || q.dimension == D::Pressure || q.dimension == D::Density ||
-                          q.dimension == D::Force || q.dimension == D::Frequency || q.dimension == D::Mass ||
-                          key == "stroke" || key == "range";
+    const bool positive = q.dimension == D::Stiffness || q.dimension == D::Pressure ||
+                          q.dimension == D::Density || q.dimension == D::Force ||
+                          q.dimension == D::Frequency || q.dimension == D::Mass || key == "stroke" ||
+                          key == "range";
     if (key == "poissons_ratio") {
         for (double x : {q.low(), q.high()})
             if (!(x > -1.0 && x <= 0.5))
@@ -323,9 +326,11 @@ void FileReader::entry(const Json& j, size_t index, Kind kind, std::set<std::str
     if (!e.level.empty() && e.level != "class" && e.level != "example")
         bad("level", "expected \"class\" or \"example\", got \"" + e.level + "\"");
     const auto& known_tech = kTechnologies[static_cast<int>(kind)];
-    if (!e.technology.empty() && std::find(known_tech.begin(), known_tech.end(), e.technology) == known_tech.end() &&
+    if (!e.technology.empty() &&
+        std::find(known_tech.begin(), known_tech.end(), e.technology) == known_tech.end() &&
         !(kind == Kind::Materials && e.technology == "carbon_fibre_composite"))
-        warning(label + ": technology", "\"" + e.technology + "\" is not a known technology; only generic rules apply");
+        warning(label + ": technology",
+                "\"" + e.technology + "\" is not a known technology; only generic rules apply");
     if (const auto s = j.find("source"); s == j.end()) {
         bad("source", "required");
     } else if (auto ref = sourceRef(*s, label + ": source", problems)) {
@@ -333,9 +338,11 @@ void FileReader::entry(const Json& j, size_t index, Kind kind, std::set<std::str
     }
     if (kind == Kind::Sensors) {
         text("measures", true, e.measures);
-        if (!e.measures.empty() && std::find(kMeasures.begin(), kMeasures.end(), e.measures) == kMeasures.end()) {
-            bad("measures", "expected one of leg_length, displacement, angle, acceleration, angular_rate, got \"" +
-                                e.measures + "\"");
+        if (!e.measures.empty() &&
+            std::find(kMeasures.begin(), kMeasures.end(), e.measures) == kMeasures.end()) {
+            bad("measures",
+                "expected one of leg_length, displacement, angle, acceleration, angular_rate, got \"" +
+                    e.measures + "\"");
             e.measures.clear();
         }
     }
@@ -380,7 +387,8 @@ void FileReader::entry(const Json& j, size_t index, Kind kind, std::set<std::str
             continue;
         }
         const auto keys = keysOf(kind);
-        const auto row = std::find_if(keys.begin(), keys.end(), [&](const KeyRow& r) { return r.key == key; });
+        const auto row =
+            std::find_if(keys.begin(), keys.end(), [&](const KeyRow& r) { return r.key == key; });
         const bool known = row != keys.end();
         D dimension = known ? row->dimension : D::Dimensionless;
         if (known && row->sensor_q)
@@ -451,9 +459,10 @@ void FileReader::read(std::string_view text) {
         std::string what = e.what();
         const auto colon = what.find(": ", what.find("parse error"));
         const auto bracket = what.find("] ");
-        Problem p{file_, "", "invalid JSON: " + (colon != std::string::npos   ? what.substr(colon + 2)
-                                                 : bracket != std::string::npos ? what.substr(bracket + 2)
-                                                                                : what),
+        Problem p{file_, "",
+                  "invalid JSON: " + (colon != std::string::npos     ? what.substr(colon + 2)
+                                      : bracket != std::string::npos ? what.substr(bracket + 2)
+                                                                     : what),
                   0, 0};
         if (const auto* parse = dynamic_cast<const Json::parse_error*>(&e)) {
             // byte: the 1-based position where parsing stopped.
@@ -482,7 +491,8 @@ void FileReader::read(std::string_view text) {
         return;
     }
     const auto version = root.find("version");
-    if (version == root.end() || !version->is_number_integer() || version->get<long long>() != kCatalogueVersion) {
+    if (version == root.end() || !version->is_number_integer() ||
+        version->get<long long>() != kCatalogueVersion) {
         error("version", "expected " + std::to_string(kCatalogueVersion) + ", got " +
                              (version == root.end() ? "nothing" : typeName(*version)));
         return;
@@ -505,8 +515,8 @@ void FileReader::read(std::string_view text) {
     for (const auto& [key, s] : sources->items()) {
         Source source;
         bool ok = s.is_object();
-        for (auto [field, out] : {std::pair{"document", &source.document}, std::pair{"publisher", &source.publisher},
-                                  std::pair{"url", &source.url}}) {
+        for (auto [field, out] : {std::pair{"document", &source.document},
+                                  std::pair{"publisher", &source.publisher}, std::pair{"url", &source.url}}) {
             const auto it = ok ? s.find(field) : s.end();
             if (!ok || it == s.end() || !it->is_string()) {
                 error("sources." + key, std::string(field) + ": required (a string)");
@@ -567,7 +577,8 @@ void addCatalogueFolder(Catalogue& catalogue, const std::filesystem::path& folde
     std::error_code ec;
     if (!fs::is_directory(folder, ec)) {
         if (required)
-            catalogue.errors.push_back(Problem{folder.string(), "", "is not a folder of catalogue files", 0, 0});
+            catalogue.errors.push_back(
+                Problem{folder.string(), "", "is not a folder of catalogue files", 0, 0});
         return;
     }
     std::vector<fs::path> files;
@@ -579,8 +590,9 @@ void addCatalogueFolder(Catalogue& catalogue, const std::filesystem::path& folde
         const std::string name = origin == "shipped" ? path.filename().string() : path.string();
         const auto size = fs::file_size(path, ec);
         if (!ec && size > kMaxCatalogueFileBytes) {
-            catalogue.errors.push_back(Problem{name, "", "larger than a catalogue file can be (at most " +
-                                                             std::to_string(kMaxCatalogueFileBytes) + " bytes)",
+            catalogue.errors.push_back(Problem{name, "",
+                                               "larger than a catalogue file can be (at most " +
+                                                   std::to_string(kMaxCatalogueFileBytes) + " bytes)",
                                                0, 0});
             continue;
         }
@@ -622,7 +634,8 @@ Catalogue loadCatalogues(const std::vector<std::filesystem::path>& extra) {
     Catalogue catalogue;
     const auto shipped = shippedCatalogueFolder();
     if (shipped.empty())
-        catalogue.errors.push_back(Problem{"resources/catalogue", "", "the shipped catalogue was not found", 0, 0});
+        catalogue.errors.push_back(
+            Problem{"resources/catalogue", "", "the shipped catalogue was not found", 0, 0});
     else
         addCatalogueFolder(catalogue, shipped, "shipped", true);
     if (const auto user = userCatalogueFolder(); !user.empty())

@@ -51,7 +51,8 @@ Result<AppliedChoice> applyChoice(const Design& design, const Entry& entry, cons
         for (const char* key : {"force_continuous", "force_blocked"}) {
             if (const Quantity* q = entry.quantity(key)) {
                 const double factor = entry.technology == "piezoelectric_stepper" ? 0.5 : 1.0;
-                write("struts.force_max", factor * q->low(), factor == 1.0 ? key : std::string(key) + " × 0.5");
+                write("struts.force_max", factor * q->low(),
+                      factor == 1.0 ? key : std::string(key) + " × 0.5");
                 break;
             }
         }
@@ -63,7 +64,8 @@ Result<AppliedChoice> applyChoice(const Design& design, const Entry& entry, cons
     }
     case Kind::Joints: {
         if (const Quantity* q = entry.quantity("angle_max"))
-            write("limits.joint_angle_max", q->low(), q->min ? "angle_max" : "angle_max (its bound: the best case)");
+            write("limits.joint_angle_max", q->low(),
+                  q->min ? "angle_max" : "angle_max (its bound: the best case)");
         const Entry* actuator = chosen(design, catalogue, Kind::Actuators);
         if (actuator && actuator->quantity("stiffness") && entry.quantity("axial_stiffness"))
             write("struts.stiffness", seriesStiffness(*actuator, &entry),
@@ -76,7 +78,8 @@ Result<AppliedChoice> applyChoice(const Design& design, const Entry& entry, cons
         if (const Quantity* q = entry.quantity("resolution"))
             write("sensors.leg_length.resolution", q->high(), "resolution");
         const Quantity* bw = entry.quantity("bandwidth");
-        const double B = bw ? std::min(bw->low(), design.requirements.bandwidth) : design.requirements.bandwidth;
+        const double B =
+            bw ? std::min(bw->low(), design.requirements.bandwidth) : design.requirements.bandwidth;
         if (const Quantity* q = entry.quantity("noise_rms"))
             write("sensors.leg_length.noise_rms", q->high(), "noise_rms");
         else if (const Quantity* d = entry.quantity("noise_density"))

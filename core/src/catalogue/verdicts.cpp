@@ -24,7 +24,8 @@ std::string number(double x) {
 
 //! The source of `q` (or the entry's) as "ref, where".
 std::string sourceText(const Entry& e, const Quantity* q) {
-    const std::vector<SourceRef> refs = q && !q->sources.empty() ? q->sources : std::vector<SourceRef>{e.source};
+    const std::vector<SourceRef> refs =
+        q && !q->sources.empty() ? q->sources : std::vector<SourceRef>{e.source};
     std::string out;
     for (const SourceRef& r : refs) {
         if (!out.empty())
@@ -68,8 +69,8 @@ Reason check(const Entry& e, const std::string& name, const std::string& key, bo
 }
 
 Reason derived(const std::string& name, const std::string& figure, std::optional<double> worst,
-               std::optional<double> best, bool at_least, const std::string& requirement_name, double requirement,
-               const std::string& unit, const std::string& note = {}) {
+               std::optional<double> best, bool at_least, const std::string& requirement_name,
+               double requirement, const std::string& unit, const std::string& note = {}) {
     Reason r;
     r.check = name;
     r.figure = figure;
@@ -139,12 +140,13 @@ void actuatorReasons(const Entry& e, const DesignFigures& f, const VerdictSettin
             if (fluid) {
                 if (const Quantity* p = e.quantity("supply_pressure")) {
                     double area = *req / p->low();
-                    std::string note = "no force figure (it depends on the bore): piston area A = F / p_supply = " +
-                                       formatFigure(area * 1e6, "mm²");
+                    std::string note =
+                        "no force figure (it depends on the bore): piston area A = F / p_supply = " +
+                        formatFigure(area * 1e6, "mm²");
                     if (const Quantity* friction = e.quantity("friction_fraction")) {
                         area /= 1.0 - friction->high();
-                        note += ", " + formatFigure(area * 1e6, "mm²") + " with " + number(100 * friction->high()) +
-                                " % friction";
+                        note += ", " + formatFigure(area * 1e6, "mm²") + " with " +
+                                number(100 * friction->high()) + " % friction";
                     }
                     r.note = note;
                 }
@@ -163,17 +165,20 @@ void actuatorReasons(const Entry& e, const DesignFigures& f, const VerdictSettin
         const Quantity& s0 = *e.quantity("stroke");
         const double worst = *f.force_box / fb.low() + f.stroke / s0.low();
         const double best = *f.force_box / fb.high() + f.stroke / s0.high();
-        v.reasons.push_back(derived("force_stroke_line", "F_box/F_b + s_req/s_eff", worst, best, false, "1", 1.0,
-                                    "1", "the piezo's force-displacement line (piezotechnics-spring)"));
+        v.reasons.push_back(derived("force_stroke_line", "F_box/F_b + s_req/s_eff", worst, best, false, "1",
+                                    1.0, "1", "the piezo's force-displacement line (piezotechnics-spring)"));
     }
-    const std::string resolution_key = e.quantity("resolution") || !e.quantity("step_size") ? "resolution" : "step_size";
-    Reason resolution = check(e, "resolution", resolution_key, false, "ε s_req", s.resolution_fraction * f.stroke, "m");
+    const std::string resolution_key =
+        e.quantity("resolution") || !e.quantity("step_size") ? "resolution" : "step_size";
+    Reason resolution =
+        check(e, "resolution", resolution_key, false, "ε s_req", s.resolution_fraction * f.stroke, "m");
     resolution.note = "ε = " + number(s.resolution_fraction);
     v.reasons.push_back(resolution);
     if (e.quantity("bandwidth")) {
         v.reasons.push_back(check(e, "bandwidth", "bandwidth", true, "f_req", f.bandwidth, "Hz"));
     } else {
-        Reason r = check(e, "bandwidth", "first_resonance", true, "k_f f_req", s.resonance_factor * f.bandwidth, "Hz");
+        Reason r = check(e, "bandwidth", "first_resonance", true, "k_f f_req",
+                         s.resonance_factor * f.bandwidth, "Hz");
         r.note = "k_f = " + number(s.resonance_factor) +
                  " (moog-selection); the free actuator's resonance is an upper bound, see the lowest mode";
         v.reasons.push_back(r);
@@ -188,15 +193,16 @@ void actuatorReasons(const Entry& e, const DesignFigures& f, const VerdictSettin
 
 void jointReasons(const Entry& e, const Design& design, const DesignFigures& f, const VerdictSettings& s,
                   Verdict& v) {
-    Reason angle = check(e, "joint_angle", "angle_max", true, "(1 + m_θ) θ_req", (1.0 + s.angle_margin) * f.joint_angle,
-                         "rad");
+    Reason angle = check(e, "joint_angle", "angle_max", true, "(1 + m_θ) θ_req",
+                         (1.0 + s.angle_margin) * f.joint_angle, "rad");
     angle.note = "m_θ = " + number(s.angle_margin);
     if (!e.quantity("angle_max") && e.quantity("angle_max_infinite_life"))
         angle = check(e, "joint_angle", "angle_max_infinite_life", true, "(1 + m_θ) θ_req",
                       (1.0 + s.angle_margin) * f.joint_angle, "rad");
     v.reasons.push_back(angle);
     if (e.technology == "flexure" && e.quantity("angle_max_infinite_life") && e.quantity("angle_max")) {
-        Reason life = check(e, "fatigue_life", "angle_max_infinite_life", true, "θ_req", f.joint_angle, "rad");
+        Reason life =
+            check(e, "fatigue_life", "angle_max_infinite_life", true, "θ_req", f.joint_angle, "rad");
         if (life.level == Level::Fail) {
             life.level = Level::Possible;
             life.note = "finite fatigue life";
@@ -209,8 +215,8 @@ void jointReasons(const Entry& e, const Design& design, const DesignFigures& f, 
         const double k = design.struts.stiffness;
         with.struts.stiffness = 1.0 / (1.0 / k + 2.0 / axial->low());
         const auto f1 = lowestNaturalFrequency(with);
-        Reason r = derived("first_mode", "f_1(k_leg)", f1, f1, true, "k_f f_req", s.resonance_factor * f.bandwidth,
-                           "Hz",
+        Reason r = derived("first_mode", "f_1(k_leg)", f1, f1, true, "k_f f_req",
+                           s.resonance_factor * f.bandwidth, "Hz",
                            "k_leg = " + formatFigure(with.struts.stiffness, "N/m") + " (struts.stiffness " +
                                formatFigure(k, "N/m") + " in series with two joints); f_1(k_A) = " +
                                (f.lowest_mode ? formatFigure(*f.lowest_mode, "Hz") : std::string("—")));
@@ -221,7 +227,8 @@ void jointReasons(const Entry& e, const Design& design, const DesignFigures& f, 
         v.reasons.push_back(
             check(e, "backlash", "backlash", false, "ε s_req", s.resolution_fraction * f.stroke, "m"));
     if (const Quantity* bending = e.quantity("angular_stiffness_bending"))
-        v.info.push_back("bending stiffness " + formatFigure(bending->low(), "N·m/rad") + " (reported, not modelled)");
+        v.info.push_back("bending stiffness " + formatFigure(bending->low(), "N·m/rad") +
+                         " (reported, not modelled)");
 }
 
 void sensorReasons(const Entry& e, const DesignFigures& f, const VerdictSettings& s, Verdict& v) {
@@ -243,7 +250,8 @@ void sensorReasons(const Entry& e, const DesignFigures& f, const VerdictSettings
         range_name = "ω_req";
     }
     v.reasons.push_back(check(e, "range", "range", true, range_name, range_req, unit));
-    // σ: noise_rms, or noise_density √B with B = min(bandwidth, f_req); effective resolution max(resolution, σ).
+    // σ: noise_rms, or noise_density √B with B = min(bandwidth, f_req); effective resolution max(resolution,
+    // σ).
     const Quantity* bw = e.quantity("bandwidth");
     const double B = bw ? std::min(bw->low(), f.bandwidth) : f.bandwidth;
     std::optional<double> worst, best;
@@ -261,8 +269,8 @@ void sensorReasons(const Entry& e, const DesignFigures& f, const VerdictSettings
     else if (const Quantity* density = e.quantity("noise_density"))
         take(density->low() * std::sqrt(B), density->high() * std::sqrt(B),
              "noise_density × √B, B = " + formatFigure(B, "Hz"));
-    Reason noise = derived("resolution", used.empty() ? "resolution or noise" : "max(" + used + ")", worst, best,
-                           false, "ε " + range_name, s.resolution_fraction * noise_ref, unit,
+    Reason noise = derived("resolution", used.empty() ? "resolution or noise" : "max(" + used + ")", worst,
+                           best, false, "ε " + range_name, s.resolution_fraction * noise_ref, unit,
                            "ε = " + number(s.resolution_fraction));
     noise.source = sourceText(e, resolution ? resolution : e.quantity("noise_density"));
     v.reasons.push_back(noise);
@@ -272,7 +280,8 @@ void sensorReasons(const Entry& e, const DesignFigures& f, const VerdictSettings
 }
 
 //! The stroke margin s_eff − s_req of the design's chosen actuator [m], or nullopt.
-std::optional<double> chosenStrokeMargin(const Design& design, const DesignFigures& f, const Catalogue& catalogue) {
+std::optional<double> chosenStrokeMargin(const Design& design, const DesignFigures& f,
+                                         const Catalogue& catalogue) {
     const auto chosen = design.components.find("actuators");
     if (chosen == design.components.end())
         return std::nullopt;
@@ -288,11 +297,13 @@ void materialReasons(const Entry& e, const Design& design, const DesignFigures& 
     if (const Quantity* rho = e.quantity("density")) {
         const auto disc = dynamics::discBody(R, t, rho->high());
         v.info.push_back("top plate (R " + formatFigure(R, "m") + ", t " + formatFigure(t, "m") + "): mass " +
-                         number(disc.mass) + " kg, I_xx = I_yy " + number(disc.inertia(0, 0)) + " kg·m², I_zz " +
-                         number(disc.inertia(2, 2)) + " kg·m² (joins the moving body when chosen)");
+                         number(disc.mass) + " kg, I_xx = I_yy " + number(disc.inertia(0, 0)) +
+                         " kg·m², I_zz " + number(disc.inertia(2, 2)) +
+                         " kg·m² (joins the moving body when chosen)");
     }
     if (!e.isotropic) {
-        v.reasons.push_back(notApplicable("bending_frequency", "anisotropic: the isotropic plate formula does not apply"));
+        v.reasons.push_back(
+            notApplicable("bending_frequency", "anisotropic: the isotropic plate formula does not apply"));
         v.reasons.push_back(notApplicable("thermal_expansion", "anisotropic"));
         return;
     }
@@ -300,8 +311,10 @@ void materialReasons(const Entry& e, const Design& design, const DesignFigures& 
     const Quantity* rho = e.quantity("density");
     const Quantity* nu = e.quantity("poissons_ratio");
     std::optional<double> worst, best;
-    std::string note = "edge " + std::string(enumName(s.plate_edge)) + " (Harris, Shock and Vibration Handbook, via "
-                       "Engineers Edge), k_f = " + number(s.resonance_factor);
+    std::string note = "edge " + std::string(enumName(s.plate_edge)) +
+                       " (Harris, Shock and Vibration Handbook, via "
+                       "Engineers Edge), k_f = " +
+                       number(s.resonance_factor);
     if (E && rho) {
         const double nu_lo = nu ? nu->low() : 0.0, nu_hi = nu ? nu->high() : 0.0;
         if (!nu)
@@ -318,21 +331,23 @@ void materialReasons(const Entry& e, const Design& design, const DesignFigures& 
     if (const Quantity* cte = e.quantity("cte")) {
         const double alpha = std::max(std::abs(cte->low()), std::abs(cte->high()));
         const double alpha_lo = std::min(std::abs(cte->low()), std::abs(cte->high()));
-        const double err = thermalLegLengthError(design, design.homePose(), alpha, alpha, s.temperature_change);
+        const double err =
+            thermalLegLengthError(design, design.homePose(), alpha, alpha, s.temperature_change);
         const double err_lo =
             thermalLegLengthError(design, design.homePose(), alpha_lo, alpha_lo, s.temperature_change);
         const auto margin = chosenStrokeMargin(design, f, catalogue);
-        Reason r = derived("thermal_expansion", "max |δℓ_i| over ΔT", err, err_lo, false, "s_eff − s_req",
-                           margin.value_or(0.0), "m",
-                           "ΔT = " + number(s.temperature_change) + " K, both plates of this material" +
-                               (margin ? std::string() : std::string("; no actuator chosen: no stroke margin to compare")));
+        Reason r = derived(
+            "thermal_expansion", "max |δℓ_i| over ΔT", err, err_lo, false, "s_eff − s_req",
+            margin.value_or(0.0), "m",
+            "ΔT = " + number(s.temperature_change) + " K, both plates of this material" +
+                (margin ? std::string() : std::string("; no actuator chosen: no stroke margin to compare")));
         if (!margin)
             r.level = Level::Unknown;
         r.source = sourceText(e, cte);
         v.reasons.push_back(r);
     } else {
-        v.reasons.push_back(derived("thermal_expansion", "cte", std::nullopt, std::nullopt, false, "s_eff − s_req",
-                                    0.0, "m"));
+        v.reasons.push_back(derived("thermal_expansion", "cte", std::nullopt, std::nullopt, false,
+                                    "s_eff − s_req", 0.0, "m"));
     }
 }
 
@@ -368,7 +383,8 @@ DesignFigures designFigures(const Design& design) {
         for (int k = 0; k < 6; ++k)
             p[k] += ((corner >> k) & 1 ? 0.5 : -0.5) * (k < 3 ? q.linear_travel_pp : q.angular_travel_pp);
         inverseKinematics(design, p, legs);
-        f.joint_angle = std::max({f.joint_angle, legs.base_joint_angles.maxCoeff(), legs.platform_joint_angles.maxCoeff()});
+        f.joint_angle = std::max(
+            {f.joint_angle, legs.base_joint_angles.maxCoeff(), legs.platform_joint_angles.maxCoeff()});
     }
     f.plate_radius = plateRadius(design.plates.platform, design.platform_joints);
     f.plate_thickness = design.plates.platform.thickness;
@@ -387,8 +403,9 @@ Verdict judgeEntry(const Entry& entry, const Design& design, const DesignFigures
             Design with = design;
             with.struts.stiffness = k->low();
             if (const auto f1 = lowestNaturalFrequency(with))
-                v.info.push_back("lowest natural frequency with struts.stiffness " + formatFigure(k->low(), "N/m") +
-                                 ": " + formatFigure(*f1, "Hz") + " (k_f f_req " +
+                v.info.push_back("lowest natural frequency with struts.stiffness " +
+                                 formatFigure(k->low(), "N/m") + ": " + formatFigure(*f1, "Hz") +
+                                 " (k_f f_req " +
                                  formatFigure(settings.resonance_factor * figures.bandwidth, "Hz") + ")");
         }
         break;
@@ -428,10 +445,11 @@ std::string formatFigure(double x, const std::string& unit) {
         double below; // use this scale when |x| < below [SI]
     };
     static const Scale kScales[] = {
-        {"m", 1e9, "nm", 1e-6},      {"m", 1e6, "µm", 1e-3},       {"m", 1e3, "mm", 1.0},
-        {"N/m", 1e-6, "N/µm", 1e300}, {"rad", 1e6, "µrad", 1e-3},  {"rad", 180 / kPi, "deg", 1e300},
-        {"Hz", 1.0, "Hz", 1e4},      {"Hz", 1e-3, "kHz", 1e300},  {"m/s", 1e3, "mm/s", 1.0},
-        {"rad/s", 180 / kPi, "deg/s", 1e300},
+        {"m", 1e9, "nm", 1e-6},     {"m", 1e6, "µm", 1e-3},
+        {"m", 1e3, "mm", 1.0},      {"N/m", 1e-6, "N/µm", 1e300},
+        {"rad", 1e6, "µrad", 1e-3}, {"rad", 180 / kPi, "deg", 1e300},
+        {"Hz", 1.0, "Hz", 1e4},     {"Hz", 1e-3, "kHz", 1e300},
+        {"m/s", 1e3, "mm/s", 1.0},  {"rad/s", 180 / kPi, "deg/s", 1e300},
     };
     for (const Scale& s : kScales)
         if (unit == s.si && std::abs(x) < s.below)
@@ -451,7 +469,8 @@ std::string formatReason(const Reason& r) {
                formatFigure(std::max(*r.worst, *r.best), r.unit);
     else
         out += formatFigure(*r.worst, r.unit);
-    out += std::string(r.at_least ? " ≥ " : " ≤ ") + r.requirement_name + " " + formatFigure(r.requirement, r.unit);
+    out += std::string(r.at_least ? " ≥ " : " ≤ ") + r.requirement_name + " " +
+           formatFigure(r.requirement, r.unit);
     out += ": " + std::string(enumName(r.level));
     if (!r.note.empty())
         out += "; " + r.note;

@@ -21,7 +21,8 @@ RigidBody combine(const RigidBody& a, const RigidBody& b) {
     c.center_of_mass = (a.mass * a.center_of_mass + b.mass * b.center_of_mass) / c.mass;
     auto moved = [&](const RigidBody& body) {
         const Vector3 d = body.center_of_mass - c.center_of_mass;
-        return Matrix3(body.inertia + body.mass * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose()));
+        return Matrix3(body.inertia +
+                       body.mass * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose()));
     };
     c.inertia = moved(a) + moved(b);
     return c;

@@ -326,7 +326,8 @@ void readComponents(Reader& r, const Json* node, Components& out) {
             r.problem(path + ".catalogue", "expected a string, got " + typeName(*from));
             continue;
         }
-        out[std::string(kind)] = ComponentChoice{id->get<std::string>(), from ? from->get<std::string>() : ""};
+        out[std::string(kind)] =
+            ComponentChoice{id->get<std::string>(), from ? from->get<std::string>() : ""};
     }
 }
 

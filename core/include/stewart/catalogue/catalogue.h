@@ -11,6 +11,7 @@
 #include "stewart/support/enum_names.h"
 #include "stewart/support/problems.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -48,10 +49,11 @@ struct Quantity {
     std::optional<double> min;   //!< `min` [SI]
     std::optional<double> max;   //!< `max` [SI]
     Dimension dimension = Dimension::Dimensionless;
-    std::string unit;                //!< as written in the file
-    std::string note;                //!< conditions, conversions
-    std::vector<SourceRef> sources;  //!< its own sources; empty = the entry's
-    //! The smallest value the figure allows: min, else value, else max (a one-sided figure at its bound) [SI].
+    std::string unit;               //!< as written in the file
+    std::string note;               //!< conditions, conversions
+    std::vector<SourceRef> sources; //!< its own sources; empty = the entry's
+    //! The smallest value the figure allows: min, else value, else max (a one-sided figure at its bound)
+    //! [SI].
     [[nodiscard]] double low() const { return min ? *min : value ? *value : *max; }
     //! The largest value the figure allows: max, else value, else min [SI].
     [[nodiscard]] double high() const { return max ? *max : value ? *value : *min; }
@@ -115,8 +117,8 @@ void addCatalogueFolder(Catalogue& catalogue, const std::filesystem::path& folde
 //! else the source tree's resources/catalogue (build tree); empty when neither exists.
 std::filesystem::path shippedCatalogueFolder();
 
-//! The user's folder: $XDG_DATA_HOME/stewart-designer/catalogue, else ~/.local/share/stewart-designer/catalogue
-//! (empty when neither variable is set).
+//! The user's folder: $XDG_DATA_HOME/stewart-designer/catalogue, else
+//! ~/.local/share/stewart-designer/catalogue (empty when neither variable is set).
 std::filesystem::path userCatalogueFolder();
 
 //! The shipped catalogue, then the user's folder, then each of `extra` (`--catalogue DIR`) in order.

@@ -3,8 +3,8 @@
 //! `Design::components` (docs/catalogue.md "Writing the choice"). For a class with ranges, the conservative
 //! end of each figure is written.
 //!   actuators: struts.stiffness = stiffness (low end; in series with two of the chosen joint's
-//!              axial_stiffness when one is chosen), struts.force_max = the force figure the verdict uses (low
-//!              end; a piezo stepper's at 50 %), struts.actuator_bandwidth = bandwidth (low end),
+//!              axial_stiffness when one is chosen), struts.force_max = the force figure the verdict uses
+//!              (low end; a piezo stepper's at 50 %), struts.actuator_bandwidth = bandwidth (low end),
 //!              struts.upper.mass = moving_mass (high end). struts.damping is kept (no source gives it).
 //!   joints:    limits.joint_angle_max = angle_max (low end); struts.stiffness in series as above when an
 //!              actuator is chosen.

@@ -2,15 +2,16 @@
 //! Plate checks of a material (docs/catalogue.md "Plates"): the first bending frequency of a thin, uniform,
 //! isotropic circular plate and the leg-length error of a temperature change.
 //!
-//! Bending, after Harris, *Shock and Vibration Handbook*, as tabulated by Engineers Edge ("Thin Flat Plates of
-//! Uniform Thickness Natural Frequency Equations"):
+//! Bending, after Harris, *Shock and Vibration Handbook*, as tabulated by Engineers Edge ("Thin Flat Plates
+//! of Uniform Thickness Natural Frequency Equations"):
 //!     ω_1 = B √( E t² / (ρ a⁴ (1 − ν²)) ),  f_1 = ω_1 / 2π,  a = 2R the plate's diameter,
 //! B = 6.09 (free edge), 5.90 (simply supported edge), 11.84 (clamped edge), 4.35 (clamped at the centre);
 //! ±3 % figures (the free and simply supported B depend on ν). The same law as Irvine's
 //! f = λ²/(2π R²) √(D/(ρ t)), D = E t³/(12 (1 − ν²)), with λ² = B √12 / 4.
 //!
 //! Thermal expansion: a plate whose temperature changes by ΔT scales its joint positions by (1 + α ΔT), so to
-//! first order the legs change by δℓ_i = n_i · (α_p ΔT R a_i − α_b ΔT b_i) (leg vector L_i = R a_i + t − b_i).
+//! first order the legs change by δℓ_i = n_i · (α_p ΔT R a_i − α_b ΔT b_i) (leg vector L_i = R a_i + t −
+//! b_i).
 #include "stewart/model/design.h"
 #include "stewart/support/enum_names.h"
 
@@ -34,8 +35,8 @@ double bendingCoefficient(PlateEdge edge);
 double plateBendingFrequency(double radius, double thickness, double youngs_modulus, double density,
                              double poissons_ratio, PlateEdge edge);
 
-//! max_i |δℓ_i| for expansion coefficients α_p (platform) and α_b (base) [1/K] and a temperature change ΔT [K]
-//! at `pose` [m].
+//! max_i |δℓ_i| for expansion coefficients α_p (platform) and α_b (base) [1/K] and a temperature change ΔT
+//! [K] at `pose` [m].
 double thermalLegLengthError(const Design& design, const Pose& pose, double platform_cte, double base_cte,
                              double temperature_change);
 

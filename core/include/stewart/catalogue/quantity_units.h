@@ -9,30 +9,30 @@ namespace stewart::catalogue {
 
 //! What a figure measures; fixes the SI unit it is stored in.
 enum class Dimension {
-    Length,                  //!< m
-    Angle,                   //!< rad
-    Force,                   //!< N
-    Torque,                  //!< N·m
-    Stiffness,               //!< N/m
-    AngularStiffness,        //!< N·m/rad
-    Frequency,               //!< Hz
-    Speed,                   //!< m/s
-    AngularRate,             //!< rad/s
-    Acceleration,            //!< m/s²
-    Mass,                    //!< kg
-    Density,                 //!< kg/m³
-    Pressure,                //!< Pa
-    ThermalExpansion,        //!< 1/K
-    Strain,                  //!< 1
-    Voltage,                 //!< V
-    Capacitance,             //!< F
-    Flow,                    //!< m³/s
-    LengthNoiseDensity,      //!< m/√Hz
-    AngleNoiseDensity,       //!< rad/√Hz
-    RateNoiseDensity,        //!< rad/s/√Hz
+    Length,                   //!< m
+    Angle,                    //!< rad
+    Force,                    //!< N
+    Torque,                   //!< N·m
+    Stiffness,                //!< N/m
+    AngularStiffness,         //!< N·m/rad
+    Frequency,                //!< Hz
+    Speed,                    //!< m/s
+    AngularRate,              //!< rad/s
+    Acceleration,             //!< m/s²
+    Mass,                     //!< kg
+    Density,                  //!< kg/m³
+    Pressure,                 //!< Pa
+    ThermalExpansion,         //!< 1/K
+    Strain,                   //!< 1
+    Voltage,                  //!< V
+    Capacitance,              //!< F
+    Flow,                     //!< m³/s
+    LengthNoiseDensity,       //!< m/√Hz
+    AngleNoiseDensity,        //!< rad/√Hz
+    RateNoiseDensity,         //!< rad/s/√Hz
     AccelerationNoiseDensity, //!< m/s²/√Hz
-    Sensitivity,             //!< V/(m/s²)
-    Dimensionless,           //!< 1
+    Sensitivity,              //!< V/(m/s²)
+    Dimensionless,            //!< 1
 };
 
 //! A unit: its dimension and the factor that turns a value in it into SI.

@@ -1,15 +1,16 @@
 #pragma once
 //! Verdicts: every catalogue entry judged against the current design and its requirements
-//! (docs/catalogue.md "Verdicts"). Each reason compares one figure of the entry with one figure of the design,
-//! both with units, and says pass, possible ("depends on the product": only the best end of a range passes),
-//! fail, unknown (the entry lacks the figure) or not applicable. An entry's verdict is its worst reason.
+//! (docs/catalogue.md "Verdicts"). Each reason compares one figure of the entry with one figure of the
+//! design, both with units, and says pass, possible ("depends on the product": only the best end of a range
+//! passes), fail, unknown (the entry lacks the figure) or not applicable. An entry's verdict is its worst
+//! reason.
 //!
 //! What the design supplies (`DesignFigures`, at the home pose): F_box and F_ball, the peak actuator force of
 //! the net-force requirement through J⁻ᵀ (statics/sizing.h); s_req, the largest leg-length change over the 64
 //! corners of the travel box; v_req, the peak leg speed of sinusoidal travel at the bandwidth (sizing's
-//! leg_speed_peak); f_req = requirements.bandwidth; θ_req, the largest joint angle (base or platform) over the
-//! travel box's corners (kinematics/inverse.h, as limits.joint_angle_max is checked); a_req = ½ Δx_pp (2πf)²
-//! and ω_req = π f Δφ_pp, the peak acceleration and angular rate of that travel.
+//! leg_speed_peak); f_req = requirements.bandwidth; θ_req, the largest joint angle (base or platform) over
+//! the travel box's corners (kinematics/inverse.h, as limits.joint_angle_max is checked); a_req = ½ Δx_pp
+//! (2πf)² and ω_req = π f Δφ_pp, the peak acceleration and angular rate of that travel.
 #include "stewart/catalogue/catalogue.h"
 #include "stewart/catalogue/plate.h"
 #include "stewart/model/design.h"
@@ -33,27 +34,28 @@ constexpr std::span<const EnumName<Level>> enumNames(Level) {
 
 //! Margins and assumptions not taken from a source; printed with every verdict that uses them.
 struct VerdictSettings {
-    double stroke_margin = 0.2;         //!< m_s: the stroke must be (1 + m_s) s_req [unitless]
-    double angle_margin = 0.1;          //!< m_θ: the joint's angle must be (1 + m_θ) θ_req [unitless]
-    double resolution_fraction = 1e-3;  //!< ε: resolution, noise and backlash at most ε × the travel [unitless]
-    double resonance_factor = 3.0;      //!< k_f: resonances at least k_f × f_req (Moog's rule of three) [unitless]
-    double temperature_change = 1.0;    //!< ΔT for the plates' thermal expansion [K]
+    double stroke_margin = 0.2; //!< m_s: the stroke must be (1 + m_s) s_req [unitless]
+    double angle_margin = 0.1;  //!< m_θ: the joint's angle must be (1 + m_θ) θ_req [unitless]
+    double resolution_fraction =
+        1e-3;                      //!< ε: resolution, noise and backlash at most ε × the travel [unitless]
+    double resonance_factor = 3.0; //!< k_f: resonances at least k_f × f_req (Moog's rule of three) [unitless]
+    double temperature_change = 1.0;        //!< ΔT for the plates' thermal expansion [K]
     PlateEdge plate_edge = PlateEdge::Free; //!< the bending formula's edge condition
 };
 
 //! The design's side of every comparison (see the header comment).
 struct DesignFigures {
-    std::optional<double> force_box;  //!< F_box [N]; nullopt at a singular home pose
-    std::optional<double> force_ball; //!< F_ball [N]
-    double stroke = 0.0;              //!< s_req [m]
-    double speed = 0.0;               //!< v_req [m/s]
-    double bandwidth = 0.0;           //!< f_req [Hz]
-    double joint_angle = 0.0;         //!< θ_req [rad]
-    double angular_travel = 0.0;      //!< Δφ_pp [rad]
-    double acceleration = 0.0;        //!< a_req [m/s²]
-    double angular_rate = 0.0;        //!< ω_req [rad/s]
-    double plate_radius = 0.0;        //!< R of the top plate (plateRadius) [m]
-    double plate_thickness = 0.0;     //!< t of the top plate [m]
+    std::optional<double> force_box;   //!< F_box [N]; nullopt at a singular home pose
+    std::optional<double> force_ball;  //!< F_ball [N]
+    double stroke = 0.0;               //!< s_req [m]
+    double speed = 0.0;                //!< v_req [m/s]
+    double bandwidth = 0.0;            //!< f_req [Hz]
+    double joint_angle = 0.0;          //!< θ_req [rad]
+    double angular_travel = 0.0;       //!< Δφ_pp [rad]
+    double acceleration = 0.0;         //!< a_req [m/s²]
+    double angular_rate = 0.0;         //!< ω_req [rad/s]
+    double plate_radius = 0.0;         //!< R of the top plate (plateRadius) [m]
+    double plate_thickness = 0.0;      //!< t of the top plate [m]
     std::optional<double> lowest_mode; //!< lowest open-loop natural frequency with the design's struts [Hz]
 };
 
@@ -66,11 +68,11 @@ std::optional<double> lowestNaturalFrequency(const Design& design);
 
 //! One comparison.
 struct Reason {
-    std::string check;       //!< what is checked: `force_box`, `stroke`, `bending_frequency`, ...
-    std::string figure;      //!< the entry's key it uses (`force_blocked`), or a derived figure's name
-    std::optional<double> worst; //!< the entry's figure at its conservative end [SI]; nullopt = unknown
-    std::optional<double> best;  //!< at its favourable end (= worst for one figure) [SI]
-    bool at_least = true;    //!< true: the figure must be ≥ the requirement; false: ≤
+    std::string check;            //!< what is checked: `force_box`, `stroke`, `bending_frequency`, ...
+    std::string figure;           //!< the entry's key it uses (`force_blocked`), or a derived figure's name
+    std::optional<double> worst;  //!< the entry's figure at its conservative end [SI]; nullopt = unknown
+    std::optional<double> best;   //!< at its favourable end (= worst for one figure) [SI]
+    bool at_least = true;         //!< true: the figure must be ≥ the requirement; false: ≤
     std::string requirement_name; //!< `F_box`, `(1 + m_s) s_req`, ...
     double requirement = 0.0;     //!< [SI]
     std::string unit;             //!< the SI unit of both numbers

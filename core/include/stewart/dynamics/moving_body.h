@@ -32,8 +32,9 @@ RigidBody payloadBody(const Payload& payload);
 //! The top plate P as a disc (plateRadius of the platform joints), or nullopt when its density is absent.
 std::optional<RigidBody> platformPlateBody(const Design& design);
 
-//! Everything that moves with P: the payload, and the top plate when its density is set. With no density it is
-//! exactly payloadBody(design.payload), so the dynamics of a design without a plate material are unchanged.
+//! Everything that moves with P: the payload, and the top plate when its density is set. With no density it
+//! is exactly payloadBody(design.payload), so the dynamics of a design without a plate material are
+//! unchanged.
 RigidBody movingBody(const Design& design);
 
 } // namespace stewart::dynamics

@@ -2,10 +2,10 @@
 //! The "Components" dock (issue 13, docs/catalogue.md): every catalogue entry — actuators, sensors, joints,
 //! plate materials — with its verdict on the current design and the reasons, each a number against a number
 //! with units, from the core's catalogue layer (verdicts.h). One table per kind, rows coloured by verdict,
-//! "Hide entries that fail", and Choose (the button or a double-click), which writes the entry into the design
-//! through the core's applyChoice as one undo step (the Dynamics dock's results then go stale; its struts
-//! change). The verdicts are recomputed when the design changes (a few milliseconds for the whole catalogue,
-//! tests/benchmarks bench_catalogue), so on the GUI thread.
+//! "Hide entries that fail", and Choose (the button or a double-click), which writes the entry into the
+//! design through the core's applyChoice as one undo step (the Dynamics dock's results then go stale; its
+//! struts change). The verdicts are recomputed when the design changes (a few milliseconds for the whole
+//! catalogue, tests/benchmarks bench_catalogue), so on the GUI thread.
 
 #include "stewart/catalogue/catalogue.h"
 #include "stewart/catalogue/verdicts.h"
