@@ -151,7 +151,8 @@ void TestCatalogue::unitsConvertToSi() {
     const Entry* al = c.find(Kind::Materials, "aluminium-6061-t6");
     QVERIFY(al);
     QCOMPARE(al->quantity("density")->low(), 2700.0);
-    QCOMPARE(al->quantity("youngs_modulus")->low(), 68.9e9);
+    QCOMPARE(al->quantity("youngs_modulus")->low(), 68e9); // a range: 68 GPa (secondary) to 68.9 GPa (AA)
+    QCOMPARE(al->quantity("youngs_modulus")->high(), 68.9e9);
     QVERIFY(std::abs(al->quantity("cte")->low() - 23.6e-6) < 1e-18);
     QVERIFY(findUnit("μm") && findUnit("µm") && findUnit("um"));
     QVERIFY(!findUnit("furlong"));

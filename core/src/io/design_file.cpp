@@ -302,6 +302,13 @@ std::string tooLarge(std::optional<std::uintmax_t> bytes) {
            " bytes, 4 MiB)";
 }
 
+Json componentJson(const ComponentChoice& choice) {
+    Json j = Json::object();
+    j["id"] = choice.id;
+    j["catalogue"] = choice.catalogue;
+    return j;
+}
+
 //! `components` (docs/catalogue.md): an object whose known kinds are {"id": string, "catalogue": string}.
 void readComponents(Reader& r, const Json* node, Components& out) {
     if (!node)
@@ -580,8 +587,7 @@ Json designToJson(const DesignFile& file) {
         if (chosen == d.components.end())
             components.erase(std::string(kind));
         else
-            components[std::string(kind)] =
-                Json{{"id", chosen->second.id}, {"catalogue", chosen->second.catalogue}};
+            components[std::string(kind)] = componentJson(chosen->second);
     }
     if (components.empty())
         root.erase("components");

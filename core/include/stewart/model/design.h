@@ -133,8 +133,8 @@ struct Controller {
 struct Plate {
     double thickness = 0.015; //!< t, plate thickness [m]
     double rim = 0.02;        //!< radial distance from the outermost joint centre to the plate's edge [m]
-    //! ρ, density of the plate's material [kg/m³] (written by choosing a material, docs/catalogue.md); absent =
-    //! the plate's mass is not modelled. Only the platform plate's is used (it joins the moving body).
+    //! ρ, density of the plate's material [kg/m³] (written by choosing a material, docs/catalogue.md); absent
+    //! = the plate's mass is not modelled. Only the platform plate's is used (it joins the moving body).
     std::optional<double> density;
 };
 
@@ -184,6 +184,7 @@ struct Design {
     Sensors sensors;
     Controller control;
     Plates plates;
+    Components components; //!< the catalogue entries chosen (a record; design file `components`)
 
     //! The home pose (0, 0, h, 0, 0, 0).
     [[nodiscard]] Pose homePose() const { return Pose{0, 0, home_height, 0, 0, 0}; }
