@@ -153,7 +153,8 @@ void TestCatalogue::unitsConvertToSi() {
     QCOMPARE(al->quantity("density")->low(), 2700.0);
     QCOMPARE(al->quantity("youngs_modulus")->low(), 68e9); // a range: 68 GPa (secondary) to 68.9 GPa (AA)
     QCOMPARE(al->quantity("youngs_modulus")->high(), 68.9e9);
-    QVERIFY(std::abs(al->quantity("cte")->low() - 23.6e-6) < 1e-18);
+    QVERIFY(std::abs(al->quantity("cte")->high() - 23.6e-6) < 1e-18);
+    QVERIFY(std::abs(al->quantity("cte")->low() - 23.2e-6) < 1e-18);
     QVERIFY(findUnit("μm") && findUnit("µm") && findUnit("um"));
     QVERIFY(!findUnit("furlong"));
     QCOMPARE(findUnit("g")->to_si, 1e-3);
