@@ -41,7 +41,8 @@ private slots:
     void kindFilters() {
         const CliRun r = runCli({"choose", shippedDesign(), "--kind", "joints", "--json"});
         QCOMPARE(r.exit_code, 0);
-        for (const auto& e : r.json()["entries"])
+        const auto j = r.json(); // kept: a loop over r.json()["entries"] would read a destroyed temporary
+        for (const auto& e : j["entries"])
             QCOMPARE(e["kind"].get<std::string>(), std::string("joints"));
         const CliRun bad = runCli({"choose", shippedDesign(), "--kind", "wheels"});
         QCOMPARE(bad.exit_code, 3);
@@ -79,7 +80,8 @@ private slots:
         QCOMPARE(r.exit_code, 0);
         QVERIFY2(r.err.contains("entry \"mine\": angle_max: unit: required"), qPrintable(r.err));
         bool found = false;
-        for (const auto& e : r.json()["entries"])
+        const auto j = r.json();
+        for (const auto& e : j["entries"])
             found = found || e["id"] == "ok";
         QVERIFY(found);
     }

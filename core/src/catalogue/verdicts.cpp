@@ -165,7 +165,7 @@ void actuatorReasons(const Entry& e, const DesignFigures& f, const VerdictSettin
         const Quantity& s0 = *e.quantity("stroke");
         const double worst = *f.force_box / fb.low() + f.stroke / s0.low();
         const double best = *f.force_box / fb.high() + f.stroke / s0.high();
-        v.reasons.push_back(derived("force_stroke_line", "F_box/F_b + s_req/s_eff", worst, best, false, "1",
+        v.reasons.push_back(derived("force_stroke_line", "F_box/F_b + s_req/s_eff", worst, best, false, "",
                                     1.0, "1", "the piezo's force-displacement line (piezotechnics-spring)"));
     }
     const std::string resolution_key =
@@ -454,7 +454,7 @@ std::string formatFigure(double x, const std::string& unit) {
     for (const Scale& s : kScales)
         if (unit == s.si && std::abs(x) < s.below)
             return number(x * s.factor) + " " + s.shown;
-    return number(x) + " " + unit;
+    return unit == "1" || unit.empty() ? number(x) : number(x) + " " + unit;
 }
 
 std::string formatReason(const Reason& r) {
@@ -469,7 +469,8 @@ std::string formatReason(const Reason& r) {
                formatFigure(std::max(*r.worst, *r.best), r.unit);
     else
         out += formatFigure(*r.worst, r.unit);
-    out += std::string(r.at_least ? " ≥ " : " ≤ ") + r.requirement_name + " " +
+    out += std::string(r.at_least ? " ≥ " : " ≤ ") +
+           (r.requirement_name.empty() ? std::string() : r.requirement_name + " ") +
            formatFigure(r.requirement, r.unit);
     out += ": " + std::string(enumName(r.level));
     if (!r.note.empty())
