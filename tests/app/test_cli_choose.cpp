@@ -29,7 +29,8 @@ private slots:
         for (const auto& e : j["entries"]) {
             QVERIFY(!e["reasons"].empty());
             const std::string verdict = e["verdict"];
-            QVERIFY(verdict == "pass" || verdict == "possible" || verdict == "unknown" || verdict == "fail");
+            QVERIFY(verdict == "pass" || verdict == "possible" || verdict == "unknown" || verdict == "fail" ||
+                    verdict == "not_applicable");
             for (const auto& reason : e["reasons"])
                 QVERIFY(reason["text"].is_string() && !reason["unit"].is_null());
         }

@@ -508,6 +508,10 @@ void TestCatalogue::shippedVerdictsAreFinite() {
                          text.c_str());
         }
     }
+    // A laminate: no isotropic-plate check applies, so the entry is not_applicable, not pass.
+    for (const Verdict& v : verdicts)
+        if (v.entry->id == "cfrp-unidirectional")
+            QCOMPARE(v.level, Level::NotApplicable);
     // The study's 500 Hz rules out the DC–100 Hz accelerometer (docs/catalogue.md).
     for (const Verdict& v : verdicts)
         if (v.entry->id == "geosig-ac73")

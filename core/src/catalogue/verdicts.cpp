@@ -419,9 +419,12 @@ Verdict judgeEntry(const Entry& entry, const Design& design, const DesignFigures
         materialReasons(entry, design, figures, catalogue, settings, v);
         break;
     }
-    Level worst = Level::Pass;
+    // The worst applicable reason; an entry none of whose checks applies (a laminate plate) is
+    // not_applicable.
+    Level worst = Level::NotApplicable;
     for (const Reason& r : v.reasons)
-        if (r.level != Level::NotApplicable && static_cast<int>(r.level) > static_cast<int>(worst))
+        if (r.level != Level::NotApplicable &&
+            (worst == Level::NotApplicable || static_cast<int>(r.level) > static_cast<int>(worst)))
             worst = r.level;
     v.level = worst;
     return v;
