@@ -20,6 +20,7 @@ add_library(stewart_cli STATIC
   cmd_optimize.cpp
   cmd_report.cpp
   cmd_export.cpp
+  cmd_choose.cpp
   dynamics_output.cpp
 )
 add_library(Stewart::cli ALIAS stewart_cli)

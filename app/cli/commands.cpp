@@ -22,13 +22,13 @@ Command tuneCommand();      // cmd_tune.cpp
 Command optimizeCommand();  // cmd_optimize.cpp
 Command reportCommand();    // cmd_report.cpp
 Command exportCommand();    // cmd_export.cpp
+Command chooseCommand();    // cmd_choose.cpp
 
 const std::vector<Command>& allCommands() {
     static const std::vector<Command> all{
-        analyzeCommand(), sizeCommand(),     mapCommand(),   workspaceCommand(), dexterityCommand(),
-        fkCommand(),      simulateCommand(), modesCommand(), responseCommand(),  tuneCommand(),
-        optimizeCommand(), reportCommand(),
-        exportCommand(),
+        analyzeCommand(),  sizeCommand(),     mapCommand(),    workspaceCommand(), dexterityCommand(),
+        fkCommand(),       simulateCommand(), modesCommand(),  responseCommand(),  tuneCommand(),
+        optimizeCommand(), reportCommand(),   exportCommand(), chooseCommand(),
     };
     return all;
 }

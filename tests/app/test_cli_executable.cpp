@@ -37,6 +37,7 @@ QList<QStringList> runs() {
          "--sections", "design,merit", "--threads", "1"},
         {"export", design, "--sheet", "base", "--svg", QDir::tempPath() + "/test_cli_executable_sheet.svg",
          "--force"},
+        {"choose", design, "--kind", "materials", "--json"},
     };
 }
 

@@ -51,3 +51,6 @@ stewart_add_fuzzer(fuzz_cli_options LIBS Stewart::cli)
 stewart_add_fuzzer(fuzz_arguments LIBS Stewart::cli)
 # The reference-trajectory CSV parser (control/reference.h): any bytes, read as simulate's file:PATH.csv.
 stewart_add_fuzzer(fuzz_reference_csv LIBS Stewart::core SEEDS ${PROJECT_SOURCE_DIR}/tests/data/references)
+# The component catalogue reader (catalogue/catalogue.h): any bytes as a catalogue file; what loads is judged
+# and chosen into the study's design.
+stewart_add_fuzzer(fuzz_catalogue LIBS Stewart::core SEEDS ${PROJECT_SOURCE_DIR}/resources/catalogue)
