@@ -43,3 +43,4 @@ stewart_add_test(NAME test_gui_exports SOURCES test_exports_gui.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen STEWART_RENDER_MODE=unavailable)
 # The Components dock (catalogue verdicts, choosing an entry).
 stewart_add_test(NAME test_gui_components SOURCES test_components_panel.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
