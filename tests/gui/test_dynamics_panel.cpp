@@ -1,6 +1,7 @@
 // The Dynamics dock (widgets/dynamics): a run shows the core's own numbers (the same simulate / linearise /
-// frequencyResponse called directly are the oracle), plots every sample, goes stale on an edit, can be
-// cancelled, and Tune applies the core's tuned gains as one undo step.
+// frequencyResponse called directly are the oracle), plots every sample (a long run's min/max per bucket,
+// exports every sample), goes stale on an edit, can be cancelled, and Tune applies the core's tuned gains as
+// one undo step.
 
 #include "stewart/control/response.h"
 #include "stewart/control/simulation.h"
@@ -9,6 +10,7 @@
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/dynamics_panel.h"
 #include "stewart/widgets/main_window.h"
+#include "stewart/widgets/plot_decimation.h"
 
 #include "scene_view.h" // widgets/render: the scene behind the 3D view
 
@@ -27,6 +29,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace stewart;
 using namespace stewart::widgets;
 
@@ -41,6 +46,15 @@ int pointsOf(QChartView* view, const QString& name) {
             if (auto* line = qobject_cast<QLineSeries*>(series))
                 return static_cast<int>(line->count());
     return -1;
+}
+
+//! Points of the first QLineSeries named `name` in `view` (empty if none).
+QList<QPointF> seriesPoints(QChartView* view, const QString& name) {
+    for (QAbstractSeries* series : view->chart()->series())
+        if (series->name() == name)
+            if (auto* line = qobject_cast<QLineSeries*>(series))
+                return line->points();
+    return {};
 }
 
 bool hasNonFiniteText(const QString& text) {
@@ -299,6 +313,112 @@ private slots:
         QVERIFY(!m_panel->exportPlot(4, dir.filePath(QStringLiteral("modes.png"))).isEmpty());
         QVERIFY(m_panel->exportPlot(0, dir.filePath(QStringLiteral("plot.txt")))
                     .contains(QStringLiteral(".png")));
+    }
+
+    void decimationKeepsEveryBucketsExtremes() {
+        // A known series: a slow sine with single-sample spikes up and down (a force crossing force_max for
+        // one sample), 10 001 points as a 1 s run at 10 kHz gives.
+        const qsizetype n = 10001;
+        QList<QPointF> points;
+        for (qsizetype i = 0; i < n; ++i) {
+            double y = std::sin(2e-3 * static_cast<double>(i));
+            if (i % 997 == 500)
+                y += 5.0;
+            if (i % 1231 == 7)
+                y -= 7.0;
+            points.append(QPointF(1e-1 * static_cast<double>(i), y));
+        }
+        const QList<QPointF> shown = decimateMinMax(points, 2000);
+        QVERIFY(shown.size() <= 2000);
+        QVERIFY(shown.size() > 1000);
+        QCOMPARE(shown.front(), points.front());
+        QCOMPARE(shown.back(), points.back());
+        // A subsequence of the samples, in their order (x increasing).
+        qsizetype at = 0;
+        for (const QPointF& p : shown) {
+            while (at < n && points[at] != p)
+                ++at;
+            QVERIFY2(at < n, "a decimated point is not a sample, or out of order");
+            ++at;
+        }
+        // Every bucket's min and max (the buckets as the header defines them) are kept.
+        const qsizetype buckets = (2000 - 2) / 2, interior = n - 2;
+        for (qsizetype b = 0; b < buckets; ++b) {
+            const qsizetype begin = 1 + b * interior / buckets, end = 1 + (b + 1) * interior / buckets;
+            const auto [low, high] = std::minmax_element(points.begin() + begin, points.begin() + end,
+                                                         [](QPointF a, QPointF c) { return a.y() < c.y(); });
+            QVERIFY2(shown.contains(*low), qPrintable(QStringLiteral("bucket %1 min").arg(b)));
+            QVERIFY2(shown.contains(*high), qPrintable(QStringLiteral("bucket %1 max").arg(b)));
+        }
+        // So every spike stays visible.
+        for (qsizetype i = 0; i < n; ++i)
+            if (i % 997 == 500 || i % 1231 == 7)
+                QVERIFY2(shown.contains(points[i]), qPrintable(QStringLiteral("spike at %1").arg(i)));
+        // A short series is drawn as it is.
+        const QList<QPointF> few = points.mid(0, 2000);
+        QCOMPARE(decimateMinMax(few, 2000), few);
+    }
+
+    void aLongRunIsDrawnDecimatedAndExportsEverySample() {
+        m_panel->durationBox()->setValue(300.0); // ms: 3001 samples at 10 kHz
+        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
+        m_panel->run();
+        QVERIFY(finished.wait(300000));
+        const auto& samples = m_panel->lastRun()->simulation->samples;
+        QVERIFY(static_cast<qsizetype>(samples.size()) > kMaxPlotPoints);
+        for (int leg = 0; leg < 6; ++leg) {
+            const QList<QPointF> drawn =
+                seriesPoints(m_panel->chartView(2), QStringLiteral("leg %1").arg(leg + 1));
+            QVERIFY(!drawn.isEmpty() && drawn.size() <= kMaxPlotPoints);
+            // The peak force of each leg is drawn (the ±force_max check the eye makes).
+            double peak = 0.0, low = 0.0;
+            for (const control::SimulationSample& sample : samples) {
+                peak = std::max(peak, sample.actuator_forces[leg]);
+                low = std::min(low, sample.actuator_forces[leg]);
+            }
+            double drawnPeak = 0.0, drawnLow = 0.0;
+            for (const QPointF& p : drawn) {
+                drawnPeak = std::max(drawnPeak, p.y());
+                drawnLow = std::min(drawnLow, p.y());
+            }
+            QCOMPARE(drawnPeak, peak);
+            QCOMPARE(drawnLow, low);
+        }
+        QVERIFY(pointsOf(m_panel->chartView(0), QStringLiteral("pose")) <= kMaxPlotPoints);
+
+        // The CSV has every sample, each equal to the core's numbers (12 significant digits).
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("forces.csv"));
+        QCOMPARE(m_panel->exportPlot(2, path), QString());
+        QFile csv(path);
+        QVERIFY(csv.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QList<QByteArray> lines = csv.readAll().split('\n');
+        QCOMPARE(static_cast<qsizetype>(lines.size()) - 2, static_cast<qsizetype>(samples.size()));
+        const auto near = [](double a, double b) {
+            return std::abs(a - b) <= 1e-11 * std::max(1.0, std::abs(b));
+        };
+        for (std::size_t r = 0; r < samples.size(); ++r) {
+            const QList<QByteArray> cells = lines[static_cast<qsizetype>(r) + 1].split(',');
+            QCOMPARE(cells.size(), 7);
+            QVERIFY2(near(cells[0].toDouble(), samples[r].time * 1e3),
+                     lines[static_cast<qsizetype>(r) + 1].constData());
+            for (int leg = 0; leg < 6; ++leg)
+                QVERIFY2(near(cells[leg + 1].toDouble(), samples[r].actuator_forces[leg]),
+                         lines[static_cast<qsizetype>(r) + 1].constData());
+        }
+        // The pose plot too: reference, then pose, every sample.
+        const QString posePath = dir.filePath(QStringLiteral("pose.csv"));
+        QCOMPARE(m_panel->exportPlot(0, posePath), QString());
+        QFile poseCsv(posePath);
+        QVERIFY(poseCsv.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QList<QByteArray> poseLines = poseCsv.readAll().split('\n');
+        QCOMPARE(static_cast<qsizetype>(poseLines.size()) - 2, static_cast<qsizetype>(samples.size()));
+        QVERIFY(poseLines[0].contains("reference") &&
+                poseLines[0].indexOf("reference") < poseLines[0].indexOf("pose ("));
+        const int axis = m_panel->lastRun()->simulation->summary.axis;
+        const double start = m_panel->lastRun()->reference.start[axis];
+        const QList<QByteArray> last = poseLines[static_cast<qsizetype>(samples.size())].split(',');
+        QVERIFY(near(last[2].toDouble(), (samples.back().pose[axis] - start) * 1e6));
     }
 
     void refusedRunSaysWhy() {

@@ -3,6 +3,7 @@
 #include "stewart/control/request_limits.h"
 #include "stewart/widgets/design_panel.h"
 #include "stewart/widgets/format.h"
+#include "stewart/widgets/plot_decimation.h"
 
 #include <QChart>
 #include <QChartView>
@@ -339,26 +340,23 @@ QString DynamicsPanel::exportPlot(int index, const QString& path, bool overwrite
                 out << m_modes->item(r, 0)->text() << ',' << m_modes->item(r, 1)->text() << ','
                     << m_modes->item(r, 2)->text() << '\n';
         } else {
-            // The plotted data: the x of the first series, then every named series' y, in the plot's units.
-            QList<QLineSeries*> series;
-            for (QAbstractSeries* s : view->chart()->series())
-                if (auto* line = qobject_cast<QLineSeries*>(s);
-                    line != nullptr && !line->name().isEmpty() && line->count() > 2)
-                    series << line;
+            // The plotted data at full resolution (the chart draws it decimated): the x of the first
+            // series, then every data series' y, in the plot's units.
+            const QList<PlotData>& series = m_plotData[static_cast<std::size_t>(index)];
             const auto axes = view->chart()->axes();
             QString xTitle, yTitle;
             for (QAbstractAxis* axis : axes)
                 (axis->alignment() == Qt::AlignBottom ? xTitle : yTitle) = axis->titleText();
             out << xTitle;
-            for (QLineSeries* line : series)
-                out << ',' << line->name() << " (" << yTitle << ')';
+            for (const PlotData& line : series)
+                out << ',' << line.name << " (" << yTitle << ')';
             out << '\n';
-            const qsizetype rows = series.isEmpty() ? 0 : series.front()->count();
+            const qsizetype rows = series.isEmpty() ? 0 : series.front().points.size();
             out.setRealNumberPrecision(12);
             for (qsizetype r = 0; r < rows; ++r) {
-                out << series.front()->at(r).x();
-                for (QLineSeries* line : series)
-                    out << ',' << (r < line->count() ? line->at(r).y() : 0.0);
+                out << series.front().points[r].x();
+                for (const PlotData& line : series)
+                    out << ',' << (r < line.points.size() ? line.points[r].y() : 0.0);
                 out << '\n';
             }
         }
@@ -703,8 +701,15 @@ void DynamicsPanel::showPlots() {
     resetChart(errors, tr("Leg-length errors ℓ_ref − ℓ") + stale);
     resetChart(forces, tr("Actuator forces") + stale);
     resetChart(bode, tr("Reference → pose, magnitude") + stale);
-    if (!m_last)
-        return;
+    for (QList<PlotData>& series : m_plotData)
+        series.clear();
+    return;
+    // A data series of chart `index`: kept at full resolution for the CSV export, drawn decimated (one
+    // replace, not an append per point: 10 001 samples would block the GUI thread for half a second).
+    const auto plot = [this](int index, QLineSeries* series, QList<QPointF> points) {
+        series->replace(decimateMinMax(points));
+        m_plotData[static_cast<std::size_t>(index)].append(PlotData{series->name(), std::move(points)});
+    };
 
     if (m_last->simulation && !m_last->simulation->samples.empty()) {
         const control::SimulationResult& s = *m_last->simulation;
@@ -725,22 +730,29 @@ void DynamicsPanel::showPlots() {
         wanted->setName(tr("reference"));
         wanted->setPen(QPen(Qt::gray, 1.5, Qt::DashLine));
         double low = 0, high = 0;
+        QList<QPointF> actualPoints, wantedPoints;
+        actualPoints.reserve(static_cast<qsizetype>(s.samples.size()));
+        wantedPoints.reserve(static_cast<qsizetype>(s.samples.size()));
         for (const control::SimulationSample& sample : s.samples) {
             const double t = sample.time * kMilliseconds.scale;
             const double q = (sample.pose[axis] - offset) * unit.scale;
             const double qr = (sample.pose_reference[axis] - offset) * unit.scale;
-            actual->append(t, q);
-            wanted->append(t, qr);
+            actualPoints.append(QPointF(t, q));
+            wantedPoints.append(QPointF(t, qr));
             low = std::min({low, q, qr});
             high = std::max({high, q, qr});
         }
-        attach(pose, wanted, time, value);
-        attach(pose, actual, time, value);
+        // The CSV's columns in the chart's order: reference, then pose.
+        plot(0, wanted, std::move(wantedPoints));
+        plot(0, actual, std::move(actualPoints));
+        // The ranges before the series: a range changed later would lay every attached series out again.
         time->setRange(0.0, s.samples.back().time * kMilliseconds.scale);
         const double margin = 0.05 * std::max(high - low, 1e-12);
         value->setRange(low - margin, high + margin);
+        attach(pose, wanted, time, value);
+        attach(pose, actual, time, value);
 
-        auto legChart = [&](QChart* chart, const QString& title, const DisplayUnit& u, auto field,
+        auto legChart = [&](int index, QChart* chart, const QString& title, const DisplayUnit& u, auto field,
                             double limit) {
             auto* x = new QValueAxis;
             x->setTitleText(tr("t [ms]"));
@@ -749,17 +761,21 @@ void DynamicsPanel::showPlots() {
             chart->addAxis(x, Qt::AlignBottom);
             chart->addAxis(y, Qt::AlignLeft);
             double lo = 0, hi = 0;
+            QList<QLineSeries*> lines;
             for (int leg = 0; leg < kLegCount; ++leg) {
                 auto* series = new QLineSeries;
                 series->setName(tr("leg %1").arg(leg + 1));
                 series->setPen(QPen(kLegColours[leg], 1.2));
+                QList<QPointF> points;
+                points.reserve(static_cast<qsizetype>(s.samples.size()));
                 for (const control::SimulationSample& sample : s.samples) {
                     const double v = field(sample)[leg] * u.scale;
-                    series->append(sample.time * kMilliseconds.scale, v);
+                    points.append(QPointF(sample.time * kMilliseconds.scale, v));
                     lo = std::min(lo, v);
                     hi = std::max(hi, v);
                 }
-                attach(chart, series, x, y);
+                plot(index, series, std::move(points));
+                lines << series;
             }
             if (limit > 0.0) {
                 for (double sign : {-1.0, 1.0}) {
@@ -768,75 +784,80 @@ void DynamicsPanel::showPlots() {
                     line->setPen(QPen(Qt::red, 1.0, Qt::DashLine));
                     line->append(0.0, sign * limit * u.scale);
                     line->append(s.samples.back().time * kMilliseconds.scale, sign * limit * u.scale);
-                    attach(chart, line, x, y);
+                    lines << line;
                 }
                 lo = std::min(lo, -limit * u.scale);
                 hi = std::max(hi, limit * u.scale);
-                for (QLegendMarker* marker : chart->legend()->markers())
-                    if (marker->series()->name().isEmpty())
-                        marker->setVisible(false); // one legend entry for both lines
             }
             x->setRange(0.0, s.samples.back().time * kMilliseconds.scale);
             const double m = 0.05 * std::max(hi - lo, 1e-12);
             y->setRange(lo - m, hi + m);
+            for (QLineSeries* line : lines)
+                attach(chart, line, x, y);
+            for (QLegendMarker* marker : chart->legend()->markers())
+                if (marker->series()->name().isEmpty())
+                    marker->setVisible(false); // one legend entry for both ±force_max lines
         };
-        legChart(
-            errors, tr("ℓ_ref − ℓ"), kMicrometres,
-            [](const control::SimulationSample& sample) { return sample.leg_length_errors; }, 0.0);
-        legChart(
-            forces, tr("f"), kNewtons,
-            [](const control::SimulationSample& sample) { return sample.actuator_forces; },
+            1, errors, tr("ℓ_ref − ℓ"), kMicrometres,
+            [](const control::SimulationSample& sample) {
+            return sample.leg_length_errors; }, 0.0);
+            2, forces, tr("f"), kNewtons,
+            [](const control::SimulationSample& sample) {
+            return sample.actuator_forces; },
             s.summary.force_max);
-    }
 
-    if (m_last->response && !m_last->response->frequency.empty()) {
-        const control::FrequencyResponse& r = *m_last->response;
-        auto* f = new QLogValueAxis;
-        f->setTitleText(tr("f [Hz]"));
-        f->setBase(10.0);
-        f->setLabelFormat(QStringLiteral("%g"));
-        auto* db = new QValueAxis;
-        db->setTitleText(tr("|T_kk| [dB]"));
-        bode->addAxis(f, Qt::AlignBottom);
-        bode->addAxis(db, Qt::AlignLeft);
-        double lo = -3.0, hi = 3.0;
-        // A frequency is drawn only where every axis has a positive finite magnitude, so the six series
-        // share their frequencies (the CSV export writes them as rows).
-        std::vector<bool> drawn(r.frequency.size(), true);
-        for (std::size_t i = 0; i < r.frequency.size(); ++i)
-            for (int k = 0; k < 6; ++k)
-                drawn[i] = drawn[i] && r.magnitude[i][k] > 0.0 && std::isfinite(r.magnitude[i][k]);
-        for (int k = 0; k < 6; ++k) {
-            auto* series = new QLineSeries;
-            series->setName(toQString(kPoseCoordinates[static_cast<std::size_t>(k)].name));
-            series->setPen(QPen(kLegColours[k], 1.2));
-            for (std::size_t i = 0; i < r.frequency.size(); ++i) {
-                const double magnitude = r.magnitude[i][k];
-                if (!drawn[i])
-                    continue;
-                const double v = 20.0 * std::log10(magnitude);
-                series->append(r.frequency[i], v);
-                lo = std::min(lo, v);
-                hi = std::max(hi, v);
+            if (m_last->response && !m_last->response->frequency.empty()) {
+                const control::FrequencyResponse& r = *m_last->response;
+                auto* f = new QLogValueAxis;
+                f->setTitleText(tr("f [Hz]"));
+                f->setBase(10.0);
+                f->setLabelFormat(QStringLiteral("%g"));
+                auto* db = new QValueAxis;
+                db->setTitleText(tr("|T_kk| [dB]"));
+                bode->addAxis(f, Qt::AlignBottom);
+                bode->addAxis(db, Qt::AlignLeft);
+                double lo = -3.0, hi = 3.0;
+                // A frequency is drawn only where every axis has a positive finite magnitude, so the six
+                // series share their frequencies (the CSV export writes them as rows).
+                std::vector<bool> drawn(r.frequency.size(), true);
+                for (std::size_t i = 0; i < r.frequency.size(); ++i)
+                    for (int k = 0; k < 6; ++k)
+                        drawn[i] = drawn[i] && r.magnitude[i][k] > 0.0 && std::isfinite(r.magnitude[i][k]);
+                QList<QLineSeries*> lines;
+                for (int k = 0; k < 6; ++k) {
+                    auto* series = new QLineSeries;
+                    series->setName(toQString(kPoseCoordinates[static_cast<std::size_t>(k)].name));
+                    series->setPen(QPen(kLegColours[k], 1.2));
+                    QList<QPointF> points;
+                    for (std::size_t i = 0; i < r.frequency.size(); ++i) {
+                        const double magnitude = r.magnitude[i][k];
+                        if (!drawn[i])
+                            continue;
+                        const double v = 20.0 * std::log10(magnitude);
+                        points.append(QPointF(r.frequency[i], v));
+                        lo = std::min(lo, v);
+                        hi = std::max(hi, v);
+                    }
+                    plot(3, series, std::move(points));
+                    lines << series;
+                }
+                lo = std::max(lo, -80.0);
+                auto* requirement = new QLineSeries;
+                requirement->setName(tr("required bandwidth"));
+                requirement->setPen(QPen(Qt::red, 1.0, Qt::DashLine));
+                requirement->append(m_last->bandwidth_requirement, lo);
+                requirement->append(m_last->bandwidth_requirement, hi);
+                auto* minus3 = new QLineSeries;
+                minus3->setName(tr("−3 dB"));
+                minus3->setPen(QPen(Qt::gray, 1.0, Qt::DotLine));
+                minus3->append(r.frequency.front(), -3.0);
+                minus3->append(r.frequency.back(), -3.0);
+                lines << requirement << minus3;
+                f->setRange(r.frequency.front(), r.frequency.back());
+                db->setRange(lo - 3.0, hi + 3.0);
+                for (QLineSeries* line : lines)
+                    attach(bode, line, f, db);
             }
-            attach(bode, series, f, db);
-        }
-        lo = std::max(lo, -80.0);
-        auto* requirement = new QLineSeries;
-        requirement->setName(tr("required bandwidth"));
-        requirement->setPen(QPen(Qt::red, 1.0, Qt::DashLine));
-        requirement->append(m_last->bandwidth_requirement, lo);
-        requirement->append(m_last->bandwidth_requirement, hi);
-        attach(bode, requirement, f, db);
-        auto* minus3 = new QLineSeries;
-        minus3->setName(tr("−3 dB"));
-        minus3->setPen(QPen(Qt::gray, 1.0, Qt::DotLine));
-        minus3->append(r.frequency.front(), -3.0);
-        minus3->append(r.frequency.back(), -3.0);
-        attach(bode, minus3, f, db);
-        f->setRange(r.frequency.front(), r.frequency.back());
-        db->setRange(lo - 3.0, hi + 3.0);
     }
-}
 
 } // namespace stewart::widgets

@@ -22,9 +22,13 @@
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/job_runner.h"
 
+#include <QList>
+#include <QPointF>
 #include <QSize>
+#include <QString>
 #include <QWidget>
 
+#include <array>
 #include <optional>
 
 class QComboBox;
@@ -94,8 +98,9 @@ public:
 
     //! Write plot `index` (0 pose, 1 leg-length errors, 2 actuator forces, 3 Bode, 4 the modes table) to
     //! `path`, by its suffix: `.png` (`size` pixels, default 1600×1000), `.svg` (vector) or `.csv` (the
-    //! plotted data, one column per series, units in the header). Atomic (QSaveFile); an existing file is
-    //! replaced only when `overwrite`. Returns an empty string or the reason it failed.
+    //! plotted data, every sample, not only the points drawn, one column per series, units in the header).
+    //! Atomic (QSaveFile); an existing file is replaced only when `overwrite`. Returns an empty string or the
+    //! reason it failed.
     QString exportPlot(int index, const QString& path, bool overwrite = false,
                        QSize size = QSize(1600, 1000)) const;
 
@@ -139,6 +144,12 @@ private:
     void updateReplayControls();
     void setBusy(bool busy, const QString& what);
 
+    //! A plotted data series at full resolution, in the plot's units (the chart draws it decimated).
+    struct PlotData {
+        QString name;
+        QList<QPointF> points;
+    };
+
     DesignDocument* m_document;
     DesignPanel* m_parameters = nullptr;
     QComboBox* m_kind = nullptr;
@@ -162,6 +173,7 @@ private:
     QTimer* m_replayTimer = nullptr;
     bool m_replaying = false;
     std::optional<DynamicsRun> m_last;
+    std::array<QList<PlotData>, 4> m_plotData; //!< per chart: its data series, every sample (the CSV export)
     QString m_tuneNote;
     bool m_stale = false;
     quint64 m_designGeneration = 0;   //!< designChanged count: a run of an older design is stale
