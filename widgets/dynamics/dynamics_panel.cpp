@@ -280,6 +280,10 @@ DynamicsPanel::DynamicsPanel(DesignDocument* document, QWidget* parent)
         m_scrub->setValue(std::min(m_scrub->maximum(), m_scrub->value() + step));
     });
 
+    m_plotTimer = new QTimer(this);
+    m_plotTimer->setInterval(0);
+    connect(m_plotTimer, &QTimer::timeout, this, &DynamicsPanel::addPendingSeries);
+
     connect(m_run, &QPushButton::clicked, this, &DynamicsPanel::run);
     connect(m_cancel, &QPushButton::clicked, this, &DynamicsPanel::cancel);
     connect(m_tune, &QPushButton::clicked, this, &DynamicsPanel::tune);
@@ -310,7 +314,32 @@ DynamicsPanel::DynamicsPanel(DesignDocument* document, QWidget* parent)
     m_amplitude->setValue(0.1 * document->design().requirements.linear_travel_pp * kMicrometres.scale);
 }
 
-DynamicsPanel::~DynamicsPanel() = default;
+DynamicsPanel::~DynamicsPanel() {
+    dropPendingSeries();
+}
+
+void DynamicsPanel::attachPending(const PendingSeries& pending) {
+    attach(pending.chart, pending.series, pending.x, pending.y);
+    if (pending.series->name().isEmpty())
+        for (QLegendMarker* marker : pending.chart->legend()->markers(pending.series))
+            marker->setVisible(false); // one legend entry for both ±force_max lines
+}
+
+void DynamicsPanel::addPendingSeries() {
+    if (!m_pendingSeries.isEmpty())
+        attachPending(m_pendingSeries.takeFirst());
+    if (!m_pendingSeries.isEmpty())
+        return;
+    m_plotTimer->stop();
+    for (; m_runsToAnnounce > 0; --m_runsToAnnounce)
+        emit runFinished();
+}
+
+void DynamicsPanel::dropPendingSeries() {
+    for (const PendingSeries& pending : m_pendingSeries)
+        delete pending.series;
+    m_pendingSeries.clear();
+}
 
 QChartView* DynamicsPanel::chartView(int index) const {
     return index >= 0 && index < 4 ? qobject_cast<QChartView*>(m_tabs->widget(index)) : nullptr;
@@ -331,6 +360,10 @@ QString DynamicsPanel::exportPlot(int index, const QString& path, bool overwrite
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         return tr("%1: %2").arg(path, file.errorString());
+    // Every series drawn before the chart is exported.
+    for (const PendingSeries& pending : m_pendingSeries)
+        attachPending(pending);
+    m_pendingSeries.clear();
     QChartView* view = chartView(index);
     if (suffix == QLatin1String("csv")) {
         QTextStream out(&file);
@@ -468,7 +501,8 @@ void DynamicsPanel::run() {
             // Edited while it ran: the results are of the design as it was.
             m_stale = designGeneration != m_designGeneration;
             showRun();
-            emit runFinished();
+            ++m_runsToAnnounce; // once its series are drawn
+            m_plotTimer->start();
         });
 }
 
@@ -697,15 +731,19 @@ void DynamicsPanel::showPlots() {
     QChart* errors = chartView(1)->chart();
     QChart* forces = chartView(2)->chart();
     QChart* bode = chartView(3)->chart();
+    dropPendingSeries();
+    m_plotTimer->start(); // the series below, then the finished runs are announced
     resetChart(pose, tr("Pose against reference") + stale);
     resetChart(errors, tr("Leg-length errors ℓ_ref − ℓ") + stale);
     resetChart(forces, tr("Actuator forces") + stale);
     resetChart(bode, tr("Reference → pose, magnitude") + stale);
     for (QList<PlotData>& series : m_plotData)
         series.clear();
-    return;
+    if (!m_last)
+        return;
     // A data series of chart `index`: kept at full resolution for the CSV export, drawn decimated (one
-    // replace, not an append per point: 10 001 samples would block the GUI thread for half a second).
+    // replace, not an append per point: 10 001 samples would block the GUI thread for half a second) and
+    // attached one series per event-loop turn (m_pendingSeries).
     const auto plot = [this](int index, QLineSeries* series, QList<QPointF> points) {
         series->replace(decimateMinMax(points));
         m_plotData[static_cast<std::size_t>(index)].append(PlotData{series->name(), std::move(points)});
@@ -749,8 +787,8 @@ void DynamicsPanel::showPlots() {
         time->setRange(0.0, s.samples.back().time * kMilliseconds.scale);
         const double margin = 0.05 * std::max(high - low, 1e-12);
         value->setRange(low - margin, high + margin);
-        attach(pose, wanted, time, value);
-        attach(pose, actual, time, value);
+        m_pendingSeries << PendingSeries{pose, wanted, time, value}
+                        << PendingSeries{pose, actual, time, value};
 
         auto legChart = [&](int index, QChart* chart, const QString& title, const DisplayUnit& u, auto field,
                             double limit) {
@@ -793,71 +831,69 @@ void DynamicsPanel::showPlots() {
             const double m = 0.05 * std::max(hi - lo, 1e-12);
             y->setRange(lo - m, hi + m);
             for (QLineSeries* line : lines)
-                attach(chart, line, x, y);
-            for (QLegendMarker* marker : chart->legend()->markers())
-                if (marker->series()->name().isEmpty())
-                    marker->setVisible(false); // one legend entry for both ±force_max lines
+                m_pendingSeries << PendingSeries{chart, line, x, y};
         };
+        legChart(
             1, errors, tr("ℓ_ref − ℓ"), kMicrometres,
-            [](const control::SimulationSample& sample) {
-            return sample.leg_length_errors; }, 0.0);
+            [](const control::SimulationSample& sample) { return sample.leg_length_errors; }, 0.0);
+        legChart(
             2, forces, tr("f"), kNewtons,
-            [](const control::SimulationSample& sample) {
-            return sample.actuator_forces; },
+            [](const control::SimulationSample& sample) { return sample.actuator_forces; },
             s.summary.force_max);
-
-            if (m_last->response && !m_last->response->frequency.empty()) {
-                const control::FrequencyResponse& r = *m_last->response;
-                auto* f = new QLogValueAxis;
-                f->setTitleText(tr("f [Hz]"));
-                f->setBase(10.0);
-                f->setLabelFormat(QStringLiteral("%g"));
-                auto* db = new QValueAxis;
-                db->setTitleText(tr("|T_kk| [dB]"));
-                bode->addAxis(f, Qt::AlignBottom);
-                bode->addAxis(db, Qt::AlignLeft);
-                double lo = -3.0, hi = 3.0;
-                // A frequency is drawn only where every axis has a positive finite magnitude, so the six
-                // series share their frequencies (the CSV export writes them as rows).
-                std::vector<bool> drawn(r.frequency.size(), true);
-                for (std::size_t i = 0; i < r.frequency.size(); ++i)
-                    for (int k = 0; k < 6; ++k)
-                        drawn[i] = drawn[i] && r.magnitude[i][k] > 0.0 && std::isfinite(r.magnitude[i][k]);
-                QList<QLineSeries*> lines;
-                for (int k = 0; k < 6; ++k) {
-                    auto* series = new QLineSeries;
-                    series->setName(toQString(kPoseCoordinates[static_cast<std::size_t>(k)].name));
-                    series->setPen(QPen(kLegColours[k], 1.2));
-                    QList<QPointF> points;
-                    for (std::size_t i = 0; i < r.frequency.size(); ++i) {
-                        const double magnitude = r.magnitude[i][k];
-                        if (!drawn[i])
-                            continue;
-                        const double v = 20.0 * std::log10(magnitude);
-                        points.append(QPointF(r.frequency[i], v));
-                        lo = std::min(lo, v);
-                        hi = std::max(hi, v);
-                    }
-                    plot(3, series, std::move(points));
-                    lines << series;
-                }
-                lo = std::max(lo, -80.0);
-                auto* requirement = new QLineSeries;
-                requirement->setName(tr("required bandwidth"));
-                requirement->setPen(QPen(Qt::red, 1.0, Qt::DashLine));
-                requirement->append(m_last->bandwidth_requirement, lo);
-                requirement->append(m_last->bandwidth_requirement, hi);
-                auto* minus3 = new QLineSeries;
-                minus3->setName(tr("−3 dB"));
-                minus3->setPen(QPen(Qt::gray, 1.0, Qt::DotLine));
-                minus3->append(r.frequency.front(), -3.0);
-                minus3->append(r.frequency.back(), -3.0);
-                lines << requirement << minus3;
-                f->setRange(r.frequency.front(), r.frequency.back());
-                db->setRange(lo - 3.0, hi + 3.0);
-                for (QLineSeries* line : lines)
-                    attach(bode, line, f, db);
-            }
     }
+
+    if (m_last->response && !m_last->response->frequency.empty()) {
+        const control::FrequencyResponse& r = *m_last->response;
+        auto* f = new QLogValueAxis;
+        f->setTitleText(tr("f [Hz]"));
+        f->setBase(10.0);
+        f->setLabelFormat(QStringLiteral("%g"));
+        auto* db = new QValueAxis;
+        db->setTitleText(tr("|T_kk| [dB]"));
+        bode->addAxis(f, Qt::AlignBottom);
+        bode->addAxis(db, Qt::AlignLeft);
+        double lo = -3.0, hi = 3.0;
+        // A frequency is drawn only where every axis has a positive finite magnitude, so the six series
+        // share their frequencies (the CSV export writes them as rows).
+        std::vector<bool> drawn(r.frequency.size(), true);
+        for (std::size_t i = 0; i < r.frequency.size(); ++i)
+            for (int k = 0; k < 6; ++k)
+                drawn[i] = drawn[i] && r.magnitude[i][k] > 0.0 && std::isfinite(r.magnitude[i][k]);
+        QList<QLineSeries*> lines;
+        for (int k = 0; k < 6; ++k) {
+            auto* series = new QLineSeries;
+            series->setName(toQString(kPoseCoordinates[static_cast<std::size_t>(k)].name));
+            series->setPen(QPen(kLegColours[k], 1.2));
+            QList<QPointF> points;
+            for (std::size_t i = 0; i < r.frequency.size(); ++i) {
+                const double magnitude = r.magnitude[i][k];
+                if (!drawn[i])
+                    continue;
+                const double v = 20.0 * std::log10(magnitude);
+                points.append(QPointF(r.frequency[i], v));
+                lo = std::min(lo, v);
+                hi = std::max(hi, v);
+            }
+            plot(3, series, std::move(points));
+            lines << series;
+        }
+        lo = std::max(lo, -80.0);
+        auto* requirement = new QLineSeries;
+        requirement->setName(tr("required bandwidth"));
+        requirement->setPen(QPen(Qt::red, 1.0, Qt::DashLine));
+        requirement->append(m_last->bandwidth_requirement, lo);
+        requirement->append(m_last->bandwidth_requirement, hi);
+        auto* minus3 = new QLineSeries;
+        minus3->setName(tr("−3 dB"));
+        minus3->setPen(QPen(Qt::gray, 1.0, Qt::DotLine));
+        minus3->append(r.frequency.front(), -3.0);
+        minus3->append(r.frequency.back(), -3.0);
+        lines << requirement << minus3;
+        f->setRange(r.frequency.front(), r.frequency.back());
+        db->setRange(lo - 3.0, hi + 3.0);
+        for (QLineSeries* line : lines)
+            m_pendingSeries << PendingSeries{bode, line, f, db};
+    }
+}
 
 } // namespace stewart::widgets

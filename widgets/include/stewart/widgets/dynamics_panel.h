@@ -41,7 +41,10 @@ class QTimer;
 class QTabWidget;
 class QTableWidget;
 
+class QAbstractAxis;
+class QChart;
 class QChartView;
+class QLineSeries;
 
 namespace stewart::widgets {
 
@@ -126,7 +129,7 @@ public slots:
     void tune();
 
 signals:
-    //! A run finished (completed, refused, stopped) and its results are on show.
+    //! A run finished (completed, refused, stopped) and its results are on show, every plotted series drawn.
     void runFinished();
     //! A tuning finished; on success the gains are applied.
     void tuneFinished();
@@ -143,6 +146,19 @@ private:
     void showPlots();
     void updateReplayControls();
     void setBusy(bool busy, const QString& what);
+
+    //! Qt Charts lays a series of 2000 points out in ~10 ms: a run's series are added to their charts one per
+    //! event-loop turn (m_plotTimer), so the GUI thread never blocks for all of them at once.
+    struct PendingSeries {
+        QChart* chart;
+        QLineSeries* series; //!< owned here until attached
+        QAbstractAxis* x;
+        QAbstractAxis* y;
+    };
+    static void attachPending(const PendingSeries& pending);
+    //! Attach the next pending series; after the last, announce the finished runs (runFinished).
+    void addPendingSeries();
+    void dropPendingSeries();
 
     //! A plotted data series at full resolution, in the plot's units (the chart draws it decimated).
     struct PlotData {
@@ -173,6 +189,10 @@ private:
     QTimer* m_replayTimer = nullptr;
     bool m_replaying = false;
     std::optional<DynamicsRun> m_last;
+    //! Series not yet attached to their chart (exportPlot attaches them all first, hence mutable).
+    mutable QList<PendingSeries> m_pendingSeries;
+    QTimer* m_plotTimer = nullptr;
+    int m_runsToAnnounce = 0;                  //!< runFinished to emit once the pending series are drawn
     std::array<QList<PlotData>, 4> m_plotData; //!< per chart: its data series, every sample (the CSV export)
     QString m_tuneNote;
     bool m_stale = false;
