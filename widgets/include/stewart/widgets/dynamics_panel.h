@@ -22,9 +22,13 @@
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/job_runner.h"
 
+#include <QList>
+#include <QPointF>
 #include <QSize>
+#include <QString>
 #include <QWidget>
 
+#include <array>
 #include <optional>
 
 class QComboBox;
@@ -37,7 +41,10 @@ class QTimer;
 class QTabWidget;
 class QTableWidget;
 
+class QAbstractAxis;
+class QChart;
 class QChartView;
+class QLineSeries;
 
 namespace stewart::widgets {
 
@@ -94,8 +101,9 @@ public:
 
     //! Write plot `index` (0 pose, 1 leg-length errors, 2 actuator forces, 3 Bode, 4 the modes table) to
     //! `path`, by its suffix: `.png` (`size` pixels, default 1600×1000), `.svg` (vector) or `.csv` (the
-    //! plotted data, one column per series, units in the header). Atomic (QSaveFile); an existing file is
-    //! replaced only when `overwrite`. Returns an empty string or the reason it failed.
+    //! plotted data, every sample, not only the points drawn, one column per series, units in the header).
+    //! Atomic (QSaveFile); an existing file is replaced only when `overwrite`. Returns an empty string or the
+    //! reason it failed.
     QString exportPlot(int index, const QString& path, bool overwrite = false,
                        QSize size = QSize(1600, 1000)) const;
 
@@ -121,7 +129,7 @@ public slots:
     void tune();
 
 signals:
-    //! A run finished (completed, refused, stopped) and its results are on show.
+    //! A run finished (completed, refused, stopped) and its results are on show, every plotted series drawn.
     void runFinished();
     //! A tuning finished; on success the gains are applied.
     void tuneFinished();
@@ -138,6 +146,25 @@ private:
     void showPlots();
     void updateReplayControls();
     void setBusy(bool busy, const QString& what);
+
+    //! Qt Charts lays a series of 2000 points out in ~10 ms: a run's series are added to their charts one per
+    //! event-loop turn (m_plotTimer), so the GUI thread never blocks for all of them at once.
+    struct PendingSeries {
+        QChart* chart;
+        QLineSeries* series; //!< owned here until attached
+        QAbstractAxis* x;
+        QAbstractAxis* y;
+    };
+    static void attachPending(const PendingSeries& pending);
+    //! Attach the next pending series; after the last, announce the finished runs (runFinished).
+    void addPendingSeries();
+    void dropPendingSeries();
+
+    //! A plotted data series at full resolution, in the plot's units (the chart draws it decimated).
+    struct PlotData {
+        QString name;
+        QList<QPointF> points;
+    };
 
     DesignDocument* m_document;
     DesignPanel* m_parameters = nullptr;
@@ -162,6 +189,11 @@ private:
     QTimer* m_replayTimer = nullptr;
     bool m_replaying = false;
     std::optional<DynamicsRun> m_last;
+    //! Series not yet attached to their chart (exportPlot attaches them all first, hence mutable).
+    mutable QList<PendingSeries> m_pendingSeries;
+    QTimer* m_plotTimer = nullptr;
+    int m_runsToAnnounce = 0;                  //!< runFinished to emit once the pending series are drawn
+    std::array<QList<PlotData>, 4> m_plotData; //!< per chart: its data series, every sample (the CSV export)
     QString m_tuneNote;
     bool m_stale = false;
     quint64 m_designGeneration = 0;   //!< designChanged count: a run of an older design is stale
