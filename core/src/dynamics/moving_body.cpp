@@ -29,7 +29,7 @@ RigidBody combine(const RigidBody& a, const RigidBody& b) {
 }
 
 RigidBody payloadBody(const Payload& payload) {
-    return {payload.mass, payload.center_of_mass, Matrix3(payload.inertia.asDiagonal())};
+    return {payload.mass, payload.center_of_mass, payload.inertia};
 }
 
 std::optional<RigidBody> platformPlateBody(const Design& design) {
