@@ -76,8 +76,15 @@ sanitizer_environment() {
 }
 
 # The multi-threaded parts: the worker pool's users in the core (maps, workspace, dexterity) and the CLI's
-# maps, and the GUI's background jobs (JobRunner, the workspace shape, the heat map).
-tsan_tests='^(test_map|test_workspace|test_workspace_grid|test_dexterity|test_cli_maps|test_job_runner|test_gui_workspace_shape|test_heatmap.*)$'
+# maps, and the GUI's background jobs (JobRunner, the workspace shape, the heat map, the Analysis panel's
+# dexterity, the leg-length panel's assembly modes, the Dynamics dock's runs, the autosave's writes). Only
+# these targets are built in build/tsan.
+tsan_suites=(test_map test_workspace test_workspace_grid test_dexterity test_cli_maps test_job_runner
+  test_gui_workspace_shape test_heatmap test_gui_panels test_gui_leg_lengths test_gui_dynamics test_gui_autosave)
+tsan_tests="^($(
+  IFS='|'
+  echo "${tsan_suites[*]}"
+))\$"
 
 have_libfuzzer() {
   command -v clang++-14 >/dev/null && [ -f "$(clang++-14 -print-file-name=libclang_rt.fuzzer-x86_64.a)" ]
@@ -100,7 +107,7 @@ check() {
       -E '^test_core_package$' "$@"
     ;;
   tsan)
-    build_preset tsan
+    build_preset tsan --target "${tsan_suites[@]}"
     export LIBGL_ALWAYS_SOFTWARE=1
     xvfb-run -a -s "-screen 0 1600x1000x24 -nolisten tcp" \
       ctest --test-dir build/tsan --output-on-failure -j "$jobs" --timeout 1800 -R "$tsan_tests" "$@"
