@@ -107,9 +107,7 @@ int run(const Invocation& in) {
         return kExitInvalid;
     MapOptions options;
     options.coarsest_stride = 1;
-    const IntegerRange threads{
-        .minimum = 1, .maximum = std::numeric_limits<int>::max(), .expected = "a positive integer"};
-    if (!read.integer("threads", threads, options.threads))
+    if (!read.integer("threads", threadsRange(), options.threads))
         return kExitInvalid;
     if (!x || !y || !read.ok())
         return kExitInvalid;
@@ -142,9 +140,13 @@ int run(const Invocation& in) {
         if (!problems.empty())
             return kExitInvalid;
     }
-    if (in.args.flag("json"))
-        in.out << mapToJson(result).dump(-1) << "\n";
-    else if (!csv)
+    if (in.args.flag("json")) {
+        writeMapJson(result, [&in](std::string_view piece) {
+            in.out << piece;
+            return static_cast<bool>(in.out);
+        });
+        in.out << "\n";
+    } else if (!csv)
         printSummary(in.out, design, result, seconds);
     else
         in.out << "wrote " << *csv << ": " << result.rows() * result.columns() << " cells ("

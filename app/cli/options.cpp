@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include "stewart/support/limits.h"
+
 #include <charconv>
 #include <ostream>
 #include <sstream>
@@ -22,6 +24,12 @@ OptionSpec toleranceOption() {
 
 OptionSpec threadsOption() {
     return {"threads", "N", "worker threads (default: all cores)"};
+}
+
+IntegerRange threadsRange() {
+    return {.minimum = 1,
+            .maximum = kMaxWorkerThreads,
+            .expected = "an integer 1 .. " + std::to_string(kMaxWorkerThreads) + " (the documented limit)"};
 }
 
 std::optional<Pose> OptionReader::pose(const Design& design, std::string_view name) {

@@ -34,6 +34,9 @@ struct IntegerRange {
     std::string expected;
 };
 
+//! The values --threads accepts: 1 .. kMaxWorkerThreads (support/limits.h).
+IntegerRange threadsRange();
+
 //! How the error of an enum option lists the accepted names: `lead`, then the names of the enum's table in
 //! the core (enum_names.h) joined by `separator` and, before the last, `last`.
 struct NameList {
@@ -96,17 +99,16 @@ private:
     bool ok_ = true;
 };
 
-//! --pose, --tolerance, --seed, --max-samples (at least `min_samples`) and --threads into `options` (any
-//! struct with pose, tolerance, seed, max_samples and threads members). False when one is bad.
-//! Unlike map's, this --threads has no maximum (a value past INT_MAX wraps) and says "an integer >= 1":
-//! both as stewart-cli has always behaved.
+//! --pose, --tolerance, --seed, --max-samples (at least `min_samples`; the core refuses more than
+//! kMaxSamples) and --threads (1 .. kMaxWorkerThreads) into `options` (any struct with pose, tolerance, seed,
+//! max_samples and threads members). False when one is bad.
 template <class Options>
 bool readSamplingOptions(OptionReader& read, const Design& design, long long min_samples, Options& options) {
     const auto pose = read.pose(design);
     read.number("tolerance", 0.0, options.tolerance);
     read.integer("seed", 0, options.seed);
     read.integer("max-samples", min_samples, options.max_samples);
-    read.integer("threads", 1, options.threads);
+    read.integer("threads", threadsRange(), options.threads);
     if (pose)
         options.pose = *pose;
     return read.ok();

@@ -1,5 +1,6 @@
 #include "output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -92,9 +93,14 @@ void printProblems(std::ostream& err, const Problems& problems, std::string_view
 
 void printOptionProblems(std::ostream& err, std::string_view design_path, const Problems& problems,
                          std::string_view default_option) {
-    for (const auto& p : problems)
-        err << design_path << ": --" << (p.path.empty() ? default_option : std::string_view(p.path)) << ": "
-            << p.message << "\n";
+    for (const auto& p : problems) {
+        // An option's field in the core is the option's name in snake case (max_samples: --max-samples);
+        // a design file's path (geometry.base_radius) is kept.
+        std::string option(p.path.empty() ? default_option : std::string_view(p.path));
+        if (option.find_first_of(".[") == std::string::npos)
+            std::replace(option.begin(), option.end(), '_', '-');
+        err << design_path << ": --" << option << ": " << p.message << "\n";
+    }
 }
 
 } // namespace stewart::cli

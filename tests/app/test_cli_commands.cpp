@@ -127,11 +127,11 @@ private slots:
         QTest::newRow("map threads zero")
             << QStringList{"map",        "{design}", "--x",         "x:0:0.01:3", "--y",
                            "y:0:0.01:3", "--metric", "stroke_used", "--threads",  "0"}
-            << 3 << QString("--threads: '0': expected a positive integer\n");
+            << 3 << QString("--threads: '0': expected an integer 1 .. 256 (the documented limit)\n");
         QTest::newRow("map threads past int")
             << QStringList{"map",        "{design}", "--x",         "x:0:0.01:3", "--y",
                            "y:0:0.01:3", "--metric", "stroke_used", "--threads",  "3000000000"}
-            << 3 << QString("--threads: '3000000000': expected a positive integer\n");
+            << 3 << QString("--threads: '3000000000': expected an integer 1 .. 256 (the documented limit)\n");
         QTest::newRow("map bad pose first")
             << QStringList{"map",      "{design}", "--x",    "x:0:0.01:3", "--y",       "y:0:0.01:3",
                            "--metric", "nope",     "--pose", "1",          "--threads", "0"}
@@ -150,7 +150,7 @@ private slots:
                        "--metric: 'nope': unknown metric; expected one of inverse_condition_number_2 "
                        "inverse_condition_number_frobenius det_weighted_jacobian actuator_force_box "
                        "actuator_force_ball stroke_used leg_clearance\n"
-                       "--threads: 'x': expected a positive integer\n");
+                       "--threads: 'x': expected an integer 1 .. 256 (the documented limit)\n");
         QTest::newRow("map empty axis name")
             << QStringList{"map", "{design}", "--x", ":0:1:3", "--y", "y:0:1:3", "--metric", "stroke_used"}
             << 3
@@ -161,7 +161,7 @@ private slots:
             << 3 << QString("--y: x: the two axes must differ, both are x\n");
         QTest::newRow("workspace threads")
             << QStringList{"workspace", "{design}", "--kind", "position", "--threads", "0"} << 3
-            << QString("--threads: '0': expected an integer >= 1\n");
+            << QString("--threads: '0': expected an integer 1 .. 256 (the documented limit)\n");
         QTest::newRow("workspace sampling")
             << QStringList{"workspace", "{design}", "--kind",        "full", "--tolerance", "-1",
                            "--seed",    "-1",       "--max-samples", "100",  "--threads",   "two"}
@@ -169,7 +169,20 @@ private slots:
             << QString("--tolerance: '-1': expected one number >= 0\n"
                        "--seed: '-1': expected an integer >= 0\n"
                        "--max-samples: '100': expected an integer >= 16384\n"
-                       "--threads: 'two': expected an integer >= 1\n");
+                       "--threads: 'two': expected an integer 1 .. 256 (the documented limit)\n");
+        QTest::newRow("workspace threads past the limit")
+            << QStringList{"workspace", "{design}", "--kind", "position", "--threads", "257"} << 3
+            << QString("--threads: '257': expected an integer 1 .. 256 (the documented limit)\n");
+        QTest::newRow("workspace samples past the limit")
+            << QStringList{"workspace", "{design}", "--kind", "position", "--max-samples", "268435457"} << 3
+            << QString(
+                   "{design}: --max-samples: must be 1 .. 268435456 (the documented limit), got 268435457\n");
+        QTest::newRow("dexterity samples past the limit")
+            << QStringList{"dexterity",     "{design}",     "--region", "0.01,0.01,0.01,0,0,0",
+                           "--max-samples", "1000000000000"}
+            << 3
+            << QString("{design}: --max-samples: must be 1 .. 268435456 (the documented limit), got "
+                       "1000000000000\n");
         QTest::newRow("workspace far pose")
             << QStringList{"workspace", "{design}", "--kind", "position", "--pose", "0,0,0.9,0,0,0"} << 3
             << QString("{design}: --pose: not reachable (leg_too_long): the workspace is grown from a "

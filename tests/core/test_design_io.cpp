@@ -4,11 +4,13 @@
 
 #include "stewart/io/design_file.h"
 #include "stewart/io/unknown_keys.h"
+#include "stewart/io/workspace_json.h"
 #include "stewart/model/parameters.h"
 #include "stewart/test/random_designs.h"
 
 #include <QtTest/QtTest>
 
+#include <charconv>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +110,8 @@ private slots:
     void streamingWriteIsTheTextAndStopsOnFailure();
     void writeKeepsPermissionsAndLeavesNoTemporaryFiles();
     void invalidDesignIsNotWritten();
+    void mapWritersReadBackExactly();
+    void mapWritersStream();
 
 private:
     std::unique_ptr<QTemporaryDir> dir_;
@@ -637,6 +641,124 @@ void TestDesignIo::invalidDesignIsNotWritten() {
     QVERIFY(!p.empty());
     QVERIFY(problemAt(p, "geometry.base_radius"));
     QVERIFY(!fs::exists(path));
+}
+
+namespace {
+
+//! A 64 × 48 x–rz map of the study's design reaching past its workspace (NaN cells with reasons).
+workspace::MapResult computedMap() {
+    using namespace stewart::workspace;
+    MapSpec spec{tabletopDesign(), *makeMapAxis("x", -0.3, 0.3, 64).value,
+                 *makeMapAxis("rz", -0.9, 0.9, 48).value, MapMetric::InverseConditionNumber2, std::nullopt};
+    MapResult result(spec);
+    MapOptions options;
+    options.coarsest_stride = 1;
+    computeMap(result, options);
+    return result;
+}
+
+//! The number written in `text`, exactly as std::from_chars reads it.
+double parsed(std::string_view text) {
+    double v = std::nan("");
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    return ec == std::errc() && ptr == text.data() + text.size() ? v : std::nan("");
+}
+
+} // namespace
+
+void TestDesignIo::mapWritersReadBackExactly() {
+    // Every number of the CSV and of the JSON reads back to the very double (bit for bit); a value that does
+    // not exist is empty (CSV) or null (JSON); reasons and their counts agree with the map.
+    using namespace stewart::workspace;
+    const MapResult map = computedMap();
+    const std::string csv = mapToCsv(map);
+    std::istringstream lines(csv);
+    std::string line;
+    std::getline(lines, line);
+    QCOMPARE(line, std::string("x,rz,inverse_condition_number_2,reason"));
+    long cells = 0, empty = 0;
+    for (int row = 0; row < map.rows(); ++row)
+        for (int column = 0; column < map.columns(); ++column, ++cells) {
+            QVERIFY(std::getline(lines, line));
+            std::vector<std::string> f;
+            std::stringstream fields(line);
+            for (std::string field; std::getline(fields, field, ',');)
+                f.push_back(field);
+            if (line.back() == ',')
+                f.emplace_back();
+            QCOMPARE(f.size(), size_t(4));
+            QCOMPARE(parsed(f[0]), map.spec().x.value(column));
+            QCOMPARE(parsed(f[1]), map.spec().y.value(row));
+            const double v = map.value(column, row);
+            if (std::isnan(v)) {
+                QVERIFY(f[2].empty());
+                ++empty;
+            } else {
+                QVERIFY(parsed(f[2]) == v);
+            }
+            QCOMPARE(f[3], std::string(reasonName(primaryReason(map.reasons(column, row)))));
+        }
+    QVERIFY(!std::getline(lines, line));
+    QVERIFY(empty > 0 && empty < cells); // both kinds of cell are in the test
+
+    const auto j = mapToJson(map);
+    QCOMPARE(j["metric"].get<std::string>(), std::string("inverse_condition_number_2"));
+    QCOMPARE(j["x"]["count"].get<int>(), 64);
+    QCOMPARE(j["y"]["name"].get<std::string>(), std::string("rz"));
+    QVERIFY(j["pose"].is_null());
+    long reachable = 0, counted = 0;
+    for (int row = 0; row < map.rows(); ++row) {
+        QCOMPARE(j["y"]["values"][row].get<double>(), map.spec().y.value(row));
+        for (int column = 0; column < map.columns(); ++column) {
+            const double v = map.value(column, row);
+            const auto& jv = j["values"][row][column];
+            QVERIFY(std::isnan(v) ? jv.is_null() : jv.get<double>() == v);
+            const Reason reason = primaryReason(map.reasons(column, row));
+            const auto& jr = j["reasons"][row][column];
+            QVERIFY(reason == kReachable ? jr.is_null() : jr.get<std::string>() == reasonName(reason));
+            reachable += reason == kReachable ? 1 : 0;
+        }
+    }
+    for (int column = 0; column < map.columns(); ++column)
+        QCOMPARE(j["x"]["values"][column].get<double>(), map.spec().x.value(column));
+    for (const auto& [name, n] : j["reason_counts"].items())
+        counted += n.get<long>();
+    QCOMPARE(j["reachable_cells"].get<long>(), reachable);
+    QCOMPARE(counted + reachable, cells);
+    QVERIFY(j["complete"].get<bool>());
+}
+
+void TestDesignIo::mapWritersStream() {
+    // The writers hand their text in pieces (none larger than about 64 KiB plus a row), the pieces are the
+    // whole text, and a sink that refuses gets nothing more.
+    using namespace stewart::workspace;
+    const MapResult map = computedMap();
+    for (int json = 0; json < 2; ++json) {
+        auto write = [&](const TextSink& sink) { json ? writeMapJson(map, sink) : writeMapCsv(map, sink); };
+        std::string whole;
+        size_t pieces = 0, largest = 0;
+        write([&](std::string_view piece) {
+            whole += piece;
+            ++pieces;
+            largest = std::max(largest, piece.size());
+            return true;
+        });
+        QVERIFY(pieces > 1);
+        QVERIFY(largest < (size_t{1} << 16) + 4096);
+        if (json)
+            QVERIFY(nlohmann::ordered_json::parse(whole) == mapToJson(map));
+        else
+            QCOMPARE(whole, mapToCsv(map));
+        int after_refusal = 0;
+        bool refused = false;
+        write([&](std::string_view) {
+            after_refusal += refused ? 1 : 0;
+            refused = true;
+            return false;
+        });
+        QVERIFY(refused);
+        QCOMPARE(after_refusal, 0);
+    }
 }
 
 QTEST_APPLESS_MAIN(TestDesignIo)

@@ -3,6 +3,7 @@
 //! convergence to a tolerance, κ_2 against κ_F, the workspace domain, reproducibility.
 
 #include "stewart/kinematics/jacobian.h"
+#include "stewart/support/limits.h"
 #include "stewart/workspace/dexterity.h"
 
 #include <QtTest/QtTest>
@@ -145,6 +146,25 @@ private slots:
         o = centralRegion(d);
         o.pose.x = NAN;
         QVERIFY(!dexterity(d, o).ok());
+        // Beyond the limits of support/limits.h: refused with the limit named.
+        for (int k = 0; k < 4; ++k) {
+            o = centralRegion(d);
+            std::string path;
+            if (k == 0)
+                o.max_samples = kMaxSamples + 1, path = "max_samples";
+            else if (k == 1)
+                o.replicas = kMaxReplicas + 1, o.min_samples = o.max_samples = 1 << 20, path = "replicas";
+            else if (k == 2)
+                o.face_resolution = kMaxFaceResolution + 1, path = "face_resolution";
+            else
+                o.threads = kMaxWorkerThreads + 1, path = "threads";
+            const auto r = dexterity(d, o);
+            QVERIFY(!r.ok());
+            QCOMPARE(r.problems.size(), size_t(1));
+            QCOMPARE(r.problems.front().path, path);
+            QVERIFY2(r.problems.front().message.find("(the documented limit)") != std::string::npos,
+                     r.problems.front().message.c_str());
+        }
     }
 };
 

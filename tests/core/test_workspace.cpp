@@ -3,6 +3,7 @@
 //! counted and not cut out, the shipped design (reproducible, independent of the number of threads),
 //! problems and cancellation.
 
+#include "stewart/support/limits.h"
 #include "stewart/test/workspace_designs.h"
 #include "stewart/workspace/reachable.h"
 
@@ -153,6 +154,41 @@ private slots:
         QVERIFY(cancelled.ok());
         QVERIFY(cancelled.value->cancelled);
         QVERIFY(!cancelled.value->converged);
+    }
+
+    void requestsBeyondTheLimitsAreRefused() {
+        // Each limit of support/limits.h: one past it is refused before any sampling, the problem naming the
+        // field, the limit and the value; at the limit countProblem accepts.
+        const Design d = tabletopDesign();
+        auto refused = [&](WorkspaceOptions o, const std::string& path, long long limit, long long value) {
+            o.pose = d.homePose();
+            const auto r = reachableWorkspace(d, o);
+            QVERIFY(!r.ok());
+            QCOMPARE(r.problems.size(), size_t(1));
+            QCOMPARE(r.problems.front().path, path);
+            const std::string expected =
+                " .. " + std::to_string(limit) + " (the documented limit), got " + std::to_string(value);
+            QVERIFY2(r.problems.front().message.find(expected) != std::string::npos,
+                     r.problems.front().message.c_str());
+        };
+        WorkspaceOptions o;
+        o.max_samples = kMaxSamples + 1;
+        refused(o, "max_samples", kMaxSamples, kMaxSamples + 1);
+        o = {};
+        o.replicas = kMaxReplicas + 1;
+        o.min_samples = o.max_samples = 1 << 20;
+        refused(o, "replicas", kMaxReplicas, kMaxReplicas + 1);
+        o = {};
+        o.face_resolution = kMaxFaceResolution + 1;
+        refused(o, "face_resolution", kMaxFaceResolution, kMaxFaceResolution + 1);
+        o = {};
+        o.threads = kMaxWorkerThreads + 1;
+        refused(o, "threads", kMaxWorkerThreads, kMaxWorkerThreads + 1);
+
+        QVERIFY(!countProblem("n", kMaxReplicas, 2, kMaxReplicas));
+        QVERIFY(!countProblem("n", 2, 2, kMaxReplicas));
+        QVERIFY(countProblem("n", 1, 2, kMaxReplicas));
+        QCOMPARE(countProblem("n", 1, 2, kMaxReplicas)->message, std::string("must be 2 .. 1024, got 1"));
     }
 };
 

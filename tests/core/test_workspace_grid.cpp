@@ -5,6 +5,7 @@
 //! cancellation, and agreement with the sampled volume of reachable.h on the shipped design.
 
 #include "stewart/kinematics/interference.h"
+#include "stewart/support/limits.h"
 #include "stewart/test/workspace_designs.h"
 #include "stewart/workspace/boundary.h"
 #include "stewart/workspace/cell.h"
@@ -197,6 +198,24 @@ private slots:
         QVERIFY(!coarse.ok());
         QCOMPARE(coarse.problems.front().path, std::string("resolution"));
         QVERIFY(coarse.problems.front().message.find("got 3") != std::string::npos);
+        // Beyond the limits of support/limits.h: refused with the limit named.
+        o = {};
+        o.resolution = kMaxGridResolution + 1;
+        QVERIFY(sampleWorkspaceGrid(d, d.homePose(), o)
+                    .problems.front()
+                    .message.find("256 (the documented limit), got 257") != std::string::npos);
+        o = {};
+        o.face_resolution = kMaxFaceResolution + 1;
+        const auto faces = sampleWorkspaceGrid(d, d.homePose(), o);
+        QCOMPARE(faces.problems.size(), size_t(1));
+        QCOMPARE(faces.problems.front().path, std::string("face_resolution"));
+        QVERIFY(faces.problems.front().message.find("64 (the documented limit), got 65") !=
+                std::string::npos);
+        o = {};
+        o.threads = kMaxWorkerThreads + 1;
+        const auto threads = sampleWorkspaceGrid(d, d.homePose(), o);
+        QCOMPARE(threads.problems.size(), size_t(1));
+        QCOMPARE(threads.problems.front().path, std::string("threads"));
         Pose nan = d.homePose();
         nan.ry = std::nan("");
         QVERIFY(!sampleWorkspaceGrid(d, nan).ok());

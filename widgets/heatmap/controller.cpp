@@ -399,7 +399,11 @@ Problems HeatmapController::exportCsv(const QString& path, bool overwrite) const
                                                              m_shown->completedStride()) *
                                             100.0)),
                         path.toStdString())};
-    return writeFileAtomically(toPath(path), workspace::mapToCsv(*m_shown), overwrite);
+    // Streamed through the core's writer (as stewart-cli map --csv): the largest map's CSV is never held
+    // whole.
+    const workspace::MapResult& shown = *m_shown;
+    return writeFileAtomically(
+        toPath(path), [&shown](const TextSink& sink) { workspace::writeMapCsv(shown, sink); }, overwrite);
 }
 
 } // namespace stewart::widgets

@@ -2,44 +2,73 @@
 
 #include "stewart/io/analysis_json.h"
 
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <vector>
 
 namespace stewart::workspace {
 
 using Json = nlohmann::ordered_json;
 
-std::string formatNumber(double value) {
+namespace {
+
+//! `value` in the shortest form that reads back exactly, appended to `out`; nothing for NaN/infinity.
+void appendNumber(std::string& out, double value) {
     if (!std::isfinite(value))
-        return {};
+        return;
     char buffer[32];
     const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-    return std::string(buffer, end);
+    out.append(buffer, end);
+}
+
+//! Bytes handed to the sink at a time by writeMapCsv: large enough that the sink's cost (a write(2))
+//! vanishes, small enough to stay in the cache.
+constexpr size_t kCsvChunkBytes = size_t{1} << 16;
+
+} // namespace
+
+std::string formatNumber(double value) {
+    std::string out;
+    appendNumber(out, value);
+    return out;
 }
 
 void writeMapCsv(const MapResult& result, const TextSink& sink) {
     const MapSpec& spec = result.spec();
-    std::string out = std::string(spec.x.name()) + "," + std::string(spec.y.name()) + "," +
-                      std::string(metricName(spec.metric)) + ",reason\n";
-    if (!sink(out))
-        return;
+    std::string out;
+    out.reserve(2 * kCsvChunkBytes);
+    out.append(spec.x.name()).append(",").append(spec.y.name()).append(",");
+    out.append(metricName(spec.metric)).append(",reason\n");
+    // Each column's "X," once, not once per cell.
+    std::vector<std::string> x_prefix(static_cast<size_t>(result.columns()));
+    for (int column = 0; column < result.columns(); ++column) {
+        appendNumber(x_prefix[static_cast<size_t>(column)], spec.x.value(column));
+        x_prefix[static_cast<size_t>(column)] += ',';
+    }
+    std::string y;
     for (int row = 0; row < result.rows(); ++row) {
-        out.clear();
-        const std::string y = formatNumber(spec.y.value(row));
+        y.clear();
+        appendNumber(y, spec.y.value(row));
+        y += ',';
         for (int column = 0; column < result.columns(); ++column) {
-            out += formatNumber(spec.x.value(column));
-            out += ',';
+            out += x_prefix[static_cast<size_t>(column)];
             out += y;
-            out += ',';
-            out += formatNumber(result.value(column, row));
+            appendNumber(out, result.value(column, row));
             out += ',';
             out += reasonName(primaryReason(result.reasons(column, row)));
             out += '\n';
+            if (out.size() >= kCsvChunkBytes) {
+                if (!sink(out))
+                    return;
+                out.clear();
+            }
         }
-        if (!sink(out))
-            return;
     }
+    if (!out.empty())
+        sink(out);
 }
 
 std::string mapToCsv(const MapResult& result) {
@@ -81,44 +110,146 @@ Json boxJson(const CoordinateBox& box, WorkspaceKind kind) {
 
 } // namespace
 
-Json mapToJson(const MapResult& result) {
+namespace {
+
+//! Text made in pieces of about kCsvChunkBytes, handed to a sink; stops writing once the sink refuses.
+class Chunks {
+public:
+    explicit Chunks(const TextSink& sink) : sink_(sink) { out_.reserve(2 * kCsvChunkBytes); }
+    std::string& text() { return out_; }
+    //! Hand the text so far to the sink when it is a full piece; false once the sink refused.
+    bool pieceDone() {
+        if (ok_ && out_.size() >= kCsvChunkBytes) {
+            ok_ = sink_(out_);
+            out_.clear();
+        }
+        return ok_;
+    }
+    void finish() {
+        if (ok_ && !out_.empty())
+            sink_(out_);
+        out_.clear();
+    }
+
+private:
+    const TextSink& sink_;
+    std::string out_;
+    bool ok_ = true;
+};
+
+//! A JSON number, or null when it does not exist (NaN, infinity).
+void appendJsonNumber(std::string& out, double value) {
+    if (std::isfinite(value))
+        appendNumber(out, value);
+    else
+        out += "null";
+}
+
+//! A JSON string (escaped by nlohmann-json: names and units are not per cell).
+void appendJsonString(std::string& out, std::string_view text) {
+    out += Json(std::string(text)).dump();
+}
+
+void appendAxis(std::string& out, const MapAxis& axis) {
+    out += "{\"name\":";
+    appendJsonString(out, axis.name());
+    out += ",\"unit\":";
+    appendJsonString(out, axis.unit());
+    out += ",\"minimum\":";
+    appendJsonNumber(out, axis.minimum);
+    out += ",\"maximum\":";
+    appendJsonNumber(out, axis.maximum);
+    out += ",\"count\":" + std::to_string(axis.count) + ",\"values\":[";
+    for (int k = 0; k < axis.count; ++k) {
+        if (k > 0)
+            out += ',';
+        appendJsonNumber(out, axis.value(k));
+    }
+    out += "]}";
+}
+
+} // namespace
+
+void writeMapJson(const MapResult& result, const TextSink& sink) {
     const MapSpec& spec = result.spec();
-    Json j;
-    j["metric"] = std::string(metricName(spec.metric));
-    j["unit"] = std::string(metricUnit(spec.metric));
-    j["x"] = axisJson(spec.x);
-    j["y"] = axisJson(spec.y);
-    j["pose"] = spec.pose ? jsonVector(spec.pose->vector()) : Json(nullptr);
-    Json values = Json::array();
-    Json reasons = Json::array();
-    std::map<std::string, long> counts;
-    long reachable = 0;
+    Chunks chunks(sink);
+    std::string& out = chunks.text();
+    out += "{\"metric\":";
+    appendJsonString(out, metricName(spec.metric));
+    out += ",\"unit\":";
+    appendJsonString(out, metricUnit(spec.metric));
+    out += ",\"x\":";
+    appendAxis(out, spec.x);
+    out += ",\"y\":";
+    appendAxis(out, spec.y);
+    out += ",\"pose\":";
+    if (spec.pose) {
+        out += '[';
+        for (int k = 0; k < 6; ++k) {
+            if (k > 0)
+                out += ',';
+            appendJsonNumber(out, (*spec.pose)[k]);
+        }
+        out += ']';
+    } else {
+        out += "null";
+    }
+    out += ",\"values\":[";
     for (int row = 0; row < result.rows(); ++row) {
-        Json vr = Json::array();
-        Json rr = Json::array();
+        out += row > 0 ? ",[" : "[";
         for (int column = 0; column < result.columns(); ++column) {
-            vr.push_back(jsonNumber(result.value(column, row)));
+            if (column > 0)
+                out += ',';
+            appendJsonNumber(out, result.value(column, row));
+            if (!chunks.pieceDone())
+                return;
+        }
+        out += ']';
+    }
+    out += "],\"reasons\":[";
+    std::array<std::int64_t, kReasons.size()> counts{};
+    std::int64_t reachable = 0;
+    for (int row = 0; row < result.rows(); ++row) {
+        out += row > 0 ? ",[" : "[";
+        for (int column = 0; column < result.columns(); ++column) {
+            if (column > 0)
+                out += ',';
             const Reason reason = primaryReason(result.reasons(column, row));
             if (reason == kReachable) {
-                rr.push_back(nullptr);
+                out += "null";
                 ++reachable;
             } else {
-                rr.push_back(std::string(reasonName(reason)));
-                ++counts[std::string(reasonName(reason))];
+                out += '"';
+                out += reasonName(reason);
+                out += '"';
+                for (size_t k = 0; k < kReasons.size(); ++k)
+                    counts[k] += kReasons[k] == reason ? 1 : 0;
             }
+            if (!chunks.pieceDone())
+                return;
         }
-        values.push_back(vr);
-        reasons.push_back(rr);
+        out += ']';
     }
-    j["values"] = values;
-    j["reasons"] = reasons;
-    j["reachable_cells"] = reachable;
-    Json c = Json::object();
-    for (Reason r : kReasons)
-        c[std::string(reasonName(r))] = counts[std::string(reasonName(r))];
-    j["reason_counts"] = c;
-    j["complete"] = result.complete();
-    return j;
+    out += "],\"reachable_cells\":" + std::to_string(reachable) + ",\"reason_counts\":{";
+    for (size_t k = 0; k < kReasons.size(); ++k) {
+        if (k > 0)
+            out += ',';
+        appendJsonString(out, reasonName(kReasons[k]));
+        out += ':' + std::to_string(counts[k]);
+    }
+    out += "},\"complete\":";
+    out += result.complete() ? "true" : "false";
+    out += '}';
+    chunks.finish();
+}
+
+Json mapToJson(const MapResult& result) {
+    std::string text;
+    writeMapJson(result, [&text](std::string_view piece) {
+        text += piece;
+        return true;
+    });
+    return Json::parse(text);
 }
 
 Json workspaceToJson(const WorkspaceVolume& v) {

@@ -5,13 +5,15 @@ target_sources(stewart_core
   problems.cpp
   sampling.cpp
   worker_pool.cpp
+  limits.cpp
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/enum_names.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/problems.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/sampling.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/types.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/units.h
-    ${PROJECT_SOURCE_DIR}/core/include/stewart/support/worker_pool.h)
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/support/worker_pool.h
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/support/limits.h)
 configure_file(${PROJECT_SOURCE_DIR}/core/include/stewart/support/version.h.in
                ${PROJECT_BINARY_DIR}/core/include/stewart/support/version.h @ONLY)
 target_sources(stewart_core PUBLIC FILE_SET generated TYPE HEADERS BASE_DIRS ${PROJECT_BINARY_DIR}/core/include

@@ -3,6 +3,7 @@
 
 #include "sampler.h"
 #include "stewart/kinematics/interference.h"
+#include "stewart/support/limits.h"
 #include "stewart/workspace/reachable.h"
 
 #include <algorithm>
@@ -24,13 +25,12 @@ Result<WorkspaceGrid> sampleWorkspaceGrid(const Design& design, const Pose& pose
     r.problems = validate(design);
     if (!isFinite(pose))
         r.problems.push_back(Problem{"", "pose", "must be finite"});
-    if (options.resolution < 4 || options.resolution > kMaxGridResolution)
-        r.problems.push_back(Problem{"", "resolution",
-                                     "must be 4 .. " + std::to_string(kMaxGridResolution) + ", got " +
-                                         std::to_string(options.resolution)});
-    if (options.face_resolution < 2)
-        r.problems.push_back(Problem{"", "face_resolution",
-                                     "must be at least 2, got " + std::to_string(options.face_resolution)});
+    if (auto p = countProblem("resolution", options.resolution, 4, kMaxGridResolution))
+        r.problems.push_back(*p);
+    if (auto p = countProblem("face_resolution", options.face_resolution, 2, kMaxFaceResolution))
+        r.problems.push_back(*p);
+    if (auto p = countProblem("threads", options.threads, 0, kMaxWorkerThreads))
+        r.problems.push_back(*p);
     if (!r.problems.empty())
         return r;
     detail::Workers workers(design, pool, options.threads);

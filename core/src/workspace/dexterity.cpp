@@ -85,7 +85,7 @@ Result<DexterityResult> dexterity(const Design& design, const DexterityOptions& 
                                   WorkerPool* pool) {
     Result<DexterityResult> r;
     r.problems = detail::samplingProblems(design, options.pose, options.tolerance, options.replicas,
-                                          options.min_samples, options.max_samples);
+                                          options.min_samples, options.max_samples, options.threads);
     auto problem = [&](const std::string& path, const std::string& message) {
         r.problems.push_back(Problem{"", path, message});
     };
@@ -94,6 +94,10 @@ Result<DexterityResult> dexterity(const Design& design, const DexterityOptions& 
             problem("region", std::string(kPoseCoordinateNames[static_cast<size_t>(k)]) +
                                   ": a half-range must be finite and >= 0, got " +
                                   formatValue(options.half_ranges[k]));
+    // (Below 2 it is taken as 2.)
+    if (options.face_resolution > kMaxFaceResolution)
+        r.problems.push_back(
+            *countProblem("face_resolution", options.face_resolution, 2, kMaxFaceResolution));
     if (!r.problems.empty())
         return r;
     detail::Workers workers(design, pool, options.threads);

@@ -1,4 +1,5 @@
 #include "stewart/workspace/map.h"
+#include "stewart/support/limits.h"
 
 #include <atomic>
 #include <cmath>
@@ -151,6 +152,8 @@ public:
         const MapSpec& spec = result.spec_;
         if (const Problems p = validateMapSpec(spec); !p.empty())
             throw StewartError("computeMap: invalid map: " + formatProblem(p.front()));
+        if (const auto p = countProblem("threads", options.threads, 0, kMaxWorkerThreads))
+            throw StewartError("computeMap: " + formatProblem(*p));
         std::unique_ptr<WorkerPool> own;
         if (!pool) {
             own = std::make_unique<WorkerPool>(options.threads);

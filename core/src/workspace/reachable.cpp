@@ -329,12 +329,12 @@ Result<WorkspaceVolume> reachableWorkspace(const Design& design, const Workspace
                                            std::stop_token stop, WorkerPool* pool) {
     Result<WorkspaceVolume> r;
     r.problems = detail::samplingProblems(design, options.pose, options.tolerance, options.replicas,
-                                          options.min_samples, options.max_samples);
+                                          options.min_samples, options.max_samples, options.threads);
     auto problem = [&](const std::string& path, const std::string& message) {
         r.problems.push_back(Problem{"", path, message});
     };
-    if (options.face_resolution < 2)
-        problem("face_resolution", "must be at least 2, got " + std::to_string(options.face_resolution));
+    if (auto p = countProblem("face_resolution", options.face_resolution, 2, kMaxFaceResolution))
+        r.problems.push_back(*p);
     if (!(options.extent_tolerance > 0.0) || !std::isfinite(options.extent_tolerance))
         problem("extent_tolerance",
                 "must be a finite number > 0 m or rad, got " + formatValue(options.extent_tolerance));

@@ -17,7 +17,7 @@ Workers::Workers(const Design& design, WorkerPool* given, int threads) : pool(gi
 }
 
 Problems samplingProblems(const Design& design, const Pose& pose, double tolerance, int replicas,
-                          std::int64_t min_samples, std::int64_t max_samples) {
+                          std::int64_t min_samples, std::int64_t max_samples, int threads) {
     Problems out = validate(design);
     auto problem = [&](const char* path, const std::string& message) {
         out.push_back(Problem{"", path, message});
@@ -26,11 +26,15 @@ Problems samplingProblems(const Design& design, const Pose& pose, double toleran
         problem("pose", "must be finite");
     if (!(tolerance >= 0.0))
         problem("tolerance", "must be >= 0, got " + formatValue(tolerance));
-    if (replicas < 2)
-        problem("replicas", "must be at least 2, got " + std::to_string(replicas));
+    if (auto p = countProblem("replicas", replicas, 2, kMaxReplicas))
+        out.push_back(*p);
     if (min_samples < replicas || max_samples < min_samples)
         problem("samples", "need replicas <= min_samples <= max_samples, got " + std::to_string(replicas) +
                                ", " + std::to_string(min_samples) + ", " + std::to_string(max_samples));
+    if (auto p = countProblem("max_samples", max_samples, 1, kMaxSamples))
+        out.push_back(*p);
+    if (auto p = countProblem("threads", threads, 0, kMaxWorkerThreads))
+        out.push_back(*p);
     return out;
 }
 

@@ -2,6 +2,7 @@
 // Private to the workspace module: randomised-QMC sampling of a box on a WorkerPool, reproducible whatever
 // the number of workers (fixed chunks, reduced in order).
 
+#include "stewart/support/limits.h"
 #include "stewart/support/sampling.h"
 #include "stewart/support/worker_pool.h"
 #include "stewart/workspace/cell.h"
@@ -23,10 +24,11 @@ struct Workers {
     std::vector<CellScratch> scratches;
 };
 
-//! The checks every sampled integral makes: the design's (validate), then a finite pose, tolerance ≥ 0, at
-//! least two replicas, replicas ≤ min_samples ≤ max_samples.
+//! The checks every sampled integral makes: the design's (validate), then a finite pose, tolerance ≥ 0,
+//! 2 .. kMaxReplicas replicas, replicas ≤ min_samples ≤ max_samples ≤ kMaxSamples, 0 .. kMaxWorkerThreads
+//! threads (support/limits.h).
 Problems samplingProblems(const Design& design, const Pose& pose, double tolerance, int replicas,
-                          std::int64_t min_samples, std::int64_t max_samples);
+                          std::int64_t min_samples, std::int64_t max_samples, int threads);
 
 inline constexpr std::int64_t kChunk = 256;
 

@@ -21,14 +21,17 @@ std::string formatNumber(double value);
 //! within): both coordinates, the metric (empty when it does not exist) and the primary reason code (empty
 //! when reachable). Values in SI.
 std::string mapToCsv(const MapResult& result);
-//! The same text handed to `sink` one grid row at a time (the CSV of the largest map, 267 MB, is never held
-//! whole: writeFileAtomically's streaming form writes it); stops when `sink` returns false.
+//! The same text handed to `sink` in pieces of about 64 KiB (the CSV of the largest map, 267 MB, is never
+//! held whole: writeFileAtomically's streaming form writes it); stops when `sink` returns false.
 void writeMapCsv(const MapResult& result, const TextSink& sink);
 
 //! {metric, unit, x{name, unit, minimum, maximum, count, values}, y{...}, pose (array, or null = each
 //! cell's home pose), values (arrays of rows, row = y), reasons (primary reason codes, null = reachable),
 //! reachable_cells, reason_counts{code: cells}, complete}.
 nlohmann::ordered_json mapToJson(const MapResult& result);
+//! The same document as compact JSON text (what `stewart-cli map --json` prints), handed to `sink` in pieces
+//! of about 64 KiB; numbers in the shortest form that reads back exactly; stops when `sink` returns false.
+void writeMapJson(const MapResult& result, const TextSink& sink);
 
 //! {kind, pose, volume, volume_unit, volume_error, bounding_box{coordinates, minimum, maximum},
 //! sampling_box{...}, singular_fraction, singular_fraction_error, samples, reachable_samples,
