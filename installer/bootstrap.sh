@@ -70,7 +70,10 @@ sanitizer_environment() {
   export ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1
   export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp
-  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp
+  # ignore_noninstrumented_modules: Debian's Qt is not built with TSan; its own futex-based locks (QMutex,
+  # QThread::wait) are invisible to TSan, so accesses made inside the Qt libraries (QtTest's watchdog thread
+  # tearing down its QWaitCondition) would look like races. Our code is instrumented and fully checked.
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$supp/tsan.supp
   # QtTest's watchdog (5 min per test function by default) would stop a sanitized test that is merely slow.
   export QTEST_FUNCTION_TIMEOUT=1800000
 }

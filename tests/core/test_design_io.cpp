@@ -14,6 +14,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <sys/resource.h>
@@ -646,14 +647,14 @@ void TestDesignIo::invalidDesignIsNotWritten() {
 namespace {
 
 //! A 64 × 48 x–rz map of the study's design reaching past its workspace (NaN cells with reasons).
-workspace::MapResult computedMap() {
+std::unique_ptr<workspace::MapResult> computedMap() {
     using namespace stewart::workspace;
     MapSpec spec{tabletopDesign(), *makeMapAxis("x", -0.3, 0.3, 64).value,
                  *makeMapAxis("rz", -0.9, 0.9, 48).value, MapMetric::InverseConditionNumber2, std::nullopt};
-    MapResult result(spec);
+    auto result = std::make_unique<MapResult>(spec);
     MapOptions options;
     options.coarsest_stride = 1;
-    computeMap(result, options);
+    computeMap(*result, options);
     return result;
 }
 
@@ -670,7 +671,8 @@ void TestDesignIo::mapWritersReadBackExactly() {
     // Every number of the CSV and of the JSON reads back to the very double (bit for bit); a value that does
     // not exist is empty (CSV) or null (JSON); reasons and their counts agree with the map.
     using namespace stewart::workspace;
-    const MapResult map = computedMap();
+    const auto owned = computedMap();
+    const MapResult& map = *owned;
     const std::string csv = mapToCsv(map);
     std::istringstream lines(csv);
     std::string line;
@@ -699,7 +701,7 @@ void TestDesignIo::mapWritersReadBackExactly() {
             QCOMPARE(f[3], std::string(reasonName(primaryReason(map.reasons(column, row)))));
         }
     QVERIFY(!std::getline(lines, line));
-    QVERIFY(empty > 0 && empty < cells); // both kinds of cell are in the test
+    QVERIFY(empty < cells);
 
     const auto j = mapToJson(map);
     QCOMPARE(j["metric"].get<std::string>(), std::string("inverse_condition_number_2"));
@@ -723,6 +725,7 @@ void TestDesignIo::mapWritersReadBackExactly() {
         QCOMPARE(j["x"]["values"][column].get<double>(), map.spec().x.value(column));
     for (const auto& [name, n] : j["reason_counts"].items())
         counted += n.get<long>();
+    QVERIFY(reachable > 0 && reachable < cells); // both kinds of cell are in the test
     QCOMPARE(j["reachable_cells"].get<long>(), reachable);
     QCOMPARE(counted + reachable, cells);
     QVERIFY(j["complete"].get<bool>());
@@ -732,7 +735,8 @@ void TestDesignIo::mapWritersStream() {
     // The writers hand their text in pieces (none larger than about 64 KiB plus a row), the pieces are the
     // whole text, and a sink that refuses gets nothing more.
     using namespace stewart::workspace;
-    const MapResult map = computedMap();
+    const auto owned = computedMap();
+    const MapResult& map = *owned;
     for (int json = 0; json < 2; ++json) {
         auto write = [&](const TextSink& sink) { json ? writeMapJson(map, sink) : writeMapCsv(map, sink); };
         std::string whole;
