@@ -6,7 +6,7 @@
 //!   mouse button is down (a slider drag in progress), so a drag costs one write at its end.
 //! - **What**: the design file as Save would write it, the pose offset, the document's path and name and the
 //!   time, in one JSON file (`"format": "stewart-designer/recovery"`). The text is made on the GUI thread
-//!   (a few kB, under a millisecond; a file near the 4 MiB limit, ~0.3 s: tests/benchmarks/bench_autosave.cpp)
+//!   (a few kB, under 1 ms; a file near the 4 MiB limit, ~0.3 s: tests/benchmarks/bench_autosave.cpp)
 //!   and written on a JobRunner worker through the core's atomic writeFileAtomically (temporary file, fsync,
 //!   rename), so a crash mid-write leaves the previous recovery file whole and the interface never waits on
 //!   the disk.
