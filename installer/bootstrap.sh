@@ -76,14 +76,24 @@ sanitizer_environment() {
   export ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1
   export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp
-  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp
+  # ignore_noninstrumented_modules: Debian's Qt is not built with TSan; its own futex-based locks (QMutex,
+  # QThread::wait) are invisible to TSan, so accesses made inside the Qt libraries (QtTest's watchdog thread
+  # tearing down its QWaitCondition) would look like races. Our code is instrumented and fully checked.
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$supp/tsan.supp
   # QtTest's watchdog (5 min per test function by default) would stop a sanitized test that is merely slow.
   export QTEST_FUNCTION_TIMEOUT=1800000
 }
 
 # The multi-threaded parts: the worker pool's users in the core (maps, workspace, dexterity) and the CLI's
-# maps, and the GUI's background jobs (JobRunner, the workspace shape, the heat map).
-tsan_tests='^(test_map|test_workspace|test_workspace_grid|test_dexterity|test_cli_maps|test_job_runner|test_gui_workspace_shape|test_heatmap.*)$'
+# maps, and the GUI's background jobs (JobRunner, the workspace shape, the heat map, the Analysis panel's
+# dexterity, the leg-length panel's assembly modes, the Dynamics dock's runs, the autosave's writes). Only
+# these targets are built in build/tsan.
+tsan_suites=(test_map test_workspace test_workspace_grid test_dexterity test_cli_maps test_job_runner
+  test_gui_workspace_shape test_heatmap test_gui_panels test_gui_leg_lengths test_gui_dynamics test_gui_autosave)
+tsan_tests="^($(
+  IFS='|'
+  echo "${tsan_suites[*]}"
+))\$"
 
 have_libfuzzer() {
   command -v clang++-14 >/dev/null && [ -f "$(clang++-14 -print-file-name=libclang_rt.fuzzer-x86_64.a)" ]
@@ -106,7 +116,7 @@ check() {
       -E '^test_core_package$' "$@"
     ;;
   tsan)
-    build_preset tsan
+    build_preset tsan --target "${tsan_suites[@]}"
     export LIBGL_ALWAYS_SOFTWARE=1
     xvfb-run -a -s "-screen 0 1600x1000x24 -nolisten tcp" \
       ctest --test-dir build/tsan --output-on-failure -j "$jobs" --timeout 1800 -R "$tsan_tests" "$@"
