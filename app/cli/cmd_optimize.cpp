@@ -207,7 +207,15 @@ int run(const Invocation& in) {
     problem.variables = *variables;
     problem.objectives = *objectives;
     problem.constraints = *constraints;
-    const Problems problems = validateProblem(problem);
+    Problems problems = validateProblem(problem);
+    // A problem of a constraint or an objective term names it by its kind: say which option gave it.
+    for (Problem& p : problems) {
+        const bool constraint = enumFromName<ConstraintKind>(p.path).has_value();
+        if (constraint || enumFromName<ObjectiveKind>(p.path)) {
+            p.message = p.path + ": " + p.message;
+            p.path = constraint ? "constraint" : "objective";
+        }
+    }
     if (!problems.empty()) {
         printOptionProblems(in.err, in.design_path, problems, "vary");
         return kExitInvalid;

@@ -116,7 +116,7 @@ private slots:
         r = runCli({"optimize", shippedDesign(), "--vary", "base_radius", "--objective", "leg_stroke",
                     "--constraint", "lowest_mode:-2"});
         QCOMPARE(r.exit_code, 3);
-        QVERIFY2(r.err.contains("lowest_mode") && r.err.contains("-2"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("--constraint: lowest_mode: ") && r.err.contains("-2"), qPrintable(r.err));
         r = runCli({"optimize", shippedDesign(), "--objective", "leg_stroke"});
         QCOMPARE(r.exit_code, 2); // --vary is required
     }

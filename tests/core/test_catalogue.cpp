@@ -431,7 +431,7 @@ void TestCatalogue::plateJoinsTheMovingBody() {
     // No density: the moving body is exactly the payload.
     const dynamics::RigidBody body = dynamics::movingBody(d);
     QCOMPARE(body.mass, d.payload.mass);
-    QVERIFY(body.inertia == Matrix3(d.payload.inertia.asDiagonal()));
+    QVERIFY(body.inertia == d.payload.inertia);
     QCOMPARE(without.mass_matrix(0, 0), d.payload.mass);
     d.plates.platform.density = 2700;
     dynamics::evaluateEquationOfMotion(d, x, Vector6::Zero(), with);

@@ -2,6 +2,7 @@
 // the shipped design's report present with the core's numbers to the printed digits, the figures as SVG, no
 // "nan" or "inf" anywhere; a design with a singular home pose and one without a controller still give every
 // section, each saying why where its data do not exist.
+#include "stewart/catalogue/verdicts.h"
 #include "stewart/io/design_file.h"
 #include "stewart/kinematics/jacobian.h"
 #include "stewart/report/content_hash.h"
@@ -191,6 +192,18 @@ private slots:
         const auto& req = html.cells["requirements"];
         QVERIFY(req.count("pass") + req.count("fail") >= 6);
         QVERIFY(req.contains("fail"));
+
+        // Components: every catalogue entry with the verdict the catalogue layer gives it (the shipped
+        // design's 824 µm stroke fails every piezo stack).
+        const auto catalogue = catalogue::loadCatalogues();
+        const auto verdicts = catalogue::componentVerdicts(design, catalogue);
+        QVERIFY(verdicts.size() >= 30);
+        const auto& components = html.cells["components"];
+        for (const auto& v : verdicts) {
+            const qsizetype at = components.indexOf(QString::fromStdString(v.entry->name));
+            QVERIFY2(at >= 0 && at + 2 < components.size(), v.entry->name.c_str());
+            QCOMPARE(components[at + 2], QString::fromUtf8(enumName(v.level).data()));
+        }
     }
 
     void singularHomePoseSaysWhy() {

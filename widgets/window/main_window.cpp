@@ -277,11 +277,13 @@ void MainWindow::createDocks() {
     });
     connect(dynamicsPanel, &DynamicsPanel::replayEnded, this, &MainWindow::updateView);
     tabifyDockWidget(analysisDock, dynamicsDock);
-    // The components (catalogue entries and their verdicts, choose one): a tab beside the dynamics.
+    // The components (catalogue entries and their verdicts, choose one): a tab beside the design's (the
+    // right-hand area's tab bar is full: one more tab there made the window wider than 1000 px).
     auto* componentsPanel = new ComponentsPanel(m_document);
     auto* componentsDock =
-        makeDock(tr("Components"), QStringLiteral("componentsDock"), componentsPanel, this, Scroll::No);
-    tabifyDockWidget(dynamicsDock, componentsDock);
+        makeDock(tr("Components"), QStringLiteral("componentsDock"), componentsPanel, this, Scroll::Vertical);
+    tabifyDockWidget(historyDock, componentsDock);
+    designDock->raise();
     connect(componentsPanel, &ComponentsPanel::problemReported, this,
             [this](const QString& m) { statusBar()->showMessage(m, 10000); });
     readoutsDock->raise();

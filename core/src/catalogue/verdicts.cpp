@@ -354,7 +354,12 @@ void materialReasons(const Entry& e, const Design& design, const DesignFigures& 
 } // namespace
 
 std::optional<double> lowestNaturalFrequency(const Design& design) {
-    const dynamics::Modes modes = dynamics::naturalModes(dynamics::linearise(design, design.homePose()));
+    dynamics::Modes modes;
+    try {
+        modes = dynamics::naturalModes(dynamics::linearise(design, design.homePose()));
+    } catch (const StewartError&) {
+        return std::nullopt; // a singular home pose has no linear model
+    }
     const double f = modes.frequencies.minCoeff();
     if (!std::isfinite(f))
         return std::nullopt;

@@ -63,7 +63,7 @@ struct DesignFigures {
 DesignFigures designFigures(const Design& design);
 
 //! The lowest open-loop natural frequency of `design` at its home pose (dynamics/modes.h) [Hz], or nullopt
-//! when the linear model has no finite modes.
+//! when the home pose is singular (no linear model) or the linear model has no finite modes.
 std::optional<double> lowestNaturalFrequency(const Design& design);
 
 //! One comparison.
