@@ -3,6 +3,7 @@
 #include "stewart/io/platform_mesh.h"
 #include "stewart/kinematics/inverse.h"
 #include "stewart/support/version.h"
+#include "stewart/support/xml.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,29 +27,6 @@ template <class... A> std::string format(const char* f, A... a) {
     const int n = std::snprintf(buffer, sizeof buffer, f, a...);
     return std::string(buffer,
                        static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof buffer) - 1)));
-}
-
-std::string xmlEscape(std::string_view text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
 }
 
 char jointLetter(PlateSide side) {

@@ -1,34 +1,12 @@
 #include "stewart/report/html.h"
 
+#include "stewart/support/xml.h"
+
 #include <cstdio>
 #include <sstream>
 
 namespace stewart::report {
 namespace {
-
-std::string escape(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    for (char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
-}
 
 std::string number(double v) {
     char buffer[32];
@@ -72,7 +50,7 @@ struct SvgShape {
                                                               : "end";
         out << "<text x=\"" << number(t.position.x) << "\" y=\"" << number(t.position.y) << "\" font-size=\""
             << number(t.size) << "\" text-anchor=\"" << anchor << "\" fill=\"" << colour(t.colour) << "\""
-            << (t.bold ? " font-weight=\"bold\"" : "") << ">" << escape(t.text) << "</text>\n";
+            << (t.bold ? " font-weight=\"bold\"" : "") << ">" << xmlEscape(t.text) << "</text>\n";
     }
     void operator()(const FilledRect& r) const {
         out << "<rect x=\"" << number(r.corner.x) << "\" y=\"" << number(r.corner.y) << "\" width=\""
@@ -106,16 +84,16 @@ std::string base64(std::string_view bytes) {
 
 struct HtmlBlock {
     std::ostringstream& out;
-    void operator()(const Heading& h) const { out << "<h3>" << escape(h.text) << "</h3>\n"; }
-    void operator()(const Paragraph& p) const { out << "<p>" << escape(p.text) << "</p>\n"; }
+    void operator()(const Heading& h) const { out << "<h3>" << xmlEscape(h.text) << "</h3>\n"; }
+    void operator()(const Paragraph& p) const { out << "<p>" << xmlEscape(p.text) << "</p>\n"; }
     void operator()(const Table& t) const {
         out << "<table>\n";
         if (!t.caption.empty())
-            out << "<caption>" << escape(t.caption) << "</caption>\n";
+            out << "<caption>" << xmlEscape(t.caption) << "</caption>\n";
         if (!t.header.empty()) {
             out << "<tr>";
             for (const auto& h : t.header)
-                out << "<th>" << escape(h) << "</th>";
+                out << "<th>" << xmlEscape(h) << "</th>";
             out << "</tr>\n";
         }
         for (const auto& row : t.rows) {
@@ -126,9 +104,9 @@ struct HtmlBlock {
                     out << " class=\"" << (*c.pass ? "pass" : "fail") << "\"";
                 else if (c.value)
                     out << " class=\"num\"";
-                out << ">" << escape(c.text);
+                out << ">" << xmlEscape(c.text);
                 if (!c.unit.empty() && c.text != "n/a")
-                    out << " " << escape(c.unit);
+                    out << " " << xmlEscape(c.unit);
                 out << "</td>";
             }
             out << "</tr>\n";
@@ -138,14 +116,14 @@ struct HtmlBlock {
     void operator()(const Figure& f) const {
         out << "<figure>\n" << figureToSvg(f);
         if (!f.caption.empty())
-            out << "<figcaption>" << escape(f.caption) << "</figcaption>\n";
+            out << "<figcaption>" << xmlEscape(f.caption) << "</figcaption>\n";
         out << "</figure>\n";
     }
     void operator()(const Image& i) const {
-        out << "<figure><img alt=\"" << escape(i.caption) << "\" width=\"" << i.width << "\" height=\""
+        out << "<figure><img alt=\"" << xmlEscape(i.caption) << "\" width=\"" << i.width << "\" height=\""
             << i.height << "\" src=\"data:image/png;base64," << base64(i.png) << "\"/>\n";
         if (!i.caption.empty())
-            out << "<figcaption>" << escape(i.caption) << "</figcaption>\n";
+            out << "<figcaption>" << xmlEscape(i.caption) << "</figcaption>\n";
         out << "</figure>\n";
     }
 };
@@ -174,10 +152,11 @@ std::string figureToSvg(const Figure& figure) {
 std::string renderHtml(const Report& report) {
     std::ostringstream out;
     out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>"
-        << escape(report.title) << "</title>\n<style>\n"
-        << kStyle << "</style>\n</head>\n<body>\n<h1>" << escape(report.title) << "</h1>\n";
+        << xmlEscape(report.title) << "</title>\n<style>\n"
+        << kStyle << "</style>\n</head>\n<body>\n<h1>" << xmlEscape(report.title) << "</h1>\n";
     for (const auto& section : report.sections) {
-        out << "<section id=\"" << escape(section.id) << "\">\n<h2>" << escape(section.title) << "</h2>\n";
+        out << "<section id=\"" << xmlEscape(section.id) << "\">\n<h2>" << xmlEscape(section.title)
+            << "</h2>\n";
         for (const auto& block : section.blocks)
             std::visit(HtmlBlock{out}, block);
         out << "</section>\n";

@@ -13,7 +13,8 @@ target_sources(stewart_core
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/types.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/units.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/worker_pool.h
-    ${PROJECT_SOURCE_DIR}/core/include/stewart/support/limits.h)
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/support/limits.h
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/support/xml.h)
 configure_file(${PROJECT_SOURCE_DIR}/core/include/stewart/support/version.h.in
                ${PROJECT_BINARY_DIR}/core/include/stewart/support/version.h @ONLY)
 target_sources(stewart_core PUBLIC FILE_SET generated TYPE HEADERS BASE_DIRS ${PROJECT_BINARY_DIR}/core/include
