@@ -32,7 +32,8 @@ inline optimisation::OptimisationProblem studyProblem(double height) {
 //! The realistic problem (docs/optimisation.md): the shipped tabletop design with a 2 kN actuator rating;
 //! maximise the lowest natural frequency and the GCI over the travel box (equal weights, relative to the
 //! shipped design) over r_b, r_a, α_b, α_a and h, keeping the whole travel box 5 % inside every limit, the
-//! peak actuator force within the rating, the lowest mode at least 0.8 × the bandwidth and joints ≥ 10 mm apart.
+//! peak actuator force within the rating, the lowest mode at least 0.8 × the bandwidth and joints ≥ 10 mm
+//! apart.
 inline optimisation::OptimisationProblem realisticProblem() {
     optimisation::OptimisationProblem p;
     p.design = tabletopDesign();
