@@ -388,7 +388,7 @@ void FileReader::entry(const Json& j, size_t index, Kind kind, std::set<std::str
         }
         const auto keys = keysOf(kind);
         const auto row =
-            std::find_if(keys.begin(), keys.end(), [&](const KeyRow& r) { return r.key == key; });
+            std::find_if(keys.begin(), keys.end(), [&k = key](const KeyRow& r) { return r.key == k; });
         const bool known = row != keys.end();
         D dimension = known ? row->dimension : D::Dimensionless;
         if (known && row->sensor_q)
