@@ -47,27 +47,6 @@ Level levelOf(const Reason& r) {
     return Level::Fail;
 }
 
-//! A check of quantity `key` of `e` (its low end is the worst for ≥, its high end for ≤), scaled by `scale`.
-Reason check(const Entry& e, const std::string& name, const std::string& key, bool at_least,
-             const std::string& requirement_name, double requirement, const std::string& unit,
-             double scale = 1.0) {
-    Reason r;
-    r.check = name;
-    r.figure = key;
-    r.at_least = at_least;
-    r.requirement_name = requirement_name;
-    r.requirement = requirement;
-    r.unit = unit;
-    const Quantity* q = e.quantity(key);
-    if (q) {
-        r.worst = scale * (at_least ? q->low() : q->high());
-        r.best = scale * (at_least ? q->high() : q->low());
-        r.source = sourceText(e, q);
-    }
-    r.level = levelOf(r);
-    return r;
-}
-
 Reason derived(const std::string& name, const std::string& figure, std::optional<double> worst,
                std::optional<double> best, bool at_least, const std::string& requirement_name,
                double requirement, const std::string& unit, const std::string& note = {}) {
@@ -82,6 +61,22 @@ Reason derived(const std::string& name, const std::string& figure, std::optional
     r.unit = unit;
     r.note = note;
     r.level = levelOf(r);
+    return r;
+}
+
+//! A check of quantity `key` of `e` (its low end is the worst for ≥, its high end for ≤), scaled by `scale`.
+Reason check(const Entry& e, const std::string& name, const std::string& key, bool at_least,
+             const std::string& requirement_name, double requirement, const std::string& unit,
+             double scale = 1.0) {
+    const Quantity* q = e.quantity(key);
+    std::optional<double> worst, best;
+    if (q) {
+        worst = scale * (at_least ? q->low() : q->high());
+        best = scale * (at_least ? q->high() : q->low());
+    }
+    Reason r = derived(name, key, worst, best, at_least, requirement_name, requirement, unit);
+    if (q)
+        r.source = sourceText(e, q);
     return r;
 }
 
