@@ -11,3 +11,5 @@ target_sources(stewart_widgets PRIVATE
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_labels.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_panel.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_view.h)
+# The map's SVG export (QSvgGenerator).
+target_link_libraries(stewart_widgets PRIVATE Qt6::Svg)

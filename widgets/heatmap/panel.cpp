@@ -20,11 +20,13 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QSvgGenerator>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -117,9 +119,12 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     m_exportCsv->setObjectName(QStringLiteral("heatmapExportCsv"));
     m_exportCsv->setToolTip(tr("The complete map as `stewart-cli map --csv` writes it: x,y,metric,reason in "
                                "SI units."));
+    m_exportSvg = exportMenu->addAction(tr("SVG drawing…"));
+    m_exportSvg->setObjectName(QStringLiteral("heatmapExportSvg"));
+    m_exportSvg->setToolTip(tr("The map as the PNG shows it, with axes, text and colour bar as vectors."));
     exportMenu->setToolTipsVisible(true);
     m_export->setMenu(exportMenu);
-    m_export->setToolTip(tr("Export the map as a PNG image or a CSV table."));
+    m_export->setToolTip(tr("Export the map as a PNG image, a CSV table or an SVG drawing."));
     // Long item texts must not make the panel wide: it often sits in a narrow dock.
     for (QComboBox* box : {m_metric, m_x.box, m_y.box, m_pose}) {
         box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
@@ -213,6 +218,7 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     connect(m_cancel, &QPushButton::clicked, m_controller, &HeatmapController::cancel);
     connect(m_exportPng, &QAction::triggered, this, &HeatmapPanel::exportPngInteractively);
     connect(m_exportCsv, &QAction::triggered, this, &HeatmapPanel::exportCsvInteractively);
+    connect(m_exportSvg, &QAction::triggered, this, &HeatmapPanel::exportSvgInteractively);
 
     connect(m_controller, &HeatmapController::settingsChanged, this, &HeatmapPanel::syncControls);
     connect(m_controller, &HeatmapController::started, this, [this] {
@@ -515,23 +521,72 @@ void HeatmapPanel::restoreSettings(const QSettings& settings) {
     m_controller->setSettings(s);
 }
 
+namespace {
+
+//! A view of its own at the export size `size` [logical px] over `shown`'s controller, font and palette:
+//! the layout (and so the titles, which elide only when the view is too narrow) follows the size, not the
+//! dock's width.
+void prepareExportView(HeatmapView& view, const HeatmapView& shown, QSize size) {
+    view.setAttribute(Qt::WA_DontShowOnScreen);
+    view.setFont(shown.font());
+    view.setPalette(shown.palette());
+    view.resize(size);
+}
+
+//! Pixels per metre of an image at `scale` pixels per logical pixel (a logical pixel is 1/96 in).
+int dotsPerMetre(double scale) {
+    return static_cast<int>(std::lround(scale * 96.0 / 0.0254));
+}
+
+} // namespace
+
 QImage HeatmapPanel::renderImage(QSize size, double scale) const {
-    if (size.isEmpty() && scale == 1.0)
-        return m_view->grab().toImage();
+    if (size.isEmpty() && scale == 1.0) {
+        QImage image = m_view->grab().toImage();
+        image.setDotsPerMeterX(dotsPerMetre(image.devicePixelRatio()));
+        image.setDotsPerMeterY(dotsPerMetre(image.devicePixelRatio()));
+        return image;
+    }
     if (size.isEmpty())
         size = m_view->size();
-    // A view of its own at the export size, over the same controller: the layout (and so the titles, which
-    // elide only when the view is too narrow) follows the size, not the dock's width.
     HeatmapView view(m_controller);
-    view.setAttribute(Qt::WA_DontShowOnScreen);
-    view.setFont(m_view->font());
-    view.setPalette(m_view->palette());
-    view.resize(size);
+    prepareExportView(view, *m_view, size);
     QImage image((QSizeF(size) * scale).toSize(), QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(scale);
+    image.setDotsPerMeterX(dotsPerMetre(scale));
+    image.setDotsPerMeterY(dotsPerMetre(scale));
     image.fill(Qt::transparent);
     view.render(&image);
     return image;
+}
+
+Problems HeatmapPanel::exportSvg(const QString& path, bool overwrite, QSize size) const {
+    if (size.isEmpty())
+        size = kExportSize;
+    if (size.width() > 16384 || size.height() > 16384)
+        return {Problem{"", path.toStdString(),
+                        "size must be at most 16384 px a side, got " + std::to_string(size.width()) + " x " +
+                            std::to_string(size.height())}};
+    HeatmapView view(m_controller);
+    prepareExportView(view, *m_view, size);
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    QSvgGenerator svg;
+    svg.setOutputDevice(&buffer);
+    svg.setSize(size);
+    svg.setViewBox(QRect(QPoint(0, 0), size));
+    svg.setResolution(96);
+    svg.setTitle(view.titleText());
+    svg.setDescription(tr("Stewart Designer workspace map"));
+    QPainter painter;
+    if (!painter.begin(&svg))
+        return {Problem{"", path.toStdString(), "could not draw the map as SVG"}};
+    view.render(&painter);
+    painter.end();
+    return writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
+                               std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())),
+                               overwrite);
 }
 
 Problems HeatmapPanel::exportPng(const QString& path, bool overwrite, QSize size, double scale) const {
@@ -611,6 +666,16 @@ void HeatmapPanel::exportCsvInteractively() {
         return;
     if (const Problems p = exportCsv(path); !p.empty())
         report(p, tr("CSV export failed"));
+}
+
+void HeatmapPanel::exportSvgInteractively() {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export the map as SVG"),
+                                     suggestedFileName(QStringLiteral("svg")), tr("SVG drawings (*.svg)"));
+    if (path.isEmpty())
+        return;
+    if (const Problems p = exportSvg(path); !p.empty())
+        report(p, tr("SVG export failed"));
 }
 
 QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, QMenu* viewMenu,

@@ -22,14 +22,17 @@
 #include <QFile>
 #include <QImage>
 #include <QMenu>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
+#include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QXmlStreamReader>
 #include <QtTest>
 
 #include <algorithm>
@@ -134,6 +137,7 @@ private slots:
     void panelFitsItsDockWithEveryAxisKind();
     void designAxisDefaultsAreCentred();
     void pngExportAtAChosenSize();
+    void svgExportIsTheMapAsVectorsAndOneImage();
 };
 
 void TestHeatmap::colourMapIsViridis() {
@@ -578,6 +582,7 @@ void TestHeatmap::screenshot() {
     QVERIFY(panel.grab().save(path));
     qInfo("panel picture: %s", qPrintable(path));
     QVERIFY(panel.exportPng(outputPath(QStringLiteral("heatmap-export.png"))).empty());
+    QVERIFY(panel.exportSvg(outputPath(QStringLiteral("heatmap-export.svg"))).empty());
     for (const auto& [col, row] : {std::pair{64, 64}, std::pair{100, 64}, std::pair{5, 5}})
         qInfo("tooltip at cell (%d, %d):\n%s", col, row,
               qPrintable(panel.view()->toolTipAt(panel.view()->cellCentre(col, row))));
@@ -739,6 +744,91 @@ void TestHeatmap::pngExportAtAChosenSize() {
     QVERIFY(middle != panel.view()->palette().window().color());
     QVERIFY(!panel.exportPng(path, true, QSize(100000, 10)).empty()); // refused, named
     QVERIFY(!panel.exportPng(path, true, {}, 0.0).empty());
+}
+
+// Issue 12: every map exports as SVG too. The SVG drawn back (QSvgRenderer) is the PNG export of the same
+// size: the same colours across the whole figure, the cells as one embedded image, the titles and colour-bar
+// labels as text.
+void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
+    DesignDocument doc;
+    loadTabletop(doc);
+    HeatmapPanel panel(&doc);
+    QVERIFY(showExposed(panel, QSize(420, 640)));
+    QVERIFY(waitIdle(*panel.controller()));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("map.svg"));
+    const QSize size = HeatmapPanel::kExportSize;
+    const Problems problems = panel.exportSvg(path, true, size);
+    QVERIFY2(problems.empty(), qPrintable(formatProblems(problems)));
+    QVERIFY(!panel.exportSvg(path, false).empty()); // not over an existing file unless asked
+    QVERIFY(!panel.exportSvg(path, true, QSize(100000, 10)).empty());
+
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&file);
+    QStringList texts;
+    int images = 0;
+    double widestImage = 0.0;
+    QString width, viewBox;
+    while (!xml.atEnd()) {
+        if (xml.readNext() != QXmlStreamReader::StartElement)
+            continue;
+        if (xml.name() == QLatin1String("svg")) {
+            width = xml.attributes().value(QLatin1String("width")).toString();
+            viewBox = xml.attributes().value(QLatin1String("viewBox")).toString();
+        } else if (xml.name() == QLatin1String("image")) {
+            ++images;
+            widestImage = std::max(widestImage, xml.attributes().value(QLatin1String("width")).toDouble());
+            QVERIFY(xml.attributes()
+                        .value(QLatin1String("xlink:href"))
+                        .startsWith(QLatin1String("data:image/png")));
+        } else if (xml.name() == QLatin1String("text")) {
+            texts << xml.readElementText(QXmlStreamReader::IncludeChildElements).simplified();
+        }
+    }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    // The cells are one image as large as the plot; the legend's patterned swatches are small images.
+    QVERIFY(images >= 1);
+    QVERIFY2(widestImage > 0.5 * size.width(), qPrintable(QString::number(widestImage)));
+    // One logical pixel per user unit, at 96 dpi: 1600 px wide is 423.33 mm.
+    QCOMPARE(viewBox.simplified(), QStringLiteral("0 0 %1 %2").arg(size.width()).arg(size.height()));
+    QVERIFY2(width.endsWith(QLatin1String("mm")) &&
+                 std::abs(width.chopped(2).toDouble() - size.width() * 25.4 / 96) < 0.01,
+             qPrintable(width));
+    // Compared without white space: the painter may cut a line of text into pieces where the font changes.
+    const auto bare = [](QString t) { return t.remove(QRegularExpression(QStringLiteral("\\s"))); };
+    const QString joined = bare(texts.join(QString()));
+    QVERIFY2(joined.contains(bare(panel.view()->titleText())), qPrintable(joined));
+    for (const QString& label : panel.view()->colourBarLabels())
+        QVERIFY2(joined.contains(bare(label)), qPrintable(label));
+    QVERIFY(!joined.contains(QLatin1String("nan"), Qt::CaseInsensitive));
+
+    // Drawn back, it is the PNG of the same layout.
+    QSvgRenderer renderer(path);
+    QVERIFY(renderer.isValid());
+    QCOMPARE(renderer.viewBox(), QRect(QPoint(0, 0), size));
+    QImage drawn(size, QImage::Format_ARGB32_Premultiplied);
+    drawn.fill(Qt::transparent);
+    QPainter painter(&drawn);
+    renderer.render(&painter);
+    painter.end();
+    const QImage png = panel.renderImage(size, 1.0).convertToFormat(QImage::Format_ARGB32_Premultiplied);
+    QCOMPARE(png.size(), size);
+    int agree = 0, points = 0, coloured = 0;
+    for (int i = 1; i < 40; ++i)
+        for (int j = 1; j < 40; ++j) {
+            const QPoint at(size.width() * i / 40, size.height() * j / 40);
+            const QColor a = drawn.pixelColor(at), b = png.pixelColor(at);
+            ++points;
+            agree += std::abs(a.red() - b.red()) <= 6 && std::abs(a.green() - b.green()) <= 6 &&
+                     std::abs(a.blue() - b.blue()) <= 6 && std::abs(a.alpha() - b.alpha()) <= 6;
+            coloured += b != panel.view()->palette().window().color();
+        }
+    QVERIFY2(agree >= points * 97 / 100, qPrintable(QStringLiteral("%1 of %2 agree").arg(agree).arg(points)));
+    QVERIFY(coloured > points / 4); // the map covers a good part of the figure
+    // The PNG says its resolution: 96 dpi at 1×, 192 dpi at 2×.
+    QCOMPARE(png.dotsPerMeterX(), 3780);
+    QCOMPARE(panel.renderImage(size, 2.0).dotsPerMeterX(), 7559);
 }
 
 QTEST_MAIN(TestHeatmap)

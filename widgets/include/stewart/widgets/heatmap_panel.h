@@ -84,11 +84,18 @@ public:
     Problems exportPng(const QString& path, bool overwrite = true, QSize size = {}, double scale = 1.0) const;
     //! Write the complete map as CSV (HeatmapController::exportCsv).
     Problems exportCsv(const QString& path, bool overwrite = true) const;
+    //! Write the map as exported (renderImage's layout at `size` logical pixels, empty: kExportSize) as SVG
+    //! to `path`, atomically: axes, ticks, titles, colour bar and legend as vector paths and text, the map's
+    //! cells as one embedded PNG image (one pixel per cell drawn scaled, so a 2048² map stays a few MB), the
+    //! legend's patterned swatches as small ones; one logical pixel is one SVG user unit at 96 dpi. Refused
+    //! when `path` exists and !overwrite.
+    Problems exportSvg(const QString& path, bool overwrite = true, QSize size = {}) const;
 
 public slots:
     //! Ask for a file name, then export (these open dialogs; tests call exportPng/exportCsv).
     void exportPngInteractively();
     void exportCsvInteractively();
+    void exportSvgInteractively();
     //! Centre both axis ranges on the current pose or design, keeping their spans.
     void centreOnCurrent();
 
@@ -134,6 +141,7 @@ private:
     QToolButton* m_export = nullptr;
     QAction* m_exportPng = nullptr;
     QAction* m_exportCsv = nullptr;
+    QAction* m_exportSvg = nullptr;
     QLabel* m_message = nullptr;
     QProgressBar* m_progress = nullptr;
     QPushButton* m_cancel = nullptr;
