@@ -61,6 +61,11 @@ Json figuresJson(const DesignFigures& f) {
     j["speed"] = f.speed;
     j["bandwidth"] = f.bandwidth;
     j["joint_angle"] = f.joint_angle;
+    j["joint_angle_set"] =
+        f.joint_angle_workspace ? std::string(enumName(*f.joint_angle_workspace)) : std::string("travel_box");
+    j["joint_angle_tolerance"] = f.joint_angle_tolerance;
+    j["joint_angle_converged"] = f.joint_angle_converged;
+    j["joint_angle_note"] = f.joint_angle_note;
     j["acceleration"] = f.acceleration;
     j["angular_rate"] = f.angular_rate;
     j["plate_radius"] = f.plate_radius;
@@ -90,6 +95,13 @@ int run(const Invocation& in) {
         if (!read.choice("kind", k))
             return kExitInvalid;
         kind = k;
+    }
+    VerdictSettings settings;
+    if (in.args.value("joint-angle-workspace")) {
+        workspace::WorkspaceKind k{};
+        if (!read.choice("joint-angle-workspace", k))
+            return kExitInvalid;
+        settings.joint_angle_workspace = k;
     }
     const auto write = in.args.value("write");
     const auto choose = in.args.value("choose");
@@ -128,11 +140,11 @@ int run(const Invocation& in) {
                 return kExitInvalid;
         }
     }
-    const DesignFigures figures = designFigures(file.design);
+    const DesignFigures figures = designFigures(file.design, settings);
     std::vector<Verdict> verdicts;
     for (const Entry& e : catalogue.entries)
         if (!kind || e.kind == *kind)
-            verdicts.push_back(judgeEntry(e, file.design, figures, catalogue));
+            verdicts.push_back(judgeEntry(e, file.design, figures, catalogue, settings));
     const double seconds = clock.seconds();
 
     if (in.args.flag("json")) {
@@ -157,6 +169,7 @@ int run(const Invocation& in) {
                << ", v_req " << human(figures.speed, 1e3, "mm/s") << ", f_req "
                << human(figures.bandwidth, 1.0, "Hz") << ", θ_req " << human(figures.joint_angle, 1e3, "mrad")
                << ", lowest mode " << human(figures.lowest_mode, 1.0, "Hz") << "\n";
+        in.out << "θ_req " << jointAngleSetText(figures) << "\n";
         for (const std::string& c : changes)
             in.out << "chosen: " << c << "\n";
         std::optional<Kind> shown;
@@ -186,9 +199,14 @@ Each entry gets pass, possible (only the favourable end of a range passes), unkn
 fail or not_applicable per check, and its worst as its verdict (docs/catalogue.md "Verdicts").
 --choose ID writes the entry's figures into the design (struts, limits.joint_angle_max, sensors,
 plates.platform.density) and records it under "components"; the verdicts are then of the new design.
+θ_req, the joints' angle requirement, is the largest joint angle over the travel box's 64 corners, or with
+--joint-angle-workspace KIND over the reachable workspace of KIND (position, orientation or full) about the
+home pose under the leg-length and interference limits (the joint-angle limit lifted): sampled, then
+refined by local constrained maximisation (NLopt COBYLA); its convergence is printed with it.
 
 output (--json keys, SI): design, figures {force_box, force_ball [N], stroke [m], speed [m/s], bandwidth [Hz],
-joint_angle [rad], acceleration [m/s²], angular_rate [rad/s], plate_radius, plate_thickness [m], lowest_mode
+joint_angle [rad], joint_angle_set (travel_box, position, orientation or full), joint_angle_tolerance
+[rad], joint_angle_converged, joint_angle_note, acceleration [m/s²], angular_rate [rad/s], plate_radius, plate_thickness [m], lowest_mode
 [Hz]}, chosen, changes, entries [{kind, id, name, technology, level, catalogue, verdict, reasons [{check,
 figure, worst, best, relation, requirement_name, requirement, unit, verdict, note, source, text}], info}],
 catalogue_errors.
@@ -203,7 +221,7 @@ Command chooseCommand() {
     return {
         .name = "choose",
         .synopsis = "DESIGN [--kind actuators|sensors|joints|materials] [--catalogue DIR] [--choose ID] "
-                    "[--write NEW.stewart.json] [--json]",
+                    "[--write NEW.stewart.json] [--joint-angle-workspace KIND] [--json]",
         .summary =
             "Catalogue entries (actuators, sensors, joints, plate materials) judged against the design's "
             "requirements; choose one into the design.",
@@ -213,6 +231,9 @@ Command chooseCommand() {
                     {"choose", "ID", "write this entry's figures into the design and judge the result"},
                     {"write", "FILE", "with --choose: write the new design to FILE"},
                     {"force", "", "with --write: overwrite FILE"},
+                    {"joint-angle-workspace", "KIND",
+                     "θ_req over the reachable workspace: position, orientation or full (default: the "
+                     "travel box's corners)"},
                     jsonOption()},
         .run = run,
     };

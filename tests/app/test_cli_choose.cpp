@@ -50,6 +50,29 @@ private slots:
         QVERIFY2(bad.err.contains("actuators"), qPrintable(bad.err));
     }
 
+    void jointAngleOverTheWorkspace() {
+        const CliRun corners = runCli({"choose", shippedDesign(), "--kind", "joints", "--json"});
+        const CliRun r = runCli(
+            {"choose", shippedDesign(), "--kind", "joints", "--joint-angle-workspace", "position", "--json"});
+        QCOMPARE(r.exit_code, 0);
+        const auto a = corners.json();
+        const auto b = r.json();
+        QCOMPARE(a["figures"]["joint_angle_set"].get<std::string>(), std::string("travel_box"));
+        QCOMPARE(b["figures"]["joint_angle_set"].get<std::string>(), std::string("position"));
+        QVERIFY(b["figures"]["joint_angle"].get<double>() > a["figures"]["joint_angle"].get<double>());
+        QVERIFY(b["figures"]["joint_angle_converged"].get<bool>());
+        const std::string text = b["entries"][0]["reasons"][0]["text"].get<std::string>();
+        QVERIFY2(text.find("over the reachable position workspace") != std::string::npos, text.c_str());
+        const CliRun shown =
+            runCli({"choose", shippedDesign(), "--kind", "joints", "--joint-angle-workspace", "full"});
+        QCOMPARE(shown.exit_code, 0);
+        QVERIFY2(shown.out.contains("θ_req over the reachable full workspace"), qPrintable(shown.out));
+        const CliRun bad = runCli({"choose", shippedDesign(), "--joint-angle-workspace", "everywhere"});
+        QCOMPARE(bad.exit_code, 3);
+        QVERIFY2(bad.err.contains("--joint-angle-workspace") && bad.err.contains("orientation"),
+                 qPrintable(bad.err));
+    }
+
     void chooseWritesTheDesign() {
         QTemporaryDir dir;
         const QString out = dir.filePath("new.stewart.json");

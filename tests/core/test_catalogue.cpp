@@ -97,6 +97,7 @@ private slots:
     void laterFolderReplacesEntry();
     void actuatorBoundaries();
     void jointBoundaries();
+    void jointAngleOverTheWorkspace();
     void sensorBoundaries();
     void designFiguresAreTheSizing();
     void discMassAndInertia();
@@ -352,6 +353,45 @@ void TestCatalogue::jointBoundaries() {
     series.struts.stiffness = 1.0 / (1.0 / d.struts.stiffness + 2.0 / 2.6e7);
     QCOMPARE(*mode->worst, *lowestNaturalFrequency(series));
     QVERIFY(*mode->worst < *f.lowest_mode);
+}
+
+void TestCatalogue::jointAngleOverTheWorkspace() {
+    // Asked for, θ_req is workspace/joint_angle.h's maximum over the reachable workspace, and the joint's
+    // reason says which set it was taken over.
+    const Design d = tabletopDesign();
+    const DesignFigures corners = designFigures(d);
+    QVERIFY(!corners.joint_angle_workspace);
+    for (auto kind : {workspace::WorkspaceKind::Position, workspace::WorkspaceKind::Full}) {
+        VerdictSettings s;
+        s.joint_angle_workspace = kind;
+        const DesignFigures f = designFigures(d, s);
+        workspace::JointAngleOptions o;
+        o.kind = kind;
+        o.pose = d.homePose();
+        const auto m = workspace::largestJointAngle(d, o);
+        QVERIFY(m.ok());
+        QCOMPARE(f.joint_angle, m.value->angle);
+        QCOMPARE(f.joint_angle_tolerance, m.value->tolerance);
+        QCOMPARE(f.joint_angle_workspace, std::optional(kind));
+        QVERIFY(f.joint_angle > corners.joint_angle); // the workspace holds the travel box and more
+        const Catalogue c =
+            load("joints",
+                 {entryText("j", "universal_joint", R"(, "angle_max": )" + q(1.1 * f.joint_angle, "rad"))});
+        const Verdict v = judgeEntry(c.entries[0], d, f, c, s);
+        const Reason* r = reason(v, "joint_angle");
+        QVERIFY(r);
+        QCOMPARE(r->requirement, 1.1 * f.joint_angle);
+        const std::string set = "over the reachable " + std::string(enumName(kind)) + " workspace";
+        QVERIFY2(r->note.find(set) != std::string::npos, r->note.c_str());
+        QVERIFY2(r->note.find("converged to") != std::string::npos, r->note.c_str());
+        // componentVerdicts takes the settings' set too.
+        const auto all = componentVerdicts(d, c, s);
+        QCOMPARE(reason(all[0], "joint_angle")->requirement, r->requirement);
+    }
+    const Catalogue c =
+        load("joints", {entryText("j", "universal_joint", R"(, "angle_max": )" + q(1.0, "rad"))});
+    const Verdict v = judgeEntry(c.entries[0], d, corners, c);
+    QVERIFY(reason(v, "joint_angle")->note.find("over the travel box's 64 corners") != std::string::npos);
 }
 
 void TestCatalogue::sensorBoundaries() {

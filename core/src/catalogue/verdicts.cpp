@@ -188,12 +188,10 @@ void actuatorReasons(const Entry& e, const DesignFigures& f, const VerdictSettin
 
 void jointReasons(const Entry& e, const Design& design, const DesignFigures& f, const VerdictSettings& s,
                   Verdict& v) {
-    Reason angle = check(e, "joint_angle", "angle_max", true, "(1 + m_θ) θ_req",
-                         (1.0 + s.angle_margin) * f.joint_angle, "rad");
-    angle.note = "m_θ = " + number(s.angle_margin);
-    if (!e.quantity("angle_max") && e.quantity("angle_max_infinite_life"))
-        angle = check(e, "joint_angle", "angle_max_infinite_life", true, "(1 + m_θ) θ_req",
-                      (1.0 + s.angle_margin) * f.joint_angle, "rad");
+    const bool life_only = !e.quantity("angle_max") && e.quantity("angle_max_infinite_life");
+    Reason angle = check(e, "joint_angle", life_only ? "angle_max_infinite_life" : "angle_max", true,
+                         "(1 + m_θ) θ_req", (1.0 + s.angle_margin) * f.joint_angle, "rad");
+    angle.note = "m_θ = " + number(s.angle_margin) + "; θ_req " + jointAngleSetText(f, false);
     v.reasons.push_back(angle);
     if (e.technology == "flexure" && e.quantity("angle_max_infinite_life") && e.quantity("angle_max")) {
         Reason life =
@@ -361,7 +359,7 @@ std::optional<double> lowestNaturalFrequency(const Design& design) {
     return f;
 }
 
-DesignFigures designFigures(const Design& design) {
+DesignFigures designFigures(const Design& design, const VerdictSettings& settings) {
     DesignFigures f;
     const Pose home = design.homePose();
     const SizingReport sizing = sizeActuators(design, home);
@@ -385,6 +383,30 @@ DesignFigures designFigures(const Design& design) {
         inverseKinematics(design, p, legs);
         f.joint_angle = std::max(
             {f.joint_angle, legs.base_joint_angles.maxCoeff(), legs.platform_joint_angles.maxCoeff()});
+    }
+    if (settings.joint_angle_workspace) {
+        workspace::JointAngleOptions options;
+        options.kind = *settings.joint_angle_workspace;
+        options.pose = home;
+        options.seed = settings.joint_angle_seed;
+        const auto found = workspace::largestJointAngle(design, options);
+        if (found.ok()) {
+            const workspace::JointAngleMaximum& m = *found.value;
+            f.joint_angle = m.angle;
+            f.joint_angle_workspace = m.kind;
+            f.joint_angle_tolerance = m.tolerance;
+            f.joint_angle_converged = m.converged;
+            f.joint_angle_note = std::string(m.platform ? "platform" : "base") + " joint " +
+                                 std::to_string(m.leg) + " at pose (" + number(m.pose[0]) + ", " +
+                                 number(m.pose[1]) + ", " + number(m.pose[2]) + ") m, (" + number(m.pose[3]) +
+                                 ", " + number(m.pose[4]) + ", " + number(m.pose[5]) + ") rad; " +
+                                 std::to_string(m.starts_agreeing) + " of " + std::to_string(m.starts) +
+                                 " local searches agree";
+        } else {
+            f.joint_angle_note =
+                "the reachable workspace could not be searched: " +
+                (found.problems.empty() ? std::string("no reason given") : formatProblem(found.problems[0]));
+        }
     }
     f.plate_radius = plateRadius(design.plates.platform, design.platform_joints);
     f.plate_thickness = design.plates.platform.thickness;
@@ -432,12 +454,22 @@ Verdict judgeEntry(const Entry& entry, const Design& design, const DesignFigures
 
 std::vector<Verdict> componentVerdicts(const Design& design, const Catalogue& catalogue,
                                        const VerdictSettings& settings, std::optional<Kind> kind) {
-    const DesignFigures figures = designFigures(design);
+    const DesignFigures figures = designFigures(design, settings);
     std::vector<Verdict> out;
     for (const Entry& e : catalogue.entries)
         if (!kind || e.kind == *kind)
             out.push_back(judgeEntry(e, design, figures, catalogue, settings));
     return out;
+}
+
+std::string jointAngleSetText(const DesignFigures& f, bool where) {
+    const std::string note = where && !f.joint_angle_note.empty() ? "; " + f.joint_angle_note : "";
+    if (!f.joint_angle_workspace)
+        return "over the travel box's 64 corners" + (note.empty() ? "" : " (" + note.substr(2) + ")");
+    return "over the reachable " + std::string(enumName(*f.joint_angle_workspace)) +
+           " workspace (leg-length and interference limits, the joint-angle limit lifted; " +
+           (f.joint_angle_converged ? "converged to " : "not converged: last change ") +
+           formatFigure(f.joint_angle_tolerance, "rad") + note + ")";
 }
 
 std::string formatFigure(double x, const std::string& unit) {

@@ -1,10 +1,9 @@
 #include "stewart/workspace/reachable.h"
 
+#include "local_maximum.h"
 #include "sampler.h"
 #include "stewart/workspace/cell.h"
 #include "stewart/workspace/margin.h"
-
-#include <nlopt.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -49,102 +48,17 @@ double CoordinateBox::volume() const {
 
 namespace {
 
-//! The largest `sign` × q[coords[k]] over the reachable set near `start` (a reachable pose): COBYLA on the
-//! coordinates `coords` within `box`, with limitMargin ≥ 0 as the constraint, to `tolerance` in the
-//! coordinates; the answer is made feasible by bisecting back towards `start`, and is never worse than it.
+//! The largest `sign` × q[coords[k]] over the reachable set near `start` (a reachable pose), to `tolerance`
+//! in the coordinates (local_maximum.h); never worse than `start`.
 double extremeCoordinate(const Design& design, const std::vector<int>& coords, std::size_t k, double sign,
                          const Pose& start, const CoordinateBox& box, double tolerance,
                          std::int64_t& evaluations, bool& converged) {
-    const std::size_t D = coords.size();
-    LegState legs;
-    auto poseOf = [&](const double* x) {
-        Pose p = start;
-        for (std::size_t c = 0; c < D; ++c)
-            p[coords[c]] = x[c];
-        return p;
-    };
-    auto margin = [&](const Pose& p) {
-        ++evaluations;
-        inverseKinematics(design, p, legs);
-        const double m = limitMargin(design, legs);
-        return std::isnan(m) ? -1.0 : m; // a margin that cannot be computed is outside
-    };
-    std::vector<double> x(D), lower(D), upper(D), step(D);
-    for (std::size_t c = 0; c < D; ++c) {
-        x[c] = start[coords[c]];
-        lower[c] = box.minimum[c];
-        upper[c] = box.maximum[c];
-        step[c] = 0.02 * (box.maximum[c] - box.minimum[c]);
-    }
-    struct Context {
-        std::size_t k;
-        double sign;
-    } context{k, sign};
-    nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(D));
-    opt.set_lower_bounds(lower);
-    opt.set_upper_bounds(upper);
-    opt.set_initial_step(step);
-    opt.set_xtol_abs(tolerance);
-    opt.set_maxeval(4000);
-    opt.set_max_objective(
-        [](const std::vector<double>& q, std::vector<double>&, void* data) {
-            const auto* c = static_cast<const Context*>(data);
-            return c->sign * q[c->k];
-        },
-        &context);
-    // Each limit margin is its own constraint: every one is smooth, while their minimum has corners where
-    // two limits meet (the extremes of a workspace lie on such corners), on which COBYLA stalls.
-    struct Constraints {
-        const Design* design;
-        std::function<Pose(const double*)> poseOf;
-        std::int64_t* evaluations;
-        LegState legs;
-        std::array<double, kLimitMarginCount> margins{};
-    } constraints{&design, poseOf, &evaluations, {}, {}};
-    opt.add_inequality_mconstraint(
-        [](unsigned m, double* result, unsigned, const double* q, double*, void* data) {
-            auto* c = static_cast<Constraints*>(data);
-            ++*c->evaluations;
-            inverseKinematics(*c->design, c->poseOf(q), c->legs);
-            limitMargins(*c->design, c->legs, c->margins);
-            // ≤ 0 inside the limit; +∞ (no leg diameter) is no limit, NaN or −∞ is outside.
-            for (unsigned i = 0; i < m; ++i) {
-                const double margin = c->margins[i];
-                result[i] = std::isfinite(margin) ? -margin : (margin > 0.0 ? -1.0 : 1.0);
-            }
-        },
-        &constraints, std::vector<double>(kLimitMarginCount, 0.0));
-    std::vector<double> best = x;
-    double value = 0.0;
-    try {
-        const nlopt::result status = opt.optimize(best, value);
-        converged = status == nlopt::XTOL_REACHED || status == nlopt::FTOL_REACHED;
-    } catch (const std::exception&) {
-        // nlopt throws on roundoff-limited termination; `best` holds the best point found.
-        converged = false;
-    }
-    // COBYLA's answer may lie just outside a limit: bisect back to the feasible start.
-    const Pose from = start;
-    Pose to = poseOf(best.data());
-    bool finite = true;
-    for (double b : best)
-        finite = finite && std::isfinite(b);
-    if (!finite)
-        return start[coords[k]];
-    if (!(margin(to) >= 0.0)) {
-        double a = 0.0, b = 1.0; // margin(from + a (to − from)) ≥ 0 > margin(from + b (to − from))
-        for (int i = 0; i < 60 && b - a > 1e-15; ++i) {
-            const double m = 0.5 * (a + b);
-            Pose p = from;
-            for (std::size_t c = 0; c < D; ++c)
-                p[coords[c]] = from[coords[c]] + m * (to[coords[c]] - from[coords[c]]);
-            (margin(p) >= 0.0 ? a : b) = m;
-        }
-        for (std::size_t c = 0; c < D; ++c)
-            to[coords[c]] = from[coords[c]] + a * (to[coords[c]] - from[coords[c]]);
-    }
-    const double reached = to[coords[k]];
-    return sign > 0 ? std::max(reached, start[coords[k]]) : std::min(reached, start[coords[k]]);
+    const int coordinate = coords[k];
+    const detail::LocalMaximum m = detail::maximiseOnReachable(
+        design, coords, [&](const Pose& p) { return sign * p[coordinate]; }, start, box.minimum, box.maximum,
+        tolerance, evaluations);
+    converged = m.converged;
+    return m.pose[coordinate];
 }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -9,12 +9,15 @@
 //! the net-force requirement through J⁻ᵀ (statics/sizing.h); s_req, the largest leg-length change over the 64
 //! corners of the travel box; v_req, the peak leg speed of sinusoidal travel at the bandwidth (sizing's
 //! leg_speed_peak); f_req = requirements.bandwidth; θ_req, the largest joint angle (base or platform) over
-//! the travel box's corners (kinematics/inverse.h, as limits.joint_angle_max is checked); a_req = ½ Δx_pp
-//! (2πf)² and ω_req = π f Δφ_pp, the peak acceleration and angular rate of that travel.
+//! the travel box's corners (kinematics/inverse.h, as limits.joint_angle_max is checked), or when asked
+//! (VerdictSettings::joint_angle_workspace) over the reachable workspace (workspace/joint_angle.h); a_req = ½
+//! Δx_pp (2πf)² and ω_req = π f Δφ_pp, the peak acceleration and angular rate of that travel.
 #include "stewart/catalogue/catalogue.h"
 #include "stewart/catalogue/plate.h"
 #include "stewart/model/design.h"
+#include "stewart/workspace/joint_angle.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +44,11 @@ struct VerdictSettings {
     double resonance_factor = 3.0; //!< k_f: resonances at least k_f × f_req (Moog's rule of three) [unitless]
     double temperature_change = 1.0;        //!< ΔT for the plates' thermal expansion [K]
     PlateEdge plate_edge = PlateEdge::Free; //!< the bending formula's edge condition
+    //! θ_req over the reachable workspace of this kind about the home pose (workspace/joint_angle.h: the
+    //! leg-length and interference limits, the joint-angle limit lifted) instead of over the travel box's
+    //! corners; nullopt = the corners.
+    std::optional<workspace::WorkspaceKind> joint_angle_workspace;
+    std::uint64_t joint_angle_seed = 1; //!< seed of that search's samples
 };
 
 //! The design's side of every comparison (see the header comment).
@@ -57,10 +65,20 @@ struct DesignFigures {
     double plate_radius = 0.0;         //!< R of the top plate (plateRadius) [m]
     double plate_thickness = 0.0;      //!< t of the top plate [m]
     std::optional<double> lowest_mode; //!< lowest open-loop natural frequency with the design's struts [Hz]
+    //! The set θ_req was taken over: nullopt = the travel box's 64 corners, else the reachable workspace.
+    std::optional<workspace::WorkspaceKind> joint_angle_workspace;
+    double joint_angle_tolerance = 0.0; //!< θ_req's convergence over the workspace (0 at the corners) [rad]
+    bool joint_angle_converged = true;  //!< the workspace search converged (always at the corners)
+    std::string joint_angle_note;       //!< where θ_req is reached, or why the workspace search failed
 };
 
-//! The figures of `design` at its home pose.
-DesignFigures designFigures(const Design& design);
+//! The figures of `design` at its home pose (θ_req over the set `settings` asks for).
+DesignFigures designFigures(const Design& design, const VerdictSettings& settings = {});
+
+//! "over the travel box's 64 corners" or "over the reachable full workspace (leg-length and interference
+//! limits, ...; converged to 0.0027 µrad)": which set θ_req was taken over; with `where` also the joint and
+//! pose where it is reached (joint_angle_note).
+std::string jointAngleSetText(const DesignFigures& figures, bool where = true);
 
 //! The lowest open-loop natural frequency of `design` at its home pose (dynamics/modes.h) [Hz], or nullopt
 //! when the home pose is singular (no linear model) or the linear model has no finite modes.
