@@ -74,19 +74,6 @@ Json figuresJson(const DesignFigures& f) {
     return j;
 }
 
-std::vector<std::filesystem::path> folders(const Arguments& args) {
-    std::vector<std::filesystem::path> out;
-    if (const auto list = args.value("catalogue")) {
-        std::string rest = *list;
-        for (size_t colon; (colon = rest.find(':')) != std::string::npos; rest.erase(0, colon + 1))
-            if (colon > 0)
-                out.emplace_back(rest.substr(0, colon));
-        if (!rest.empty())
-            out.emplace_back(rest);
-    }
-    return out;
-}
-
 int run(const Invocation& in) {
     OptionReader read(in.args, in.err);
     std::optional<Kind> kind;
@@ -110,7 +97,7 @@ int run(const Invocation& in) {
         return kExitUsage;
     }
     Stopwatch clock;
-    const Catalogue catalogue = loadCatalogues(folders(in.args));
+    const Catalogue catalogue = loadCatalogues(catalogueFolderList(in.args.value("catalogue").value_or("")));
     printProblems(in.err, catalogue.errors, "catalogue: ");
     printProblems(in.err, catalogue.warnings, "catalogue: warning: ");
 

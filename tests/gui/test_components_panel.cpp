@@ -9,12 +9,15 @@
 #include "stewart/widgets/components_panel.h"
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/dynamics_panel.h"
+#include "stewart/widgets/main_window.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -102,6 +105,88 @@ private slots:
         doc.undoStack()->undo();
         QCOMPARE(doc.design().struts.stiffness, before.struts.stiffness);
         QVERIFY(doc.design().components.empty());
+    }
+
+    void jointAngleOverTheWorkspace() {
+        // Checked, the joints are judged against the core's maximum over the full reachable workspace,
+        // computed off the GUI thread; unchecked, against the travel box's corners again.
+        DesignDocument doc;
+        ComponentsPanel panel(&doc);
+        QVERIFY(!panel.figures().joint_angle_workspace);
+        const double corners = panel.figures().joint_angle;
+        QSignalSpy shown(&panel, &ComponentsPanel::verdictsShown);
+        panel.jointAngleWorkspaceBox()->setChecked(true);
+        QVERIFY(panel.isComputing());
+        QVERIFY(shown.wait(60000));
+        QVERIFY(!panel.isComputing());
+        catalogue::VerdictSettings settings;
+        settings.joint_angle_workspace = workspace::WorkspaceKind::Full;
+        const auto oracle = catalogue::designFigures(doc.design(), settings);
+        QCOMPARE(panel.figures().joint_angle_workspace, settings.joint_angle_workspace);
+        QCOMPARE(panel.figures().joint_angle, oracle.joint_angle);
+        QVERIFY(oracle.joint_angle > corners);
+        QTableWidget* t = panel.table(Kind::Joints);
+        QVERIFY(t->rowCount() > 0);
+        for (int r = 0; r < t->rowCount(); ++r)
+            QVERIFY2(t->item(r, 3)->text().contains(QStringLiteral("over the reachable full workspace")),
+                     qPrintable(t->item(r, 3)->text()));
+        for (const auto& v : panel.verdicts())
+            for (const auto& reason : v.reasons)
+                if (reason.check == "joint_angle")
+                    QCOMPARE(reason.requirement, 1.1 * oracle.joint_angle);
+        // A design change while checked is judged in the background again.
+        Design lower = doc.design();
+        lower.limits.leg_length_min -= 0.01;
+        QVERIFY(doc.setDesign(lower, QStringLiteral("lower")).empty());
+        QVERIFY(shown.wait(60000));
+        QCOMPARE(panel.figures().joint_angle, catalogue::designFigures(lower, settings).joint_angle);
+        panel.jointAngleWorkspaceBox()->setChecked(false);
+        QVERIFY(!panel.isComputing());
+        QVERIFY(!panel.figures().joint_angle_workspace);
+        QCOMPARE(panel.figures().joint_angle, catalogue::designFigures(lower).joint_angle);
+        QVERIFY(t->item(0, 3)->text().contains(QStringLiteral("over the travel box's 64 corners")));
+    }
+
+    void extraCatalogueFolderShowsUp() {
+        // stewart-designer --catalogue DIR: the main window's Components dock loads DIR too.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QFile file(dir.filePath(QStringLiteral("mine.json")));
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        // (An ordinary string: moc does not read raw string literals.)
+        file.write("{\"format\": \"stewart-designer/catalogue\", \"version\": 1, \"kind\": \"joints\", "
+                   "\"sources\": {\"bench\": {\"document\": \"our bench test\", \"publisher\": \"us\", "
+                   "\"url\": \"https://example.org\"}}, "
+                   "\"entries\": [{\"id\": \"my-flexure\", \"name\": \"Our own flexure\", "
+                   "\"technology\": \"flexure\", \"level\": \"example\", "
+                   "\"source\": {\"ref\": \"bench\", \"where\": \"run 3\"}, "
+                   "\"angle_max\": {\"value\": 20, \"unit\": \"deg\"}}]}");
+        file.close();
+        MainWindow::Options options;
+        options.use_settings = false;
+        options.catalogue_folders = {dir.path().toStdString()};
+        MainWindow window(options);
+        auto* panel = window.findChild<ComponentsPanel*>();
+        QVERIFY(panel);
+        QVERIFY2(panel->catalogue().errors.empty(), qPrintable(formatProblems(panel->catalogue().errors)));
+        const catalogue::Entry* entry = panel->catalogue().find(Kind::Joints, "my-flexure");
+        QVERIFY(entry);
+        QCOMPARE(entry->catalogue, dir.path().toStdString());
+        QTableWidget* t = panel->table(Kind::Joints);
+        int row = -1;
+        for (int r = 0; r < t->rowCount(); ++r)
+            if (t->item(r, 1)->text() == QStringLiteral("my-flexure"))
+                row = r;
+        QVERIFY(row >= 0);
+        QVERIFY(t->item(row, 0)->text().startsWith(QStringLiteral("fail"))); // 20° < 1.1 θ_req
+        // Without the folder it is not there.
+        MainWindow::Options plain;
+        plain.use_settings = false;
+        MainWindow without(plain);
+        QVERIFY(!without.findChild<ComponentsPanel*>()->catalogue().find(Kind::Joints, "my-flexure"));
+        // The folder list of --catalogue: ':'-separated, empty parts skipped.
+        QCOMPARE(catalogue::catalogueFolderList("a::b:").size(), size_t(2));
+        QCOMPARE(catalogue::catalogueFolderList("").size(), size_t(0));
     }
 };
 

@@ -77,7 +77,14 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
     m_choose = new QPushButton(tr("Choose"), this);
     m_choose->setToolTip(tr("Write the selected entry's figures into the design (struts, joint angle limit, "
                             "sensor, plate density) as one undo step."));
+    m_jointAngleWorkspace = new QCheckBox(tr("Joint angle over the reachable workspace"), this);
+    m_jointAngleWorkspace->setObjectName(QStringLiteral("components_joint_angle_workspace"));
+    m_jointAngleWorkspace->setToolTip(
+        tr("Judge the joints against the largest joint angle over the whole reachable workspace (leg-length "
+           "and interference limits, the joint-angle limit lifted) instead of over the travel box's "
+           "corners. Computed in the background (about 0.1 s)."));
     row->addWidget(m_hideFailing);
+    row->addWidget(m_jointAngleWorkspace);
     row->addStretch(1);
     row->addWidget(m_choose);
     layout->addLayout(row);
@@ -91,6 +98,7 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
     m_problems->setVisible(!all.empty());
 
     connect(m_hideFailing, &QCheckBox::toggled, this, &ComponentsPanel::applyFilter);
+    connect(m_jointAngleWorkspace, &QCheckBox::toggled, this, &ComponentsPanel::refresh);
     connect(m_choose, &QPushButton::clicked, this, &ComponentsPanel::chooseSelected);
     connect(m_document, &DesignDocument::designChanged, this, &ComponentsPanel::refresh);
     connect(m_document, &DesignDocument::documentReplaced, this, &ComponentsPanel::refresh);
@@ -103,16 +111,53 @@ QTableWidget* ComponentsPanel::table(Kind kind) const {
 
 void ComponentsPanel::refresh() {
     const Design& design = m_document->design();
-    m_verdicts = catalogue::componentVerdicts(design, m_catalogue);
-    const catalogue::DesignFigures f = catalogue::designFigures(design);
+    catalogue::VerdictSettings settings;
+    if (!m_jointAngleWorkspace->isChecked()) {
+        m_runner.cancel();
+        m_latestJob = 0;
+        Shown shown{design, catalogue::designFigures(design, settings), {}};
+        for (const catalogue::Entry& e : m_catalogue.entries)
+            shown.verdicts.push_back(catalogue::judgeEntry(e, design, shown.figures, m_catalogue, settings));
+        display(std::move(shown));
+        return;
+    }
+    // θ_req over the workspace: off the GUI thread (the catalogue outlives the runner).
+    settings.joint_angle_workspace = workspace::WorkspaceKind::Full;
+    m_summary->setText(tr("Computing the largest joint angle over the reachable workspace…"));
+    const catalogue::Catalogue* catalogue = &m_catalogue;
+    m_latestJob = m_runner.start(
+        "components",
+        [design, settings, catalogue](JobControl<NoProgress>&) {
+            Shown shown{design, catalogue::designFigures(design, settings), {}};
+            for (const catalogue::Entry& e : catalogue->entries)
+                shown.verdicts.push_back(
+                    catalogue::judgeEntry(e, design, shown.figures, *catalogue, settings));
+            return shown;
+        },
+        [this](JobOutcome<Shown> outcome) {
+            if (outcome.id != m_latestJob || !m_jointAngleWorkspace->isChecked())
+                return; // superseded by a newer request or by the corners
+            if (!outcome.ok()) {
+                emit problemReported(formatProblems(outcome.problems));
+                return;
+            }
+            display(std::move(*outcome.value));
+        });
+}
+
+void ComponentsPanel::display(Shown shown) {
+    const Design& design = shown.design;
+    m_figures = shown.figures;
+    m_verdicts = std::move(shown.verdicts);
+    const catalogue::DesignFigures& f = m_figures;
     auto fig = [](std::optional<double> x, const char* unit) {
         return x ? qstr(catalogue::formatFigure(*x, unit)) : QStringLiteral("—");
     };
     m_summary->setText(tr("Requirements at home: F_box %1, F_ball %2, leg stroke s_req %3, leg speed %4, "
-                          "bandwidth %5, joint angle θ_req %6, lowest mode %7.")
+                          "bandwidth %5, joint angle θ_req %6 (%8), lowest mode %7.")
                            .arg(fig(f.force_box, "N"), fig(f.force_ball, "N"), fig(f.stroke, "m"),
                                 fig(f.speed, "m/s"), fig(f.bandwidth, "Hz"), fig(f.joint_angle, "rad"),
-                                fig(f.lowest_mode, "Hz")));
+                                fig(f.lowest_mode, "Hz"), qstr(catalogue::jointAngleSetText(f))));
     for (QTableWidget* t : m_tables)
         t->setRowCount(0);
     for (const catalogue::Verdict& v : m_verdicts) {
@@ -142,6 +187,7 @@ void ComponentsPanel::refresh() {
     for (QTableWidget* t : m_tables)
         t->resizeRowsToContents();
     applyFilter();
+    emit verdictsShown();
 }
 
 void ComponentsPanel::applyFilter() {

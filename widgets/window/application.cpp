@@ -2,6 +2,7 @@
 
 #include "measurement.h"
 
+#include "stewart/catalogue/catalogue.h"
 #include "stewart/support/version.h"
 #include "stewart/widgets/autosave.h"
 #include "stewart/widgets/leg_length_panel.h"
@@ -106,11 +107,17 @@ int runStewartDesigner(int argc, char** argv) {
         QStringLiteral("What the pose panel's sliders drive: pose or leg-lengths (forward kinematics, with "
                        "every assembly mode listed)."),
         QStringLiteral("MODE"));
+    const QCommandLineOption catalogueOption(
+        QStringLiteral("catalogue"),
+        QStringLiteral("More catalogue files for the Components dock, after the shipped and the user's "
+                       "(folders separated by ':'; may be given more than once)."),
+        QStringLiteral("DIR"));
     parser.addOption(screenshotOption);
     parser.addOption(driveOption);
     parser.addOption(sizeOption);
     parser.addOption(workspaceOption);
     parser.addOption(measureOption);
+    parser.addOption(catalogueOption);
     parser.addPositionalArgument(QStringLiteral("FILE"),
                                  QStringLiteral("Design file (*.stewart.json) to open."),
                                  QStringLiteral("[FILE]"));
@@ -167,6 +174,9 @@ int runStewartDesigner(int argc, char** argv) {
     options.use_settings = !scripted; // scripted runs are reproducible and leave the user's settings alone
     if (!scripted)
         options.recovery_folder = defaultRecoveryFolder();
+    for (const QString& list : parser.values(catalogueOption))
+        for (const auto& folder : catalogue::catalogueFolderList(list.toStdString()))
+            options.catalogue_folders.push_back(folder);
     MainWindow window(options);
     window.document()->reset(tabletopDesignFile());
 

@@ -279,7 +279,7 @@ void MainWindow::createDocks() {
     tabifyDockWidget(analysisDock, dynamicsDock);
     // The components (catalogue entries and their verdicts, choose one): a tab beside the design's (the
     // right-hand area's tab bar is full: one more tab there made the window wider than 1000 px).
-    auto* componentsPanel = new ComponentsPanel(m_document);
+    auto* componentsPanel = new ComponentsPanel(m_document, m_options.catalogue_folders);
     auto* componentsDock =
         makeDock(tr("Components"), QStringLiteral("componentsDock"), componentsPanel, this, Scroll::Vertical);
     tabifyDockWidget(historyDock, componentsDock);

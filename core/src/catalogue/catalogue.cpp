@@ -630,6 +630,17 @@ std::filesystem::path userCatalogueFolder() {
     return {};
 }
 
+std::vector<std::filesystem::path> catalogueFolderList(std::string_view list) {
+    std::vector<std::filesystem::path> out;
+    while (!list.empty()) {
+        const std::size_t colon = std::min(list.find(':'), list.size());
+        if (colon > 0)
+            out.emplace_back(std::string(list.substr(0, colon)));
+        list.remove_prefix(std::min(colon + 1, list.size()));
+    }
+    return out;
+}
+
 Catalogue loadCatalogues(const std::vector<std::filesystem::path>& extra) {
     Catalogue catalogue;
     const auto shipped = shippedCatalogueFolder();

@@ -121,6 +121,9 @@ std::filesystem::path shippedCatalogueFolder();
 //! ~/.local/share/stewart-designer/catalogue (empty when neither variable is set).
 std::filesystem::path userCatalogueFolder();
 
+//! The folders of a `--catalogue` value: separated by ':', empty parts skipped ("a::b:" is a, b).
+std::vector<std::filesystem::path> catalogueFolderList(std::string_view list);
+
 //! The shipped catalogue, then the user's folder, then each of `extra` (`--catalogue DIR`) in order.
 Catalogue loadCatalogues(const std::vector<std::filesystem::path>& extra = {});
 

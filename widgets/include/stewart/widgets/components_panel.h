@@ -5,11 +5,15 @@
 //! "Hide entries that fail", and Choose (the button or a double-click), which writes the entry into the
 //! design through the core's applyChoice as one undo step (the Dynamics dock's results then go stale; its
 //! struts change). The verdicts are recomputed when the design changes (a few milliseconds for the whole
-//! catalogue, tests/benchmarks bench_catalogue), so on the GUI thread.
+//! catalogue, tests/benchmarks bench_catalogue), so on the GUI thread; with "Joint angle over the reachable
+//! workspace" checked θ_req is the maximum over the full reachable workspace (workspace/joint_angle.h,
+//! about 0.1 s), so the verdicts are computed off the GUI thread (a JobRunner; a newer design waits and
+//! replaces the older request) and the summary says so until they are shown.
 
 #include "stewart/catalogue/catalogue.h"
 #include "stewart/catalogue/verdicts.h"
 #include "stewart/widgets/design_document.h"
+#include "stewart/widgets/job_runner.h"
 
 #include <QWidget>
 
@@ -38,6 +42,12 @@ public:
     [[nodiscard]] QTabWidget* tabs() const { return m_tabs; }
     [[nodiscard]] QCheckBox* hideFailingBox() const { return m_hideFailing; }
     [[nodiscard]] QPushButton* chooseButton() const { return m_choose; }
+    //! Checked: θ_req over the reachable full workspace instead of the travel box's corners.
+    [[nodiscard]] QCheckBox* jointAngleWorkspaceBox() const { return m_jointAngleWorkspace; }
+    //! The figures of the verdicts shown.
+    [[nodiscard]] const catalogue::DesignFigures& figures() const { return m_figures; }
+    //! Verdicts are being computed off the GUI thread (the ones shown are of an older design or setting).
+    [[nodiscard]] bool isComputing() const { return m_runner.isBusy(); }
     //! The verdicts shown (every entry, in catalogue order).
     [[nodiscard]] const std::vector<catalogue::Verdict>& verdicts() const { return m_verdicts; }
     //! Choose entry `id` of `kind` into the design (one undo step). Returns the problems when refused.
@@ -45,9 +55,17 @@ public:
 
 signals:
     void problemReported(const QString& message);
+    //! New verdicts are in the tables.
+    void verdictsShown();
 
 private:
+    struct Shown {
+        Design design;
+        catalogue::DesignFigures figures;
+        std::vector<catalogue::Verdict> verdicts;
+    };
     void refresh();
+    void display(Shown shown);
     void applyFilter();
     void chooseSelected();
 
@@ -60,6 +78,10 @@ private:
     QPushButton* m_choose = nullptr;
     QLabel* m_summary = nullptr;
     QLabel* m_problems = nullptr;
+    QCheckBox* m_jointAngleWorkspace = nullptr;
+    catalogue::DesignFigures m_figures;
+    JobId m_latestJob = 0;
+    JobRunner m_runner; // last: destroyed (its job joined) before the catalogue it reads
 };
 
 } // namespace stewart::widgets

@@ -11,8 +11,10 @@
 
 #include <QMainWindow>
 
+#include <filesystem>
 #include <memory>
 #include <optional>
+#include <vector>
 
 class QFileSystemWatcher;
 class QLabel;
@@ -44,6 +46,9 @@ public:
         //! Autosave unsaved work into this folder and offer what is left there (offerRecovery); empty: no
         //! autosave. The application uses defaultRecoveryFolder() (autosave.h).
         QString recovery_folder;
+        //! More catalogue folders for the Components dock, after the shipped and the user's
+        //! (`stewart-designer --catalogue DIR`, docs/catalogue.md).
+        std::vector<std::filesystem::path> catalogue_folders;
     };
     //! Most recent files remembered.
     static constexpr int kMaxRecentFiles = 8;
