@@ -12,8 +12,10 @@
 #include "stewart/dynamics/moving_body.h"
 #include "stewart/io/design_file.h"
 #include "stewart/io/unknown_keys.h"
+#include "stewart/kinematics/forward.h"
 #include "stewart/kinematics/inverse.h"
 #include "stewart/statics/sizing.h"
+#include "stewart/test/random_designs.h"
 
 #include <QtTest/QtTest>
 
@@ -105,6 +107,7 @@ private slots:
     void bendingFrequency();
     void bendingBoundary();
     void thermalErrorIsFirstOrderKinematics();
+    void thermalPoseErrorAgainstForwardKinematics();
     void shippedVerdictsAreFinite();
     void choosingWritesTheDesign();
     void componentsRoundTrip();
@@ -530,6 +533,89 @@ void TestCatalogue::thermalErrorIsFirstOrderKinematics() {
     QVERIFY2(std::abs(change.cwiseAbs().maxCoeff() - first) < 1e-4 * first,
              qPrintable(QString("%1 vs %2").arg(change.cwiseAbs().maxCoeff()).arg(first)));
     QVERIFY(first > 0 && first < alpha * 0.3 * dT); // below the base joints' own motion α r_b ΔT
+}
+
+namespace {
+
+//! The pose of `design` with its plates' joints scaled by (1 + α_p ΔT), (1 + α_b ΔT) and the legs at
+//! (1 + α_ℓ ΔT) times their lengths at `pose`: the forward kinematics from `pose` [m, rad].
+Pose expandedPose(const Design& design, const Pose& pose, double ap, double ab, double al, double dT) {
+    Design hot = design;
+    hot.kind = GeometryKind::General;
+    hot.base_joints *= 1 + ab * dT;
+    hot.platform_joints *= 1 + ap * dT;
+    ForwardOptions o;
+    o.check_length_limits = false;
+    o.length_tolerance = 1e-15;
+    const Vector6 lengths = legLengths(design, pose) * (1 + al * dT);
+    ForwardScratch scratch;
+    const ForwardResult r = forwardKinematics(hot, lengths, pose, scratch, o);
+    if (!(r.residual < 1e-14))
+        qFatal("forward kinematics: residual %g", r.residual);
+    return r.pose;
+}
+
+//! [δt; δφ] from `from` to `to` (δφ the rotation vector of R_to R_fromᵀ, to second order) [m, rad].
+Vector6 poseChange(const Pose& from, const Pose& to) {
+    const Matrix3 q = to.rotation() * from.rotation().transpose();
+    Vector6 d;
+    for (int k = 0; k < 3; ++k)
+        d[k] = to[k] - from[k];
+    d[3] = 0.5 * (q(2, 1) - q(1, 2));
+    d[4] = 0.5 * (q(0, 2) - q(2, 0));
+    d[5] = 0.5 * (q(1, 0) - q(0, 1));
+    return d;
+}
+
+} // namespace
+
+void TestCatalogue::thermalPoseErrorAgainstForwardKinematics() {
+    // δx = J⁻¹ (α_ℓ ΔT ℓ − δℓ) against the forward kinematics of the expanded geometry (a central difference
+    // in ΔT, whose error is third order), on the shipped design at home and a random general design at a
+    // random rotated off-centre pose; and one α everywhere scales the platform about B's origin.
+    std::mt19937_64 rng(1312);
+    const Design general = test::randomGeneralDesign(rng);
+    const std::pair<Design, Pose> cases[] = {{tabletopDesign(), tabletopDesign().homePose()},
+                                             {general, test::randomPose(rng, general)}};
+    for (const auto& [d, pose] : cases) {
+        const double ap = 23.6e-6, ab = 1.2e-6, al = 11e-6, dT = 1.0;
+        const auto e = thermalPoseError(d, pose, ap, ab, al, dT);
+        QVERIFY(e);
+        QCOMPARE(e->leg_errors, thermalLegLengthErrors(d, pose, ap, ab, dT));
+        QCOMPARE(e->leg_errors.cwiseAbs().maxCoeff(), thermalLegLengthError(d, pose, ap, ab, dT));
+        const Vector6 fd = 0.5 * (poseChange(pose, expandedPose(d, pose, ap, ab, al, dT)) -
+                                  poseChange(pose, expandedPose(d, pose, ap, ab, al, -dT)));
+        qInfo("thermal pose error: |δt| %.6g m, |δφ| %.6g rad, |fd − δx| / |δx| = %.3g", e->translation,
+              e->rotation, (fd - e->delta).norm() / e->delta.norm());
+        QVERIFY2((fd - e->delta).norm() < 1e-6 * e->delta.norm(),
+                 qPrintable(
+                     QString("|fd − δx| = %1, |δx| = %2").arg((fd - e->delta).norm()).arg(e->delta.norm())));
+        QCOMPARE(e->translation, e->delta.head<3>().norm());
+        QCOMPARE(e->rotation, e->delta.tail<3>().norm());
+        QVERIFY(e->translation > 0.0 && e->rotation >= 0.0);
+        // Uniform expansion: δt = α ΔT t, δφ = 0.
+        const auto u = thermalPoseError(d, pose, ap, ap, ap, dT);
+        QVERIFY(u);
+        for (int k = 0; k < 3; ++k)
+            QVERIFY2(std::abs(u->delta[k] - ap * dT * pose[k]) < 1e-12 * ap * dT,
+                     qPrintable(QString::number(u->delta[k] - ap * dT * pose[k])));
+        QVERIFY(u->rotation < 1e-15);
+    }
+    // The material's thermal reason shows the pose error at home.
+    const Design d = tabletopDesign();
+    const Catalogue c = load(
+        "materials", {entryText("al", "aluminium", R"(, "isotropic": true, "cte": )" + q(23.6e-6, "1/K"))});
+    QCOMPARE(c.entries.size(), size_t(1));
+    const Verdict v = judgeEntry(c.entries[0], d, designFigures(d), c);
+    const Reason* r = reason(v, "thermal_expansion");
+    QVERIFY(r);
+    const auto held = *thermalPoseError(d, d.homePose(), 23.6e-6, 23.6e-6, 0.0, 1.0);
+    QVERIFY(held.rotation < 1e-18); // by symmetry; shown as 0
+    const std::string expected = "δt " + formatFigure(held.translation, "m") + ", δφ " +
+                                 formatFigure(0.0, "rad") + " with the legs held at their lengths";
+    QVERIFY2(r->note.find("pose error at home") != std::string::npos, r->note.c_str());
+    QVERIFY2(r->note.find(expected) != std::string::npos, r->note.c_str());
+    QVERIFY2(formatReason(*r).find(expected) != std::string::npos, formatReason(*r).c_str());
 }
 
 void TestCatalogue::shippedVerdictsAreFinite() {

@@ -2,6 +2,7 @@
 // the shipped design's report present with the core's numbers to the printed digits, the figures as SVG, no
 // "nan" or "inf" anywhere; a design with a singular home pose and one without a controller still give every
 // section, each saying why where its data do not exist.
+#include "stewart/catalogue/choose.h"
 #include "stewart/catalogue/verdicts.h"
 #include "stewart/io/design_file.h"
 #include "stewart/kinematics/jacobian.h"
@@ -204,6 +205,29 @@ private slots:
             QVERIFY2(at >= 0 && at + 2 < components.size(), v.entry->name.c_str());
             QCOMPARE(components[at + 2], QString::fromUtf8(enumName(v.level).data()));
         }
+    }
+
+    void chosenMaterialShowsItsThermalPoseError() {
+        // The chosen plate material's every reason is in the components section, the thermal one with the
+        // pose error at home (catalogue/plate.h thermalPoseError) as the catalogue layer words it.
+        const auto catalogue = catalogue::loadCatalogues();
+        const catalogue::Entry* aluminium = catalogue.find(catalogue::Kind::Materials, "aluminium-6061-t6");
+        QVERIFY(aluminium);
+        const auto chosen = catalogue::applyChoice(shippedDesign(), *aluminium, catalogue);
+        QVERIFY(chosen.ok());
+        const Design& design = chosen.value->design;
+        std::string thermal;
+        for (const auto& v : catalogue::componentVerdicts(design, catalogue))
+            if (v.entry->id == aluminium->id)
+                for (const auto& r : v.reasons)
+                    if (r.check == "thermal_expansion")
+                        thermal = catalogue::formatReason(r);
+        QVERIFY2(thermal.find("pose error at home") != std::string::npos, thermal.c_str());
+        const auto made = makeReport(inputFor(design));
+        QVERIFY(made.ok());
+        const ParsedHtml html = parse(renderHtml(*made.value));
+        QVERIFY2(html.error.isEmpty(), qPrintable(html.error));
+        QVERIFY2(html.cells["components"].contains(QString::fromStdString(thermal)), thermal.c_str());
     }
 
     void singularHomePoseSaysWhy() {

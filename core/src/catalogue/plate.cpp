@@ -1,6 +1,9 @@
 #include "stewart/catalogue/plate.h"
 
 #include "stewart/kinematics/inverse.h"
+#include "stewart/kinematics/jacobian.h"
+
+#include <Eigen/LU>
 
 #include <cmath>
 #include <numbers>
@@ -30,17 +33,43 @@ double plateBendingFrequency(double radius, double thickness, double youngs_modu
     return omega / (2.0 * std::numbers::pi);
 }
 
-double thermalLegLengthError(const Design& design, const Pose& pose, double platform_cte, double base_cte,
-                             double temperature_change) {
+Vector6 thermalLegLengthErrors(const Design& design, const Pose& pose, double platform_cte, double base_cte,
+                               double temperature_change) {
     LegState legs;
     inverseKinematics(design, pose, legs);
-    double worst = 0.0;
+    Vector6 out;
     for (int i = 0; i < kLegCount; ++i) {
         const Vector3 move = platform_cte * temperature_change * legs.rotated_platform_joints.col(i) -
                              base_cte * temperature_change * design.base_joints.col(i);
-        worst = std::max(worst, std::abs(legs.unit_vectors.col(i).dot(move)));
+        out[i] = legs.unit_vectors.col(i).dot(move);
     }
-    return worst;
+    return out;
+}
+
+double thermalLegLengthError(const Design& design, const Pose& pose, double platform_cte, double base_cte,
+                             double temperature_change) {
+    return thermalLegLengthErrors(design, pose, platform_cte, base_cte, temperature_change)
+        .cwiseAbs()
+        .maxCoeff();
+}
+
+std::optional<ThermalPoseError> thermalPoseError(const Design& design, const Pose& pose, double platform_cte,
+                                                 double base_cte, double leg_cte, double temperature_change) {
+    LegState legs;
+    inverseKinematics(design, pose, legs);
+    Matrix6 J;
+    jacobian(legs, J);
+    const Eigen::FullPivLU<Matrix6> lu(J);
+    if (!lu.isInvertible())
+        return std::nullopt;
+    ThermalPoseError e;
+    e.leg_errors = thermalLegLengthErrors(design, pose, platform_cte, base_cte, temperature_change);
+    e.delta = lu.solve(leg_cte * temperature_change * legs.lengths - e.leg_errors);
+    if (!e.delta.allFinite())
+        return std::nullopt;
+    e.translation = e.delta.head<3>().norm();
+    e.rotation = e.delta.tail<3>().norm();
+    return e;
 }
 
 } // namespace stewart::catalogue

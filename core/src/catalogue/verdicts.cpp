@@ -284,6 +284,25 @@ std::optional<double> chosenStrokeMargin(const Design& design, const DesignFigur
     return actuator->quantity("stroke")->low() - f.stroke;
 }
 
+//! "; pose error at home J⁻¹(α_ℓ ΔT ℓ − δℓ): ..." for plates of expansion α [1/K] over ΔT [K], with the legs
+//! held at their lengths (α_ℓ = 0) and with legs of the same material (α_ℓ = α); "" at a singular home.
+std::string thermalPoseText(const Design& design, double alpha, double temperature_change) {
+    const Pose home = design.homePose();
+    const auto held = thermalPoseError(design, home, alpha, alpha, 0.0, temperature_change);
+    const auto all = thermalPoseError(design, home, alpha, alpha, alpha, temperature_change);
+    if (!held || !all)
+        return "; no pose error: the home pose is singular";
+    // Below 1e-9 of the strain α ΔT a figure is round-off (a symmetric design at home does not rotate).
+    const double floor = 1e-9 * std::abs(alpha * temperature_change);
+    auto shown = [&](double x) { return x < floor ? 0.0 : x; };
+    auto text = [&](const ThermalPoseError& e) {
+        return "δt " + formatFigure(shown(e.translation), "m") + ", δφ " +
+               formatFigure(shown(e.rotation), "rad");
+    };
+    return "; pose error at home J⁻¹(α_ℓ ΔT ℓ − δℓ): " + text(*held) +
+           " with the legs held at their lengths, " + text(*all) + " with legs of this material too";
+}
+
 void materialReasons(const Entry& e, const Design& design, const DesignFigures& f, const Catalogue& catalogue,
                      const VerdictSettings& s, Verdict& v) {
     const double R = f.plate_radius, t = f.plate_thickness;
@@ -333,7 +352,8 @@ void materialReasons(const Entry& e, const Design& design, const DesignFigures& 
             "thermal_expansion", "max |δℓ_i| over ΔT", err, err_lo, false, "s_eff − s_req",
             margin.value_or(0.0), "m",
             "ΔT = " + number(s.temperature_change) + " K, both plates of this material" +
-                (margin ? std::string() : std::string("; no actuator chosen: no stroke margin to compare")));
+                (margin ? std::string() : std::string("; no actuator chosen: no stroke margin to compare")) +
+                thermalPoseText(design, alpha, s.temperature_change));
         if (!margin)
             r.level = Level::Unknown;
         r.source = sourceText(e, cte);

@@ -12,8 +12,17 @@
 //! Thermal expansion: a plate whose temperature changes by ΔT scales its joint positions by (1 + α ΔT), so to
 //! first order the legs change by δℓ_i = n_i · (α_p ΔT R a_i − α_b ΔT b_i) (leg vector L_i = R a_i + t −
 //! b_i).
+//!
+//! Its pose error: the legs are held at the lengths ℓ_i their sensors read. If the legs (struts and sensors)
+//! expand too, with α_ℓ, the same reading is a joint-to-joint length ℓ_i (1 + α_ℓ ΔT). The expanded design
+//! needs ℓ_i + δℓ_i at the pose, so to first order the platform moves by
+//!     δx = [δt; δφ] = J⁻¹ (α_ℓ ΔT ℓ − δℓ)
+//! with J of docs/conventions.md (ℓ̇ = J [ṫ; ω]): δt [m] in B, δφ [rad] a small rotation vector in B. With one
+//! α for the plates and the legs the whole platform scales about B's origin: δt = α ΔT t, δφ = 0.
 #include "stewart/model/design.h"
 #include "stewart/support/enum_names.h"
+
+#include <optional>
 
 namespace stewart::catalogue {
 
@@ -35,9 +44,25 @@ double bendingCoefficient(PlateEdge edge);
 double plateBendingFrequency(double radius, double thickness, double youngs_modulus, double density,
                              double poissons_ratio, PlateEdge edge);
 
-//! max_i |δℓ_i| for expansion coefficients α_p (platform) and α_b (base) [1/K] and a temperature change ΔT
-//! [K] at `pose` [m].
+//! δℓ_i for expansion coefficients α_p (platform) and α_b (base) [1/K] and a temperature change ΔT [K] at
+//! `pose` [m].
+Vector6 thermalLegLengthErrors(const Design& design, const Pose& pose, double platform_cte, double base_cte,
+                               double temperature_change);
+
+//! max_i |δℓ_i| (thermalLegLengthErrors) [m].
 double thermalLegLengthError(const Design& design, const Pose& pose, double platform_cte, double base_cte,
                              double temperature_change);
+
+//! The platform's pose error of a uniform temperature change (the header comment).
+struct ThermalPoseError {
+    Vector6 leg_errors = Vector6::Zero(); //!< δℓ_i, the plates' part [m]
+    Vector6 delta = Vector6::Zero();      //!< δx = [δt; δφ] [m, rad], in B
+    double translation = 0.0;             //!< |δt| [m]
+    double rotation = 0.0;                //!< |δφ| [rad]
+};
+
+//! δx for α_p, α_b, α_ℓ (legs) [1/K] and ΔT [K] at `pose`; nullopt where J is singular.
+std::optional<ThermalPoseError> thermalPoseError(const Design& design, const Pose& pose, double platform_cte,
+                                                 double base_cte, double leg_cte, double temperature_change);
 
 } // namespace stewart::catalogue
