@@ -293,8 +293,8 @@ std::string thermalPoseText(const Design& design, double alpha, double temperatu
     if (!held || !all)
         return "; no pose error: the home pose is singular";
     // Below 1e-9 of the strain α ΔT a figure is round-off (a symmetric design at home does not rotate).
-    const double floor = 1e-9 * std::abs(alpha * temperature_change);
-    auto shown = [&](double x) { return x < floor ? 0.0 : x; };
+    const double noise = 1e-9 * std::abs(alpha * temperature_change);
+    auto shown = [&](double x) { return x < noise ? 0.0 : x; };
     auto text = [&](const ThermalPoseError& e) {
         return "δt " + formatFigure(shown(e.translation), "m") + ", δφ " +
                formatFigure(shown(e.rotation), "rad");
