@@ -168,6 +168,24 @@ private slots:
         }
     }
 
+    void reproducibleWhateverTheThreads() {
+        // 70 000 samples: two sampling rounds; the same answer, bit for bit, on one worker and on three (the
+        // evaluation count may differ: the box search stops a face early when any worker finds a sample).
+        const Design d = tabletopDesign();
+        JointAngleOptions o;
+        o.kind = WorkspaceKind::Orientation;
+        o.pose = d.homePose();
+        o.samples = 70000;
+        o.threads = 1;
+        const auto one = largestJointAngle(d, o);
+        o.threads = 3;
+        const auto three = largestJointAngle(d, o);
+        QVERIFY(one.ok() && three.ok());
+        QCOMPARE(one.value->samples, std::int64_t{70000});
+        QCOMPARE(one.value->sample_maximum, three.value->sample_maximum);
+        QCOMPARE(one.value->angle, three.value->angle);
+    }
+
     void problems() {
         const Design d = tabletopDesign();
         JointAngleOptions o;

@@ -20,6 +20,7 @@ namespace {
 constexpr int kJointCount = 2 * kLegCount; //!< joints 0..5 at the base, 6..11 at the platform
 constexpr int kMaxStarts = 16;
 constexpr double kAgreement = 1e-6; //!< starts within this of the best agree [rad]
+constexpr std::int64_t kSamplesPerRound = 1 << 16;
 
 //! Joint `j`'s angle in `legs` [rad].
 double jointAngle(const LegState& legs, int j) {
@@ -101,23 +102,28 @@ Result<JointAngleMaximum> largestJointAngle(const Design& design, const JointAng
     std::vector<LegState> legs(static_cast<std::size_t>(pool->size()));
     bool stopped = false;
     const auto shifts = replicaShifts(options.seed, 1);
-    const auto sampled =
-        detail::sampleReplicas<Best>(*pool, static_cast<int>(D), shifts, 1, options.samples, stop, stopped,
-                                     [&](int worker, const double* u, Best& b) {
-                                         Pose p = options.pose;
-                                         for (std::size_t k = 0; k < D; ++k)
-                                             p[coords[k]] =
-                                                 box.minimum[k] + u[k] * (box.maximum[k] - box.minimum[k]);
-                                         LegState& l = legs[static_cast<std::size_t>(worker)];
-                                         inverseKinematics(lifted, p, l);
-                                         ++b.n;
-                                         if (!(limitMargin(lifted, l) >= 0.0))
-                                             return;
-                                         ++b.reachable;
-                                         for (int j = 0; j < kJointCount; ++j)
-                                             b.offer(j, jointAngle(l, j), p);
-                                     });
-    const Best& all = sampled.front();
+    // In rounds, so that the per-chunk candidate lists stay a few MB whatever the sample count.
+    Best all;
+    for (std::int64_t done = 0; done < options.samples && !stopped;) {
+        const std::int64_t count = std::min(kSamplesPerRound, options.samples - done);
+        const auto round = detail::sampleReplicas<Best>(
+            *pool, static_cast<int>(D), shifts, static_cast<std::uint64_t>(done) + 1, count, stop, stopped,
+            [&](int worker, const double* u, Best& b) {
+                Pose p = options.pose;
+                for (std::size_t k = 0; k < D; ++k)
+                    p[coords[k]] = box.minimum[k] + u[k] * (box.maximum[k] - box.minimum[k]);
+                LegState& l = legs[static_cast<std::size_t>(worker)];
+                inverseKinematics(lifted, p, l);
+                ++b.n;
+                if (!(limitMargin(lifted, l) >= 0.0))
+                    return;
+                ++b.reachable;
+                for (int j = 0; j < kJointCount; ++j)
+                    b.offer(j, jointAngle(l, j), p);
+            });
+        all.add(round.front());
+        done += count;
+    }
     m.samples = all.n;
     m.reachable_samples = all.reachable;
     m.evaluations += all.n;
