@@ -1,5 +1,6 @@
-// stewart-cli export: the assembled platform as STL or OBJ, and the plates' manufacturing sheets as SVG or
-// DXF (docs/exports.md).
+// stewart-cli export: the assembled platform as STL or OBJ, and the plates' manufacturing sheets as SVG, DXF
+// or PDF (docs/exports.md). PDF draws the sheet's SVG through Qt Gui on the offscreen platform
+// (widgets/report_pdf, the code File > Export uses); a build without Qt has no --pdf.
 #include "command.h"
 #include "options.h"
 #include "output.h"
@@ -7,6 +8,10 @@
 #include "stewart/io/design_file.h"
 #include "stewart/io/plate_sheet.h"
 #include "stewart/io/platform_mesh.h"
+
+#ifdef STEWART_CLI_PDF
+#include "stewart/report_pdf/svg_pdf.h"
+#endif
 
 #include <filesystem>
 #include <ostream>
@@ -42,22 +47,36 @@ int run(const Invocation& in) {
     const auto obj = in.args.value("obj");
     const auto svg = in.args.value("svg");
     const auto dxf = in.args.value("dxf");
-    if (!stl && !obj && !svg && !dxf) {
+    const auto pdf = in.args.value("pdf");
+    const bool sheet_file = svg || dxf || pdf;
+    if (!stl && !obj && !sheet_file) {
         in.err
-            << "export: nothing to write; give --stl, --obj, or --sheet base|platform with --svg or --dxf\n";
+            << "export: nothing to write; give --stl, --obj, or --sheet base|platform with --svg, --dxf or "
+               "--pdf\n";
         return kExitUsage;
     }
-    if ((svg || dxf) && !side) {
-        in.err << (svg ? "--svg" : "--dxf") << ": which plate? add --sheet base or --sheet platform\n";
+    if (sheet_file && !side) {
+        in.err << (svg   ? "--svg"
+                   : dxf ? "--dxf"
+                         : "--pdf")
+               << ": which plate? add --sheet base or --sheet platform\n";
         return kExitUsage;
     }
-    if (side && !svg && !dxf) {
-        in.err << "--sheet: give --svg FILE or --dxf FILE for the sheet\n";
+    if (side && !sheet_file) {
+        in.err << "--sheet: give --svg FILE, --dxf FILE or --pdf FILE for the sheet\n";
         return kExitUsage;
     }
+#ifndef STEWART_CLI_PDF
+    if (pdf) {
+        in.err << "--pdf: this stewart-cli was built without Qt (STEWART_BUILD_GUI=OFF), so it cannot write "
+                  "PDF; write --svg and print it at 100 %\n";
+        return kExitUsage;
+    }
+#endif
     const bool force = in.args.flag("force");
     bool refused = false;
-    for (const auto& [name, path] : {std::pair{"stl", stl}, {"obj", obj}, {"svg", svg}, {"dxf", dxf}}) {
+    for (const auto& [name, path] :
+         {std::pair{"stl", stl}, {"obj", obj}, {"svg", svg}, {"dxf", dxf}, {"pdf", pdf}}) {
         std::error_code ec;
         if (path && !force && std::filesystem::exists(*path, ec)) {
             in.err << "--" << name << ": " << *path << ": exists already; not overwritten (add --force)\n";
@@ -85,6 +104,16 @@ int run(const Invocation& in) {
             outputs.push_back({"svg", *svg, plateSheetSvg(sheet)});
         if (dxf)
             outputs.push_back({"dxf", *dxf, plateSheetDxf(sheet)});
+#ifdef STEWART_CLI_PDF
+        if (pdf) {
+            auto bytes = report::plateSheetPdf(sheet);
+            if (!bytes.ok()) {
+                printProblems(in.err, bytes.problems, "--pdf: ");
+                return kExitInvalid;
+            }
+            outputs.push_back({"pdf", *pdf, std::move(*bytes.value)});
+        }
+#endif
     }
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (const Output& o : outputs) {
@@ -106,11 +135,12 @@ constexpr const char* kDetails =
 group per part (base_plate, platform_plate, leg_i_body, leg_i_rod, base_joint_i, platform_joint_i), the
 unit in its first comment. Both show the platform at --pose (default: home) with the plates' thickness, each
 leg as actuator body and rod and the joints as spheres, each part a closed mesh, in B's frame.
---sheet base|platform with --svg and/or --dxf: the plate's manufacturing sheet at 1:1 in mm (outline, joint
-holes and their coordinate table, datum = plate centre and x axis, assembly table of the home leg lengths
-and joint angles); DXF is R12 ASCII with the plate centre at the origin.
+--sheet base|platform with --svg, --dxf and/or --pdf: the plate's manufacturing sheet at 1:1 in mm (outline,
+joint holes and their coordinate table, datum = plate centre and x axis, assembly table of the home leg
+lengths and joint angles); DXF is R12 ASCII with the plate centre at the origin; PDF is the SVG on one page of
+its size (print at 100 %), the same as the GUI's File > Export writes.
 Files are written atomically and never over an existing file unless --force. The exit status: 0 written, 2 nothing
-to write or no --sheet for --svg/--dxf, 3 when a file exists or a leg has zero length at --pose.
+to write or no --sheet for --svg/--dxf/--pdf, 3 when a file exists or a leg has zero length at --pose.
 --json: {length_unit, files: [{option, path, bytes}]}; otherwise a line per file written.)";
 
 } // namespace
@@ -118,15 +148,17 @@ to write or no --sheet for --svg/--dxf, 3 when a file exists or a leg has zero l
 Command exportCommand() {
     return {
         .name = "export",
-        .synopsis = "DESIGN [--stl FILE] [--obj FILE] [--sheet base|platform (--svg FILE | --dxf FILE)] "
-                    "[--pose x,y,z,rx,ry,rz] [--length-unit m|mm] [--segments N] [--force] [--json]",
-        .summary = "The assembled platform as STL/OBJ, a plate's manufacturing sheet as SVG/DXF.",
+        .synopsis =
+            "DESIGN [--stl FILE] [--obj FILE] [--sheet base|platform (--svg FILE | --dxf FILE | --pdf FILE)] "
+            "[--pose x,y,z,rx,ry,rz] [--length-unit m|mm] [--segments N] [--force] [--json]",
+        .summary = "The assembled platform as STL/OBJ, a plate's manufacturing sheet as SVG/DXF/PDF.",
         .details = kDetails,
         .options = {{"stl", "FILE", "write the platform's mesh as binary STL"},
                     {"obj", "FILE", "write the platform's mesh as OBJ (a group per part)"},
-                    {"sheet", "base|platform", "the plate whose manufacturing sheet --svg/--dxf write"},
+                    {"sheet", "base|platform", "the plate whose manufacturing sheet --svg/--dxf/--pdf write"},
                     {"svg", "FILE", "write the plate sheet as SVG (1:1, mm)"},
                     {"dxf", "FILE", "write the plate sheet as DXF R12 (mm)"},
+                    {"pdf", "FILE", "write the plate sheet as PDF (one page, 1:1)"},
                     poseOption(),
                     {"length-unit", "m|mm", "length unit of --stl and --obj (default mm)"},
                     {"segments", "N", "facets around each circle of the mesh (default 96)"},

@@ -12,3 +12,10 @@ if(TARGET stewart_report_pdf)
 endif()
 # stewart-cli export (docs/exports.md).
 stewart_add_test(NAME test_cli_export SOURCES test_cli_export.cpp LIBS Stewart::cli Qt6::Core LABELS cli)
+# stewart-cli export --sheet SIDE --pdf: the real executable with no display (poppler's pdfinfo and pdftotext
+# read the PDF back).
+if(TARGET stewart_report_pdf)
+  stewart_add_test(NAME test_cli_export_pdf SOURCES test_cli_export_pdf.cpp LIBS Stewart::cli Qt6::Core
+    LABELS cli)
+  add_dependencies(test_cli_export_pdf stewart-cli)
+endif()

@@ -4,6 +4,7 @@
 
 #include "stewart/io/design_file.h"
 #include "stewart/io/plate_sheet.h"
+#include "stewart/report_pdf/svg_pdf.h"
 #include "stewart/test/gui_support.h"
 #include "stewart/widgets/export_files.h"
 #include "stewart/widgets/main_window.h"
@@ -32,7 +33,9 @@ private slots:
     void pdfSheetIsOnePageAtOneToOne() {
         const PlateSheet sheet = plateSheet(tabletopDesign(), PlateSide::Base);
         const QByteArray svg = QByteArray::fromStdString(plateSheetSvg(sheet));
-        const QByteArray pdf = svgToPdf(svg);
+        const auto written = report::plateSheetPdf(sheet);
+        QVERIFY(written.ok());
+        const QByteArray pdf = QByteArray::fromStdString(*written.value);
         QVERIFY(pdf.startsWith("%PDF-"));
         const auto size = QRegularExpression(R"(width="([0-9.]+)mm" height="([0-9.]+)mm")").match(svg);
         QVERIFY(size.hasMatch());

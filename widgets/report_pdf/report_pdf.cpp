@@ -1,17 +1,16 @@
 #include "stewart/report_pdf/report_pdf.h"
 
+#include "gui_application.h"
+
 #include <QBuffer>
 #include <QFont>
 #include <QFontMetricsF>
-#include <QGuiApplication>
 #include <QImage>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPdfWriter>
 
 #include <algorithm>
-#include <cstdio>
-#include <memory>
 
 namespace stewart::report {
 namespace {
@@ -224,25 +223,9 @@ private:
 } // namespace
 
 Result<std::string> renderPdf(const Report& report) {
-    std::unique_ptr<QGuiApplication> own;
-    if (QCoreApplication::instance() == nullptr) {
-        static int argc = 3;
-        static char name[] = "stewart-report", option[] = "-platform", platform[] = "offscreen";
-        static char* argv[] = {name, option, platform, nullptr};
-        // A command-line program has no session: Qt's note that XDG_RUNTIME_DIR is unset is not for its user.
-        const QtMessageHandler previous =
-            qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString& message) {
-                if (!message.contains(QLatin1String("XDG_RUNTIME_DIR")))
-                    std::fprintf(stderr, "%s\n", qPrintable(message));
-            });
-        own = std::make_unique<QGuiApplication>(argc, argv);
-        qInstallMessageHandler(previous);
-    } else if (qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
-        return {std::nullopt,
-                {Problem{"", "",
-                         "writing PDF needs a QGuiApplication (fonts); this program runs a "
-                         "QCoreApplication"}}};
-    }
+    const detail::PdfApplication application;
+    if (!application.problems().empty())
+        return {std::nullopt, application.problems()};
     QByteArray bytes;
     {
         QBuffer buffer(&bytes);

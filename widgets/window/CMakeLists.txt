@@ -17,5 +17,3 @@ target_sources(stewart_widgets PRIVATE
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/prompter.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/report_export.h
   ${PROJECT_SOURCE_DIR}/resources/icons/stewart_icons.qrc)
-# File > Export renders the plate sheets' SVG into PDF.
-target_link_libraries(stewart_widgets PRIVATE Qt6::Svg)

@@ -3,40 +3,11 @@
 #include "stewart/io/design_file.h"
 #include "stewart/io/plate_sheet.h"
 #include "stewart/io/platform_mesh.h"
+#include "stewart/report_pdf/svg_pdf.h"
 
-#include <QBuffer>
 #include <QFileInfo>
-#include <QPageSize>
-#include <QPainter>
-#include <QPdfWriter>
-#include <QRegularExpression>
-#include <QSvgRenderer>
 
 namespace stewart::widgets {
-
-QByteArray svgToPdf(const QByteArray& svg) {
-    static const QRegularExpression size(
-        QStringLiteral(R"(<svg[^>]*\swidth="([0-9.]+)mm"\s+height="([0-9.]+)mm")"));
-    const auto m = size.match(QString::fromUtf8(svg));
-    QSvgRenderer renderer(svg);
-    if (!m.hasMatch() || !renderer.isValid())
-        return {};
-    const QSizeF mm(m.captured(1).toDouble(), m.captured(2).toDouble());
-    QByteArray pdf;
-    QBuffer buffer(&pdf);
-    buffer.open(QIODevice::WriteOnly);
-    {
-        QPdfWriter writer(&buffer);
-        writer.setResolution(1200);
-        writer.setPageSize(QPageSize(mm, QPageSize::Millimeter, QString(), QPageSize::ExactMatch));
-        writer.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter);
-        writer.setTitle(QStringLiteral("Stewart Designer plate sheet"));
-        QPainter painter(&writer);
-        // The page is the SVG's size: its whole viewBox onto the whole page is 1:1.
-        renderer.render(&painter, QRectF(0, 0, writer.width(), writer.height()));
-    }
-    return pdf;
-}
 
 QString writeExport(ExportWhat what, const Design& design, const Pose& pose, const QString& path,
                     bool overwrite) {
@@ -60,10 +31,11 @@ QString writeExport(ExportWhat what, const Design& design, const Pose& pose, con
         } else if (suffix == QLatin1String("dxf")) {
             text = plateSheetDxf(sheet);
         } else if (suffix == QLatin1String("pdf")) {
-            const QByteArray pdf = svgToPdf(QByteArray::fromStdString(plateSheetSvg(sheet)));
-            if (pdf.isEmpty())
-                return QObject::tr("%1: the sheet could not be rendered as PDF").arg(path);
-            text = pdf.toStdString();
+            auto pdf = report::plateSheetPdf(sheet);
+            if (!pdf.ok())
+                return QObject::tr("%1: the sheet could not be rendered as PDF: %2")
+                    .arg(path, QString::fromStdString(formatProblem(pdf.problems.front())));
+            text = std::move(*pdf.value);
         } else {
             return QObject::tr("%1: a plate sheet is written as .svg, .dxf or .pdf").arg(path);
         }

@@ -33,15 +33,10 @@ char jointLetter(PlateSide side) {
     return side == PlateSide::Base ? 'b' : 'a';
 }
 
-std::string title(const PlateSheet& sheet) {
-    return std::string(sheet.side == PlateSide::Base ? "Base plate" : "Top plate") + " of " +
-           sheet.design_name;
-}
-
 // The lines of both tables, in the order drawn: first the hole table, then the assembly table.
 std::vector<std::string> tableLines(const PlateSheet& sheet) {
     std::vector<std::string> lines;
-    lines.push_back(title(sheet));
+    lines.push_back(plateSheetTitle(sheet));
     lines.push_back(format("Diameter %.3f mm, thickness %.3f mm; scale 1:1, units mm", 2 * sheet.radius * kMm,
                            sheet.thickness * kMm));
     lines.push_back("Datum: plate centre, x axis as drawn; joint face up");
@@ -66,6 +61,11 @@ std::vector<std::string> tableLines(const PlateSheet& sheet) {
 }
 
 } // namespace
+
+std::string plateSheetTitle(const PlateSheet& sheet) {
+    return std::string(sheet.side == PlateSide::Base ? "Base plate" : "Top plate") + " of " +
+           sheet.design_name;
+}
 
 PlateSheet plateSheet(const Design& design, PlateSide side) {
     PlateSheet sheet;
@@ -105,7 +105,7 @@ std::string plateSheetSvg(const PlateSheet& sheet) {
     out += format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.3fmm\" height=\"%.3fmm\" "
                   "viewBox=\"0 0 %.3f %.3f\" font-family=\"monospace\" font-size=\"%.2f\">\n",
                   width, height, width, height, kFont);
-    out += "<title>" + xmlEscape(title(sheet)) + " (1:1, mm)</title>\n";
+    out += "<title>" + xmlEscape(plateSheetTitle(sheet)) + " (1:1, mm)</title>\n";
     out += format("<rect x=\"0\" y=\"0\" width=\"%.3f\" height=\"%.3f\" fill=\"white\"/>\n", width, height);
     // The plate in its own frame: origin at the centre, y up, 1 unit = 1 mm.
     out += format("<g id=\"plate\" transform=\"translate(%.6f %.6f) scale(1 -1)\" fill=\"none\" "

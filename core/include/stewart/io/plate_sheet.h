@@ -51,6 +51,10 @@ struct PlateSheet {
 //! The sheet of one plate of `design`.
 PlateSheet plateSheet(const Design& design, PlateSide side);
 
+//! "Base plate of NAME" or "Top plate of NAME": the first line of the tables and the title of the SVG and
+//! PDF.
+std::string plateSheetTitle(const PlateSheet& sheet);
+
 //! SVG, width and height in mm, one user unit = 1 mm. The holes are `<circle class="hole" data-joint="i">`
 //! whose cx, cy are the joint's x, y in the plate frame [mm] (inside a group whose transform puts the plate
 //! centre on the page and y up); the outline is `<circle class="outline">`.

@@ -1,11 +1,10 @@
 #pragma once
 //! File > Export: the assembled platform (STL, OBJ) and the plates' manufacturing sheets (SVG, DXF, PDF)
 //! written from the GUI (docs/exports.md). The core makes the text; PDF is the sheet's SVG rendered by Qt at
-//! 1:1.
+//! 1:1 (stewart/report_pdf/svg_pdf.h, which stewart-cli uses too).
 
 #include "stewart/model/design.h"
 
-#include <QByteArray>
 #include <QString>
 
 namespace stewart::widgets {
@@ -18,9 +17,5 @@ enum class ExportWhat { Model, BaseSheet, PlatformSheet };
 //! when `overwrite` (the save dialog has asked). Empty on success, else the message to show.
 QString writeExport(ExportWhat what, const Design& design, const Pose& pose, const QString& path,
                     bool overwrite);
-
-//! A PDF of one page the size of `svg` (its width and height in mm) with the SVG drawn at 1:1, or empty when
-//! the SVG has no size in mm or does not render.
-QByteArray svgToPdf(const QByteArray& svg);
 
 } // namespace stewart::widgets
