@@ -4,40 +4,13 @@
 #include "options.h"
 #include "output.h"
 #include "stewart/control/request_limits.h"
+#include "stewart/control/trajectory_csv.h"
 
 #include <filesystem>
 #include <ostream>
-#include <sstream>
 
 namespace stewart::cli {
 namespace {
-
-std::string toCsv(const control::SimulationResult& r) {
-    std::ostringstream out;
-    out.precision(17);
-    out << "time";
-    for (const char* group : {"", "ref_"})
-        for (auto n : kPoseCoordinateNames)
-            out << "," << group << n;
-    for (const char* group : {"leg_length_", "leg_length_error_", "actuator_force_", "saturated_"})
-        for (int i = 1; i <= 6; ++i)
-            out << "," << group << i;
-    out << "\n";
-    for (const auto& s : r.samples) {
-        out << s.time;
-        for (int k = 0; k < 6; ++k)
-            out << "," << s.pose[k];
-        for (int k = 0; k < 6; ++k)
-            out << "," << s.pose_reference[k];
-        for (const Vector6* v : {&s.leg_lengths, &s.leg_length_errors, &s.actuator_forces})
-            for (int i = 0; i < 6; ++i)
-                out << "," << (*v)[i];
-        for (bool b : s.saturated)
-            out << "," << (b ? 1 : 0);
-        out << "\n";
-    }
-    return out.str();
-}
 
 int run(const Invocation& in) {
     const Design& design = in.file.design;
@@ -82,7 +55,7 @@ int run(const Invocation& in) {
     }
     const control::SimulationResult& r = *result.value;
     if (csv) {
-        const Problems problems = writeFileAtomically(*csv, toCsv(r), force);
+        const Problems problems = writeFileAtomically(*csv, control::simulationCsv(r), force);
         printProblems(in.err, problems, "--csv: ");
         if (!problems.empty())
             return kExitInvalid;

@@ -44,3 +44,5 @@ stewart_add_test(NAME test_gui_exports SOURCES test_exports_gui.cpp
 # The Components dock (catalogue verdicts, choosing an entry).
 stewart_add_test(NAME test_gui_components SOURCES test_components_panel.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
+# test_gui_dynamics compares the Dynamics dock's trajectory CSV with the one stewart-cli writes.
+add_dependencies(test_gui_dynamics stewart-cli)

@@ -1,16 +1,20 @@
 // The Dynamics dock (widgets/dynamics): a run shows the core's own numbers (the same simulate / linearise /
 // frequencyResponse called directly are the oracle), plots every sample (a long run's min/max per bucket,
 // exports every sample), goes stale on an edit, can be cancelled, and Tune applies the core's tuned gains as
-// one undo step.
+// one undo step. A PNG export has the chosen scale's pixel size and DPI (pHYs); the trajectory CSV is the
+// byte-for-byte file of `stewart-cli simulate --csv` for the same run, its leg lengths those of its poses.
 
 #include "stewart/control/response.h"
 #include "stewart/control/simulation.h"
 #include "stewart/control/tuning.h"
+#include "stewart/io/design_file.h"
+#include "stewart/kinematics/inverse.h"
 #include "stewart/model/parameters.h"
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/dynamics_panel.h"
 #include "stewart/widgets/main_window.h"
 #include "stewart/widgets/plot_decimation.h"
+#include "stewart/widgets/png_export.h"
 
 #include "scene_view.h" // widgets/render: the scene behind the 3D view
 
@@ -18,9 +22,11 @@
 #include <QChartView>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QImage>
 #include <QLabel>
 #include <QLineSeries>
+#include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSignalSpy>
@@ -436,6 +442,130 @@ private slots:
         QVERIFY2(summary.contains(QStringLiteral("Not computed")), qPrintable(summary));
         QVERIFY(summary.contains(QStringLiteral("leg")));
         QVERIFY(!hasNonFiniteText(summary));
+    }
+
+    void pngExportHasTheChosenSizeAndResolution() {
+        // The choice is the heat map's (png_export.h): 1×, 2× and 3× of the same layout.
+        PngScaleBox box;
+        QCOMPARE(box.count(), 3);
+        QCOMPARE(box.itemData(1).toDouble(), 2.0);
+        QVERIFY(box.itemText(1).contains(QStringLiteral("192 dpi")));
+        box.setScale(3.0);
+        QCOMPARE(box.scale(), 3.0);
+
+        m_panel->durationBox()->setValue(3.0);
+        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
+        m_panel->run();
+        QVERIFY(finished.wait(300000));
+        QTemporaryDir dir;
+        QRect drawnAtOne;
+        for (const double scale : {1.0, 2.0, 3.0}) {
+            const QString path = dir.filePath(QStringLiteral("pose-%1x.png").arg(scale));
+            QCOMPARE(m_panel->exportPlot(0, path, false, QSize(640, 400), scale), QString());
+            const QImage image(path);
+            QCOMPARE(image.size(), QSize(640, 400) * scale);
+            // The PNG's pHYs chunk, read from the bytes: pixels per metre in x and y, unit 1 (metre), for
+            // 96 × scale dpi.
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            const QByteArray bytes = file.readAll();
+            const qsizetype at = bytes.indexOf("pHYs");
+            QVERIFY2(at > 0, "no pHYs chunk");
+            auto be32 = [&bytes](qsizetype i) {
+                return (quint32(quint8(bytes[i])) << 24) | (quint32(quint8(bytes[i + 1])) << 16) |
+                       (quint32(quint8(bytes[i + 2])) << 8) | quint32(quint8(bytes[i + 3]));
+            };
+            const auto expected = static_cast<quint32>(std::lround(96.0 * scale / 0.0254));
+            QCOMPARE(be32(at + 4), expected);
+            QCOMPARE(be32(at + 8), expected);
+            QCOMPARE(int(bytes[at + 12]), 1);
+            QVERIFY(std::abs(image.dotsPerMeterX() * 0.0254 - 96.0 * scale) < 0.05);
+            // The same layout, drawn with more pixels: the box around everything drawn (not white) is the
+            // 1× image's box times the scale, and spans most of the image.
+            QRect drawn;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x)
+                    if (qGray(image.pixel(x, y)) < 200)
+                        drawn |= QRect(x, y, 1, 1);
+            QVERIFY(drawn.width() > image.width() * 8 / 10 && drawn.height() > image.height() * 8 / 10);
+            if (scale == 1.0)
+                drawnAtOne = drawn;
+            const double slack = 2.0 * scale;
+            for (const auto& [got, one] :
+                 {std::pair{drawn.left(), drawnAtOne.left()}, std::pair{drawn.top(), drawnAtOne.top()},
+                  std::pair{drawn.right() + 1, drawnAtOne.right() + 1},
+                  std::pair{drawn.bottom() + 1, drawnAtOne.bottom() + 1}})
+                QVERIFY2(
+                    std::abs(got - one * scale) <= slack,
+                    qPrintable(QStringLiteral("%1 px at %2×, %3 px at 1×").arg(got).arg(scale).arg(one)));
+        }
+        QVERIFY(
+            !m_panel->exportPlot(0, dir.filePath(QStringLiteral("big.png")), false, QSize(8000, 8000), 3.0)
+                 .isEmpty());
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("big.png"))));
+    }
+
+    void trajectoryCsvIsTheCliFileAndTheLegLengthsAreThePoses() {
+        const QString shipped =
+            QStringLiteral(STEWART_SOURCE_DIR "/resources/designs/tabletop-sos.stewart.json");
+        const auto file = readDesignFile(shipped.toStdString());
+        QVERIFY(file.ok());
+        m_doc->reset(*file.value);
+        QTemporaryDir dir;
+        QVERIFY(!m_panel->exportTrajectory(dir.filePath(QStringLiteral("none.csv"))).isEmpty()); // no run yet
+        m_panel->kindBox()->setCurrentIndex(0);                                                  // step
+        m_panel->axisBox()->setCurrentIndex(2);                                                  // z
+        m_panel->durationBox()->setValue(8.0);                                                   // ms
+        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
+        m_panel->run();
+        QVERIFY(finished.wait(300000));
+        QVERIFY(m_panel->lastRun() && m_panel->lastRun()->simulation);
+        const QString gui = dir.filePath(QStringLiteral("gui.csv"));
+        QCOMPARE(m_panel->exportTrajectory(gui), QString());
+        QVERIFY(!m_panel->exportTrajectory(gui).isEmpty()); // never over an existing file unless asked
+        QCOMPARE(m_panel->exportTrajectory(gui, true), QString());
+
+        // The same run from the command line: the same reference, duration and start pose (home).
+        const control::Reference ref = m_panel->reference();
+        QCOMPARE(ref.kind, control::ReferenceKind::Step);
+        QCOMPARE(ref.step_time, 0.0);
+        const QString cli = dir.filePath(QStringLiteral("cli.csv"));
+        QProcess process;
+        process.start(QStringLiteral(STEWART_BINARY_DIR "/app/stewart-cli"),
+                      {QStringLiteral("simulate"), shipped, QStringLiteral("--reference"),
+                       QStringLiteral("step:z:%1:0").arg(ref.amplitude, 0, 'g', 17),
+                       QStringLiteral("--duration"), QString::number(8.0 / 1e3, 'g', 17),
+                       QStringLiteral("--csv"), cli});
+        QVERIFY(process.waitForFinished(300000));
+        QVERIFY2(process.exitCode() == 0, process.readAllStandardError().constData());
+        QFile a(gui), b(cli);
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        const QByteArray text = a.readAll();
+        QCOMPARE(text, b.readAll());
+
+        // Every row: time, pose (6), reference (6), leg lengths (6), ...; the leg lengths are the inverse
+        // kinematics of the row's pose.
+        const QList<QByteArray> lines = text.split('\n');
+        const QList<QByteArray> header = lines.front().split(',');
+        QCOMPARE(header.mid(0, 7), (QList<QByteArray>{"time", "x", "y", "z", "rx", "ry", "rz"}));
+        QCOMPARE(header[13], QByteArray("leg_length_1"));
+        QCOMPARE(header[18], QByteArray("leg_length_6"));
+        const auto& samples = m_panel->lastRun()->simulation->samples;
+        QCOMPARE(lines.size() - 2, static_cast<qsizetype>(samples.size())); // header, final newline
+        const Design& design = m_doc->design();
+        double worst = 0.0;
+        for (qsizetype r = 1; r + 1 < lines.size(); ++r) {
+            const QList<QByteArray> cells = lines[r].split(',');
+            QCOMPARE(cells.size(), 37); // time, pose, reference, lengths, errors, forces, saturated
+            Pose pose;
+            for (int k = 0; k < 6; ++k)
+                pose[k] = cells[1 + k].toDouble();
+            const Vector6 lengths = legLengths(design, pose);
+            for (int i = 0; i < 6; ++i)
+                worst = std::max(worst, std::abs(cells[13 + i].toDouble() - lengths[i]));
+        }
+        QVERIFY2(worst <= 1e-9, qPrintable(QString::number(worst)));
+        QVERIFY(!text.contains("nan") && !text.contains("inf"));
     }
 
 private:

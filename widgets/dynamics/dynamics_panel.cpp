@@ -1,15 +1,19 @@
 #include "stewart/widgets/dynamics_panel.h"
 
 #include "stewart/control/request_limits.h"
+#include "stewart/control/trajectory_csv.h"
+#include "stewart/io/design_file.h"
 #include "stewart/widgets/design_panel.h"
 #include "stewart/widgets/format.h"
 #include "stewart/widgets/plot_decimation.h"
+#include "stewart/widgets/png_export.h"
 
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -43,6 +47,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <numbers>
 #include <stop_token>
 
@@ -222,17 +227,35 @@ DynamicsPanel::DynamicsPanel(DesignDocument* document, QWidget* parent)
     auto* replay = new QHBoxLayout;
     m_export = new QPushButton(tr("Export…"), this);
     m_export->setObjectName(QStringLiteral("dynamicsExport"));
-    m_export->setToolTip(tr("Export the plot or table shown as PNG, SVG or CSV."));
+    m_export->setToolTip(tr("Export the plot or table shown as PNG, SVG or CSV, or the simulated run's "
+                            "trajectory (time, pose, leg lengths) as CSV."));
     connect(m_export, &QPushButton::clicked, this, [this] {
         const int index = m_tabs->currentIndex();
+        const QString trajectory = tr("Trajectory of the run: time, poses, leg lengths (*.csv)");
         const QString filters =
-            index == 4 ? tr("CSV (*.csv)") : tr("PNG image (*.png);;SVG (*.svg);;CSV (*.csv)");
+            (index == 4 ? tr("CSV (*.csv)") : tr("PNG image (*.png);;SVG (*.svg);;CSV (*.csv)")) +
+            QStringLiteral(";;") + trajectory;
+        QString chosenFilter;
         const QString path = QFileDialog::getSaveFileName(this, tr("Export %1").arg(m_tabs->tabText(index)),
-                                                          QString(), filters);
+                                                          QString(), filters, &chosenFilter);
         if (path.isEmpty())
             return;
+        if (chosenFilter == trajectory) {
+            const QString failure = exportTrajectory(path, true);
+            if (!failure.isEmpty())
+                QMessageBox::warning(this, tr("Export failed"), failure);
+            return;
+        }
+        // A PNG's layout size and resolution, asked as the heat map asks them.
+        PngExportChoice png{.size = kPlotExportSize, .scale = 2.0};
+        if (QFileInfo(path).suffix().compare(QLatin1String("png"), Qt::CaseInsensitive) == 0) {
+            const auto chosen = askPngExport(this, tr("Export %1 as PNG").arg(m_tabs->tabText(index)), png);
+            if (!chosen)
+                return;
+            png = *chosen;
+        }
         // The dialog has asked before replacing a file.
-        const QString failure = exportPlot(index, path, true);
+        const QString failure = exportPlot(index, path, true, png.size, png.scale);
         if (!failure.isEmpty())
             QMessageBox::warning(this, tr("Export failed"), failure);
     });
@@ -345,7 +368,8 @@ QChartView* DynamicsPanel::chartView(int index) const {
     return index >= 0 && index < 4 ? qobject_cast<QChartView*>(m_tabs->widget(index)) : nullptr;
 }
 
-QString DynamicsPanel::exportPlot(int index, const QString& path, bool overwrite, QSize size) const {
+QString DynamicsPanel::exportPlot(int index, const QString& path, bool overwrite, QSize size,
+                                  double scale) const {
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix != QLatin1String("png") && suffix != QLatin1String("svg") && suffix != QLatin1String("csv"))
         return tr("%1: the file name must end in .png, .svg or .csv").arg(path);
@@ -357,6 +381,10 @@ QString DynamicsPanel::exportPlot(int index, const QString& path, bool overwrite
         return tr("%1 exists; not overwritten").arg(path);
     if (size.width() < 16 || size.height() < 16 || size.width() > 16384 || size.height() > 16384)
         return tr("image size %1×%2 px is outside 16..16384").arg(size.width()).arg(size.height());
+    const PngExportChoice png{.size = size, .scale = scale};
+    if (!(scale >= 0.25 && scale <= 8.0) || png.pixelSize().width() > 16384 ||
+        png.pixelSize().height() > 16384)
+        return tr("scale %1 is outside 0.25..8 or makes the image larger than 16384 px a side").arg(scale);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         return tr("%1: %2").arg(path, file.errorString());
@@ -395,8 +423,8 @@ QString DynamicsPanel::exportPlot(int index, const QString& path, bool overwrite
         }
         out.flush();
     } else if (suffix == QLatin1String("png")) {
-        QImage image(size, QImage::Format_ARGB32_Premultiplied);
-        image.fill(Qt::white);
+        // Laid out at `size` logical pixels, drawn at `scale` pixels each; 96 × scale dpi.
+        QImage image = pngExportImage(png, Qt::white);
         QPainter painter(&image);
         painter.setRenderHint(QPainter::Antialiasing);
         renderChart(painter, view, QSizeF(size));
@@ -425,6 +453,15 @@ void DynamicsPanel::updateUnits() {
     const auto kind = static_cast<control::ReferenceKind>(m_kind->currentData().toInt());
     m_frequency->setEnabled(kind != control::ReferenceKind::Step);
     m_frequencyEnd->setEnabled(kind == control::ReferenceKind::Chirp);
+}
+
+QString DynamicsPanel::exportTrajectory(const QString& path, bool overwrite) const {
+    if (!m_last || !m_last->simulation)
+        return tr("no simulated run to export: press Run first");
+    const Problems problems =
+        writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
+                            control::simulationCsv(*m_last->simulation), overwrite);
+    return problems.empty() ? QString() : QString::fromStdString(formatProblem(problems.front()));
 }
 
 control::Reference DynamicsPanel::reference() const {

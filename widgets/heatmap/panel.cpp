@@ -2,19 +2,17 @@
 
 #include "stewart/widgets/heatmap_labels.h"
 #include "stewart/widgets/heatmap_view.h"
+#include "stewart/widgets/png_export.h"
 
 #include <QAction>
 #include <QBuffer>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
-#include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -24,7 +22,6 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
-#include <QSpinBox>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -516,8 +513,11 @@ void HeatmapPanel::restoreSettings(const QSettings& settings) {
 }
 
 QImage HeatmapPanel::renderImage(QSize size, double scale) const {
-    if (size.isEmpty() && scale == 1.0)
-        return m_view->grab().toImage();
+    if (size.isEmpty() && scale == 1.0) {
+        QImage grabbed = m_view->grab().toImage();
+        setPngScaleResolution(grabbed, grabbed.devicePixelRatio());
+        return grabbed;
+    }
     if (size.isEmpty())
         size = m_view->size();
     // A view of its own at the export size, over the same controller: the layout (and so the titles, which
@@ -527,9 +527,7 @@ QImage HeatmapPanel::renderImage(QSize size, double scale) const {
     view.setFont(m_view->font());
     view.setPalette(m_view->palette());
     view.resize(size);
-    QImage image((QSizeF(size) * scale).toSize(), QImage::Format_ARGB32_Premultiplied);
-    image.setDevicePixelRatio(scale);
-    image.fill(Qt::transparent);
+    QImage image = pngExportImage(PngExportChoice{.size = size, .scale = scale}, Qt::transparent);
     view.render(&image);
     return image;
 }
@@ -567,40 +565,16 @@ QString HeatmapPanel::suggestedFileName(const QString& suffix) const {
 
 void HeatmapPanel::exportPngInteractively() {
     // Size and resolution first, then where.
-    QDialog ask(this);
-    ask.setWindowTitle(tr("Export the map as PNG"));
-    auto* form = new QFormLayout(&ask);
-    auto* width = new QSpinBox(&ask);
-    auto* height = new QSpinBox(&ask);
-    for (QSpinBox* box : {width, height}) {
-        box->setRange(200, 8000);
-        box->setSuffix(tr(" px"));
-    }
-    width->setValue(kExportSize.width());
-    height->setValue(kExportSize.height());
-    width->setToolTip(tr("Width of the image's layout in logical pixels (titles wrap to it)."));
-    auto* scale = new QComboBox(&ask);
-    scale->addItem(tr("1× (screen)"), 1.0);
-    scale->addItem(tr("2× (print, 192 dpi)"), 2.0);
-    scale->addItem(tr("3× (print, 288 dpi)"), 3.0);
-    scale->setToolTip(tr("Pixels per logical pixel: the same layout with sharper text and lines."));
-    form->addRow(tr("Width"), width);
-    form->addRow(tr("Height"), height);
-    form->addRow(tr("Resolution"), scale);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &ask);
-    connect(buttons, &QDialogButtonBox::accepted, &ask, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &ask, &QDialog::reject);
-    form->addRow(buttons);
-    if (ask.exec() != QDialog::Accepted)
+    const auto choice =
+        askPngExport(this, tr("Export the map as PNG"), PngExportChoice{.size = kExportSize, .scale = 1.0});
+    if (!choice)
         return;
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Export the map as PNG"),
                                      suggestedFileName(QStringLiteral("png")), tr("PNG images (*.png)"));
     if (path.isEmpty())
         return;
-    if (const Problems p =
-            exportPng(path, true, QSize(width->value(), height->value()), scale->currentData().toDouble());
-        !p.empty())
+    if (const Problems p = exportPng(path, true, choice->size, choice->scale); !p.empty())
         report(p, tr("PNG export failed"));
 }
 

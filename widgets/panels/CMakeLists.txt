@@ -18,3 +18,6 @@ target_sources(stewart_widgets PRIVATE
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/pose_panel.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/readouts_panel.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/sizing_panel.h)
+# The size and resolution of a PNG export, shared by the heat map and the Dynamics dock.
+target_sources(stewart_widgets PRIVATE png_export.cpp
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/png_export.h)

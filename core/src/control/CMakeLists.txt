@@ -10,9 +10,11 @@ target_sources(stewart_core
   response.cpp
   simulation.cpp
   tuning.cpp
+  trajectory_csv.cpp
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/pid.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/reference.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/response.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/simulation.h
-    ${PROJECT_SOURCE_DIR}/core/include/stewart/control/tuning.h)
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/control/tuning.h
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/control/trajectory_csv.h)

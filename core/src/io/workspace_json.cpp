@@ -13,9 +13,6 @@ namespace stewart::workspace {
 
 using Json = nlohmann::ordered_json;
 
-namespace {
-
-//! `value` in the shortest form that reads back exactly, appended to `out`; nothing for NaN/infinity.
 void appendNumber(std::string& out, double value) {
     if (!std::isfinite(value))
         return;
@@ -23,6 +20,8 @@ void appendNumber(std::string& out, double value) {
     const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
     out.append(buffer, end);
 }
+
+namespace {
 
 //! Bytes handed to the sink at a time by writeMapCsv: large enough that the sink's cost (a write(2))
 //! vanishes, small enough to stay in the cache.

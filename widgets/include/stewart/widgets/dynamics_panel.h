@@ -100,12 +100,19 @@ public:
     [[nodiscard]] control::Reference reference() const;
 
     //! Write plot `index` (0 pose, 1 leg-length errors, 2 actuator forces, 3 Bode, 4 the modes table) to
-    //! `path`, by its suffix: `.png` (`size` pixels, default 1600×1000), `.svg` (vector) or `.csv` (the
-    //! plotted data, every sample, not only the points drawn, one column per series, units in the header).
-    //! Atomic (QSaveFile); an existing file is replaced only when `overwrite`. Returns an empty string or the
-    //! reason it failed.
-    QString exportPlot(int index, const QString& path, bool overwrite = false,
-                       QSize size = QSize(1600, 1000)) const;
+    //! `path`, by its suffix: `.png` (laid out at `size` logical pixels, default 1600×1000, drawn at `scale`
+    //! pixels per logical pixel: size × scale pixels, 96 × scale dpi; the Export button asks both, as the
+    //! heat map does, png_export.h), `.svg` (vector) or `.csv` (the plotted data, every sample, not only the
+    //! points drawn, one column per series, units in the header). Atomic (QSaveFile); an existing file is
+    //! replaced only when `overwrite`. Returns an empty string or the reason it failed.
+    QString exportPlot(int index, const QString& path, bool overwrite = false, QSize size = QSize(1600, 1000),
+                       double scale = 1.0) const;
+    //! Write the last run's trajectory to `path` as CSV (control::simulationCsv: time, pose, reference, leg
+    //! lengths, errors, forces; the bytes `stewart-cli simulate --csv` writes for the same run). Atomic; an
+    //! existing file is replaced only when `overwrite`. Empty, or the reason it failed (no run yet).
+    QString exportTrajectory(const QString& path, bool overwrite = false) const;
+    //! The layout size the Export button offers for a PNG [logical px] (at 2×: 1600×1000 px).
+    static constexpr QSize kPlotExportSize{800, 500};
 
     // --- replay of the simulated motion in the 3D view ----------------------------------------------
     [[nodiscard]] QPushButton* playButton() const { return m_play; }
