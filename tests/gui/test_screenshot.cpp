@@ -82,16 +82,16 @@ private slots:
     }
 
     void withoutAnXServerEverythingButThreeDWorks() {
-        // 1100 px: the window cannot be narrower than its docks (1019 px since the products of inertia's spin
-        // boxes widened the Design dock).
+        // 1000 px: the window fits a 1000 px screen (its minimum is 997 px since the Design dock's spin boxes
+        // are as wide as ten times their slider range needs, not the products of inertia's ±1000 kg·m²).
         const QString png = m_dir.filePath(QStringLiteral("no-x.png"));
         QByteArray errors;
         const int status =
-            run({QStringLiteral("--screenshot"), png, QStringLiteral("--size"), QStringLiteral("1100x700")},
+            run({QStringLiteral("--screenshot"), png, QStringLiteral("--size"), QStringLiteral("1000x700")},
                 &errors, true);
         QVERIFY2(status == 0, errors.constData());
         const QImage image(png);
-        QCOMPARE(image.size(), QSize(1100, 700));
+        QCOMPARE(image.size(), QSize(1000, 700));
         QVERIFY(distinctColours(image, image.rect()) > 50);
     }
 

@@ -250,13 +250,23 @@ void DesignPanel::build(const Options& options) {
                 [this, raw](double v) { onSpinBoxChanged(*raw, v); });
         m_rows.push_back(std::move(row));
     }
-    // The same label and spin-box widths in every group box, so the slider columns line up.
+    // The same label and spin-box widths in every group box, so the slider columns line up. A spin box is
+    // as wide as values up to ten times its slider range need, not its whole valid range: the products of
+    // inertia accept ±1000 kg·m² (what a file may hold), whose text widened every row and the Design dock
+    // past a 1000 px window. Such a value is still accepted; its text scrolls inside the box.
     int labelWidth = 0;
     int spinWidth = 0;
     for (const auto& r : m_rows) {
         labelWidth = std::max(labelWidth, r->label->sizeHint().width());
-        if (r->spin != nullptr)
-            spinWidth = std::max(spinWidth, r->spin->sizeHint().width());
+        if (r->spin == nullptr)
+            continue;
+        const double reach = 10.0 *
+                             std::max(std::abs(r->spec->slider_minimum), std::abs(r->spec->slider_maximum)) *
+                             r->unit.scale;
+        ExactSpinBox probe(r->spec->type == ParameterType::Integer ? 0 : r->unit.decimals, r->spin);
+        probe.setRange(std::max(r->spin->minimum(), -reach), std::min(r->spin->maximum(), reach));
+        probe.setSuffix(r->spin->suffix());
+        spinWidth = std::max(spinWidth, probe.sizeHint().width());
     }
     // Every row has the column of the "set" boxes of optional rows (empty for the others), so the sliders
     // end at the same x in every group.
