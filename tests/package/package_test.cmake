@@ -1,6 +1,7 @@
 # test_package: build the DEB with CPack from the build tree, unpack it with dpkg-deb -x into a temporary
 # root, run the unpacked stewart-cli on the unpacked example design, and compare the package's files with
-# installer/package-contents.txt. Arguments: SOURCE (source tree), BUILD (build tree), WORK (scratch folder).
+# installer/package-contents.txt; then check that the unpacked programs find their data in the unpacked
+# share folder (the GUI's start design, an example opened by path, the CLI's catalogue). Arguments: SOURCE (source tree), BUILD (build tree), WORK (scratch folder).
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
@@ -80,5 +81,41 @@ run(${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen ${root}/usr/bin/stewart-de
 if(NOT run_output MATCHES "stewart-designer ${version}")
   message(FATAL_ERROR "the unpacked stewart-designer --version printed: ${run_output}")
 endif()
+
+# Installed, the programs find their data beside themselves (<bin>/../share/stewart-designer), so the
+# unpacked tree must work where it lies; the build's fallback to the source tree must not be what answers.
+file(REAL_PATH ${root} real_root)
+set(share ${real_root}/usr/share/stewart-designer)
+# The GUI, offscreen with no display and no 3D: started without FILE it shows the shipped example, and its
+# --screenshot line names the file it came from, which must be the unpacked one.
+set(gui_env ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=QT_QPA_PLATFORM
+    STEWART_RENDER_MODE=unavailable HOME=${WORK}/home XDG_CONFIG_HOME=${WORK}/home/.config)
+run(${gui_env} ${root}/usr/bin/stewart-designer --screenshot ${WORK}/start.png --size 1000x700)
+string(FIND "${run_output}" "from ${share}/designs/tabletop-sos.stewart.json" at)
+if(at LESS 0 OR NOT EXISTS ${WORK}/start.png)
+  message(FATAL_ERROR "the unpacked stewart-designer did not start on the unpacked example "
+                      "(${share}/designs/tabletop-sos.stewart.json):\n${run_output}")
+endif()
+# ... and opens an example by its installed path.
+run(${gui_env} ${root}/usr/bin/stewart-designer --screenshot ${WORK}/cubic.png --size 1000x700
+    ${share}/designs/cubic.stewart.json)
+string(FIND "${run_output}" "from ${share}/designs/cubic.stewart.json" at)
+file(SIZE ${WORK}/cubic.png cubic_bytes)
+if(at LESS 0 OR cubic_bytes LESS 10000)
+  message(FATAL_ERROR "the unpacked stewart-designer did not show ${share}/designs/cubic.stewart.json "
+                      "(${cubic_bytes} bytes of PNG):\n${run_output}")
+endif()
+# The CLI reads the unpacked catalogue: a bad file that only the unpacked folder has is reported (by name).
+file(WRITE ${share}/catalogue/zz-only-in-the-unpacked-tree.json "{ not json")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env HOME=${WORK}/home --unset=XDG_DATA_HOME
+                ${root}/usr/bin/stewart-cli choose ${share}/designs/tabletop-sos.stewart.json --kind actuators
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(REMOVE ${share}/catalogue/zz-only-in-the-unpacked-tree.json)
+string(FIND "${out}${err}" "zz-only-in-the-unpacked-tree.json" at)
+if(NOT rc EQUAL 0 OR at LESS 0 OR NOT out MATCHES "entries judged")
+  message(FATAL_ERROR "the unpacked stewart-cli choose did not read ${share}/catalogue (exit ${rc}):\n"
+                      "${out}\n${err}")
+endif()
+
 run(${root}/usr/bin/stewart-cli --version)
 message(STATUS "package ${deb_name}: ${run_output}")

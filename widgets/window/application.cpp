@@ -169,6 +169,11 @@ int runStewartDesigner(int argc, char** argv) {
         options.recovery_folder = defaultRecoveryFolder();
     MainWindow window(options);
     window.document()->reset(tabletopDesignFile());
+    // Where the design shown came from, for --screenshot's line: FILE, else the shipped example as found
+    // (an installed program looks beside itself, <bin>/../share/stewart-designer/designs: relocatable).
+    QString shownFrom = findShippedDesign(QStringLiteral("tabletop-sos.stewart.json"));
+    if (shownFrom.isEmpty())
+        shownFrom = QStringLiteral("the built-in study design");
 
     if (scripted && !files.isEmpty()) {
         const Problems problems = window.document()->open(files.front());
@@ -176,6 +181,7 @@ int runStewartDesigner(int argc, char** argv) {
             printProblems(QStringLiteral("“%1” could not be opened.").arg(files.front()), problems);
             return 3;
         }
+        shownFrom = QFileInfo(files.front()).canonicalFilePath();
     }
 
     if (parser.isSet(workspaceOption)) {
@@ -215,6 +221,9 @@ int runStewartDesigner(int argc, char** argv) {
                          qPrintable(path));
             return 1;
         }
+        std::printf("stewart-designer: wrote %s (%d×%d px): \"%s\" from %s\n", qPrintable(path),
+                    image.width(), image.height(), window.document()->design().name.c_str(),
+                    qPrintable(shownFrom));
         return 0;
     }
 
