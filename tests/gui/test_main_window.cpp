@@ -403,8 +403,12 @@ private slots:
     void unitsPreference() {
         QCOMPARE(unitSystem(), UnitSystem::Engineering);
         QVERIFY(m_window->readoutsPanel()->legLengthText(0).endsWith(QStringLiteral(" mm")));
+        QVERIFY(m_window->designPanel()->spinBox("strut_stiffness") == nullptr); // the Dynamics dock's row
         m_window->findChild<QAction*>(QStringLiteral("actionUnits_si"))->trigger();
         QCOMPARE(unitSystem(), UnitSystem::SI);
+        // Built again in the new units, with the same rows: the dynamics groups stay in the Dynamics dock.
+        QVERIFY(m_window->designPanel()->spinBox("strut_stiffness") == nullptr);
+        QVERIFY(m_window->designPanel()->spinBox("payload_inertia_xy") != nullptr);
         const QString length = m_window->readoutsPanel()->legLengthText(0);
         QVERIFY2(length.endsWith(QStringLiteral(" m")) && length.startsWith(QStringLiteral("0.362")),
                  qPrintable(length));

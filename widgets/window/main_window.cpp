@@ -53,6 +53,13 @@ namespace {
 
 enum class Scroll { No, Vertical, VerticalNoClip };
 
+//! The Design dock's rows: every group but the dynamics ones (struts, sensors, controller, environment),
+//! which the Dynamics dock shows; the same when the panel is built again for a change of units.
+DesignPanel::Options designDockOptions() {
+    return DesignPanel::Options{
+        .groups = [](std::string_view group) { return !DesignPanel::isDynamicsGroup(group); }};
+}
+
 QDockWidget* makeDock(const QString& title, const QString& objectName, QWidget* content, QMainWindow* window,
                       Scroll scroll) {
     auto* dock = new QDockWidget(title, window);
@@ -224,9 +231,7 @@ void MainWindow::createViews() {
 
 void MainWindow::createDocks() {
     // The dynamics groups (struts, sensors, controller, environment) are in the Dynamics dock.
-    m_designPanel = new DesignPanel(m_document, DesignPanel::Options{.groups = [](std::string_view group) {
-                                        return !DesignPanel::isDynamicsGroup(group);
-                                    }});
+    m_designPanel = new DesignPanel(m_document, designDockOptions());
     m_jointsPanel = new JointsPanel(m_document);
     m_posePanel = new PosePanel(m_document);
     m_readoutsPanel = new ReadoutsPanel(m_document);
@@ -547,7 +552,7 @@ void MainWindow::setUnits(UnitSystem system) {
         area->setWidget(fresh); // deletes the old panel
         return true;
     };
-    auto* design = new DesignPanel(m_document);
+    auto* design = new DesignPanel(m_document, designDockOptions());
     if (replace("designDock", design)) {
         m_designPanel = design;
         connect(m_designPanel, &DesignPanel::problemReported, this,
