@@ -1,8 +1,12 @@
 // Throughput of the writers of results (docs/reliability.md, "Large inputs"; issue 12 asks >= 300 MB/s for
 // CSV and JSON): the map's CSV (writeMapCsv, what `stewart-cli map --csv` and the heat map's Export CSV
-// write), the map's JSON (`stewart-cli map --json`), and a design file (serializeDesign). Not run by ctest:
+// write), the map's JSON (`stewart-cli map --json`), a design file (serializeDesign), and a simulated run's
+// trajectory CSV (control::simulationCsv: `simulate --csv` and the Dynamics dock's Export trajectory). Not
+// run by ctest:
 //   build/release/tests/benchmarks/stewart-benchmarks --benchmark_filter='Write'
 // bytes_per_second is the text made per second on one thread, into a sink that only counts (no disk).
+#include "stewart/control/reference.h"
+#include "stewart/control/trajectory_csv.h"
 #include "stewart/io/design_file.h"
 #include "stewart/io/workspace_json.h"
 #include "stewart/workspace/map.h"
@@ -95,5 +99,26 @@ void BM_WriteDesignFile(benchmark::State& state) {
     state.SetBytesProcessed(bytes);
 }
 BENCHMARK(BM_WriteDesignFile)->Unit(benchmark::kMicrosecond);
+
+//! The trajectory CSV of a 0.2 s step run of the study's design (simulated once; 37 fields a sample).
+void BM_WriteTrajectoryCsv(benchmark::State& state) {
+    static const control::SimulationResult run = [] {
+        const Design d = tabletopDesign();
+        control::SimulationOptions options;
+        options.duration = 0.2;
+        const auto reference = control::parseReference("step:z:1e-5:0.001", d.homePose(), options.duration);
+        return *control::simulate(d, *reference.value, options).value;
+    }();
+    std::int64_t bytes = 0;
+    for (auto _ : state) {
+        const std::string text = control::simulationCsv(run);
+        bytes += static_cast<std::int64_t>(text.size());
+        benchmark::DoNotOptimize(text.data());
+    }
+    state.SetBytesProcessed(bytes);
+    state.counters["file_MB"] = static_cast<double>(bytes) / static_cast<double>(state.iterations()) / 1e6;
+    state.counters["samples"] = static_cast<double>(run.samples.size());
+}
+BENCHMARK(BM_WriteTrajectoryCsv)->Unit(benchmark::kMillisecond);
 
 } // namespace
