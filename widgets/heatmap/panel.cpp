@@ -2,19 +2,17 @@
 
 #include "stewart/widgets/heatmap_labels.h"
 #include "stewart/widgets/heatmap_view.h"
+#include "stewart/widgets/png_export.h"
 
 #include <QAction>
 #include <QBuffer>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
-#include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -25,7 +23,6 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
-#include <QSpinBox>
 #include <QSvgGenerator>
 #include <QTimer>
 #include <QToolButton>
@@ -533,29 +530,19 @@ void prepareExportView(HeatmapView& view, const HeatmapView& shown, QSize size) 
     view.resize(size);
 }
 
-//! Pixels per metre of an image at `scale` pixels per logical pixel (a logical pixel is 1/96 in).
-int dotsPerMetre(double scale) {
-    return static_cast<int>(std::lround(scale * 96.0 / 0.0254));
-}
-
 } // namespace
 
 QImage HeatmapPanel::renderImage(QSize size, double scale) const {
     if (size.isEmpty() && scale == 1.0) {
-        QImage image = m_view->grab().toImage();
-        image.setDotsPerMeterX(dotsPerMetre(image.devicePixelRatio()));
-        image.setDotsPerMeterY(dotsPerMetre(image.devicePixelRatio()));
-        return image;
+        QImage grabbed = m_view->grab().toImage();
+        setPngScaleResolution(grabbed, grabbed.devicePixelRatio());
+        return grabbed;
     }
     if (size.isEmpty())
         size = m_view->size();
     HeatmapView view(m_controller);
     prepareExportView(view, *m_view, size);
-    QImage image((QSizeF(size) * scale).toSize(), QImage::Format_ARGB32_Premultiplied);
-    image.setDevicePixelRatio(scale);
-    image.setDotsPerMeterX(dotsPerMetre(scale));
-    image.setDotsPerMeterY(dotsPerMetre(scale));
-    image.fill(Qt::transparent);
+    QImage image = pngExportImage(PngExportChoice{.size = size, .scale = scale}, Qt::transparent);
     view.render(&image);
     return image;
 }
@@ -622,40 +609,16 @@ QString HeatmapPanel::suggestedFileName(const QString& suffix) const {
 
 void HeatmapPanel::exportPngInteractively() {
     // Size and resolution first, then where.
-    QDialog ask(this);
-    ask.setWindowTitle(tr("Export the map as PNG"));
-    auto* form = new QFormLayout(&ask);
-    auto* width = new QSpinBox(&ask);
-    auto* height = new QSpinBox(&ask);
-    for (QSpinBox* box : {width, height}) {
-        box->setRange(200, 8000);
-        box->setSuffix(tr(" px"));
-    }
-    width->setValue(kExportSize.width());
-    height->setValue(kExportSize.height());
-    width->setToolTip(tr("Width of the image's layout in logical pixels (titles wrap to it)."));
-    auto* scale = new QComboBox(&ask);
-    scale->addItem(tr("1× (screen)"), 1.0);
-    scale->addItem(tr("2× (print, 192 dpi)"), 2.0);
-    scale->addItem(tr("3× (print, 288 dpi)"), 3.0);
-    scale->setToolTip(tr("Pixels per logical pixel: the same layout with sharper text and lines."));
-    form->addRow(tr("Width"), width);
-    form->addRow(tr("Height"), height);
-    form->addRow(tr("Resolution"), scale);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &ask);
-    connect(buttons, &QDialogButtonBox::accepted, &ask, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &ask, &QDialog::reject);
-    form->addRow(buttons);
-    if (ask.exec() != QDialog::Accepted)
+    const auto choice =
+        askPngExport(this, tr("Export the map as PNG"), PngExportChoice{.size = kExportSize, .scale = 1.0});
+    if (!choice)
         return;
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Export the map as PNG"),
                                      suggestedFileName(QStringLiteral("png")), tr("PNG images (*.png)"));
     if (path.isEmpty())
         return;
-    if (const Problems p =
-            exportPng(path, true, QSize(width->value(), height->value()), scale->currentData().toDouble());
-        !p.empty())
+    if (const Problems p = exportPng(path, true, choice->size, choice->scale); !p.empty())
         report(p, tr("PNG export failed"));
 }
 
