@@ -1,9 +1,9 @@
 // The autosave's cost on the GUI thread (docs/reliability.md, "Never lose work"): the time Autosave::saveNow
-// blocks the GUI thread — the recovery text made (the design file as Save writes it, the pose offset, the
-// path, the name, the time) and the write handed to the worker; the file itself is written on the worker and
-// not counted. For the shipped design, the shipped general 6-6 design, and general designs whose files keep
-// 1 MiB and 3.5 MiB of keys the program does not know (a design file may hold up to 4 MiB; every key is
-// kept and autosaved). Not run by ctest:
+// blocks the GUI thread — the snapshot taken (the Design copied, the file's kept document shared, the pose
+// offset, the path, the name, the time) and the job handed to the worker; the recovery text (the design file
+// as Save writes it) is made and written on the worker and not counted. For the shipped design, the shipped
+// general 6-6 design, and general designs whose files keep 1 MiB and 3.5 MiB of keys the program does not
+// know (a design file may hold up to 4 MiB; every key is kept and autosaved). Not run by ctest:
 //   build/release/tests/benchmarks/stewart-gui-benchmarks --benchmark_filter=Autosave
 // Manual time = the GUI thread's time in saveNow per autosave; recovery_kB = the size of the recovery file.
 

@@ -19,6 +19,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <nlohmann/json.hpp>
+
 #include <csignal>
 #include <sys/resource.h>
 
@@ -255,9 +257,69 @@ private slots:
         QVERIFY2(answers->problems.last().contains(inSub), qPrintable(answers->problems.last()));
     }
 
+    void theRecoveryHoldsWhatSaveWrites() {
+        // The recovery file's "design" is the design file as Save writes it — the file's unknown keys kept in
+        // their places, the edits applied, a general design's joints — the same bytes once printed the way
+        // Save prints, and read back (readRecovery) it writes those bytes again.
+        const QString extras = m_dir->filePath(QStringLiteral("extras.stewart.json"));
+        QVERIFY(QFile::copy(
+            QStringLiteral(STEWART_SOURCE_DIR "/tests/data/designs/symmetric-extras.stewart.json"), extras));
+        DesignDocument document;
+        QVERIFY(document.open(extras).empty());
+        Autosave autosave(&document, m_recovery);
+        autosave.setDelayMs(60 * 60 * 1000); // only saveNow writes
+        QSignalSpy written(&autosave, &Autosave::written);
+        QVERIFY(!document.setParameter(baseRadius(), 0.29));
+        document.setName(QStringLiteral("Überarbeitet — 2 µm"));
+        document.setGeometryKind(GeometryKind::General);
+        const Problems moved = document.setJointCoordinate(JointSide::Base, 2, 2, 0.004);
+        QVERIFY2(moved.empty(), qPrintable(formatProblems(moved)));
+        autosave.saveNow();
+        QVERIFY(written.wait());
+        QCOMPARE(written.last().at(0).toBool(), true);
+        const QByteArray recovery = readText(autosave.recoveryPath());
+        Problems problems;
+        const auto r = readRecovery(autosave.recoveryPath(), problems);
+        QVERIFY2(r.has_value(), qPrintable(formatProblems(problems)));
+
+        QVERIFY(document.save().empty());
+        const QByteArray saved = readText(extras);
+        QVERIFY(saved.contains("\"x_vendor_limit\"") &&
+                saved.contains("\"base_joints\"")); // not two empty texts
+        const auto root = nlohmann::ordered_json::parse(recovery.begin(), recovery.end());
+        QCOMPARE(QByteArray::fromStdString(root["design"].dump(2) + "\n"), saved);
+        QCOMPARE(QByteArray::fromStdString(serializeDesign(r->file)), saved);
+    }
+
+    void theRecoveryIsTheDocumentWhenTheAutosaveWasTaken() {
+        // The text is made on the worker from a snapshot taken by saveNow: edits made after it (the design,
+        // its name, the pose) are not in that write, however the two threads interleave.
+        DesignDocument document;
+        QVERIFY(document.open(m_design).empty());
+        Autosave autosave(&document, m_recovery);
+        autosave.setDelayMs(60 * 60 * 1000);
+        QSignalSpy written(&autosave, &Autosave::written);
+        QVERIFY(!document.setParameter(baseRadius(), 0.2));
+        document.setPoseCoordinate(1, 0.003);
+        const std::string expected = serializeDesign(document.designFile());
+        const Pose expectedPose = document.poseOffset();
+        autosave.saveNow();
+        QVERIFY(!document.setParameter(baseRadius(), 0.23));
+        document.setName(QStringLiteral("changed after the autosave"));
+        document.setPoseCoordinate(1, -0.004);
+        QVERIFY(written.wait());
+        QCOMPARE(written.count(), 1);
+        Problems problems;
+        const auto r = readRecovery(autosave.recoveryPath(), problems);
+        QVERIFY2(r.has_value(), qPrintable(formatProblems(problems)));
+        QCOMPARE(serializeDesign(r->file), expected);
+        QCOMPARE(r->pose_offset, expectedPose);
+    }
+
     void recoveryTextCostOnTheGuiThread() {
-        // What the GUI thread pays per autosave: making the text (the write is on the worker). Reported, not
-        // asserted (speed belongs to the benchmarks); the figure goes in the note.
+        // What the GUI thread pays per autosave: taking the snapshot (the text is made and written on the
+        // worker). Reported, not asserted (speed belongs to the benchmarks); the figure goes in the issue's
+        // note.
         DesignDocument document;
         QVERIFY(document.open(m_design).empty());
         Autosave autosave(&document, m_recovery);
@@ -271,7 +333,9 @@ private slots:
             autosave.saveNow();
         const double us = static_cast<double>(clock.nsecsElapsed()) / 1e3 / kWrites;
         QVERIFY(written.wait());
-        qInfo("autosave: %.1f us on the GUI thread per write (text made, write handed to the worker)", us);
+        qInfo("autosave: %.1f us on the GUI thread per write (snapshot taken; text made and written on the "
+              "worker)",
+              us);
     }
 
 private:

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 namespace stewart::widgets {
 
@@ -33,19 +34,41 @@ QString lockPathOf(const QString& recoveryPath) {
     return base + kLockSuffix;
 }
 
-std::string recoveryText(const DesignDocument& document, const QDateTime& now) {
+//! What an autosave writes, taken on the GUI thread: small values copied, the file's kept document (up to
+//! 4 MiB of unknown keys) shared, never copied — DesignDocument replaces it whole, never changes it.
+struct RecoverySnapshot {
+    std::string source_path;
+    std::string display_name;
+    std::string saved_at;
+    Pose pose_offset{};
+    Design design;
+    std::shared_ptr<const Json> kept;
+};
+
+RecoverySnapshot snapshotOf(const DesignDocument& document, const QDateTime& now) {
+    return RecoverySnapshot{document.filePath().toStdString(),
+                            document.displayName().toStdString(),
+                            now.toString(Qt::ISODateWithMs).toStdString(),
+                            document.poseOffset(),
+                            document.design(),
+                            document.keptDocument()};
+}
+
+//! The recovery file's text (on the worker): "design" is the design file as Save writes it
+//! (serializeDesign: designToJson, invalid UTF-8 replaced).
+std::string recoveryText(const RecoverySnapshot& snapshot) {
     Json root = Json::object();
     root["format"] = kRecoveryFormat;
     root["version"] = kRecoveryVersion;
-    root["source_path"] = document.filePath().toStdString();
-    root["display_name"] = document.displayName().toStdString();
-    root["saved_at"] = now.toString(Qt::ISODateWithMs).toStdString();
+    root["source_path"] = snapshot.source_path;
+    root["display_name"] = snapshot.display_name;
+    root["saved_at"] = snapshot.saved_at;
     Json pose = Json::array();
     for (int k = 0; k < 6; ++k)
-        pose.push_back(document.poseOffset()[k]);
+        pose.push_back(snapshot.pose_offset[k]);
     root["pose_offset"] = pose;
-    root["design"] = designToJson(document.designFile());
-    return root.dump(2) + "\n";
+    root["design"] = designToJson(snapshot.design, *snapshot.kept);
+    return root.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 Problem problemIn(const QString& path, std::string message) {
@@ -221,14 +244,14 @@ void Autosave::saveNow() {
     if (!isActive() || !m_document->isModified())
         return;
     const QDateTime now = QDateTime::currentDateTime();
-    std::string text = recoveryText(*m_document, now);
+    auto snapshot = std::make_shared<const RecoverySnapshot>(snapshotOf(*m_document, now));
     const std::filesystem::path path = toPath(m_recoveryPath);
     const quint64 generation = m_generation;
     m_writing = true;
     m_writer->start(
         "autosave",
-        [path, text = std::move(text)](JobControl<NoProgress>&) {
-            return writeFileAtomically(path, text, true);
+        [path, snapshot = std::move(snapshot)](JobControl<NoProgress>&) {
+            return writeFileAtomically(path, recoveryText(*snapshot), true);
         },
         [this, now, generation](JobOutcome<Problems> outcome) {
             m_writing = m_writer->hasPending();

@@ -26,8 +26,9 @@ QString qstr(std::string_view text) {
 
 } // namespace
 
-DesignDocument::DesignDocument(QObject* parent) : QObject(parent) {
-    m_file.design = tabletopDesign();
+DesignDocument::DesignDocument(QObject* parent)
+    : QObject(parent), m_design(tabletopDesign()),
+      m_kept(std::make_shared<const nlohmann::ordered_json>(nlohmann::ordered_json::object())) {
     connect(&m_undo, &QUndoStack::indexChanged, this, &DesignDocument::updateModified);
     connect(&m_undo, &QUndoStack::cleanChanged, this, &DesignDocument::updateModified);
     evaluate();
@@ -40,7 +41,7 @@ DesignDocument::~DesignDocument() {
 
 Pose DesignDocument::pose() const {
     Pose q = m_offset;
-    q.z += m_file.design.home_height;
+    q.z += m_design.home_height;
     return q;
 }
 
@@ -59,23 +60,22 @@ QString DesignDocument::displayName() const {
 
 std::optional<Problem> DesignDocument::setParameter(const ParameterSpec& spec, double value,
                                                     quint64 gesture) {
-    Design after = m_file.design;
+    Design after = m_design;
     if (auto problem = stewart::setParameter(after, spec, value))
         return problem;
-    if (spec.get(after) == spec.get(m_file.design) &&
-        isPresent(spec, after) == isPresent(spec, m_file.design))
+    if (spec.get(after) == spec.get(m_design) && isPresent(spec, after) == isPresent(spec, m_design))
         return std::nullopt; // nothing changes: no undo step
-    m_undo.push(new DesignEditCommand(this, m_file.design, after, qstr(spec.name), gesture,
+    m_undo.push(new DesignEditCommand(this, m_design, after, qstr(spec.name), gesture,
                                       tr("Set %1").arg(qstr(spec.label))));
     return std::nullopt;
 }
 
 void DesignDocument::clearParameter(const ParameterSpec& spec) {
-    if (!spec.optional || spec.clear == nullptr || !isPresent(spec, m_file.design))
+    if (!spec.optional || spec.clear == nullptr || !isPresent(spec, m_design))
         return;
-    Design after = m_file.design;
+    Design after = m_design;
     spec.clear(after);
-    m_undo.push(new DesignEditCommand(this, m_file.design, after, qstr(spec.name), 0,
+    m_undo.push(new DesignEditCommand(this, m_design, after, qstr(spec.name), 0,
                                       tr("Clear %1").arg(qstr(spec.label))));
 }
 
@@ -86,12 +86,12 @@ Problems DesignDocument::setJointCoordinate(JointSide side, int leg, int axis, d
         std::to_string(leg) + "][" + std::to_string(axis) + "]";
     if (leg < 0 || leg >= kLegCount || axis < 0 || axis > 2)
         return {Problem{"", path, "no such joint coordinate"}};
-    if (m_file.design.kind != GeometryKind::General)
+    if (m_design.kind != GeometryKind::General)
         return {Problem{"", path,
                         "joints of a symmetric geometry follow from its parameters; make it general first"}};
     if (!std::isfinite(value))
         return {Problem{"", path, "must be a finite number"}};
-    Design after = m_file.design;
+    Design after = m_design;
     Joints& joints = side == JointSide::Base ? after.base_joints : after.platform_joints;
     if (joints(axis, leg) == value)
         return {}; // nothing changes: no undo step
@@ -100,18 +100,17 @@ Problems DesignDocument::setJointCoordinate(JointSide side, int leg, int axis, d
     if (!problems.empty())
         return problems;
     const QString target = which.arg(leg + 1) + QLatin1Char('.') + QLatin1Char("xyz"[axis]);
-    m_undo.push(
-        new DesignEditCommand(this, m_file.design, after, target, 0, tr("Move joint %1").arg(target)));
+    m_undo.push(new DesignEditCommand(this, m_design, after, target, 0, tr("Move joint %1").arg(target)));
     return {};
 }
 
 void DesignDocument::setGeometryKind(GeometryKind kind) {
-    if (kind == m_file.design.kind)
+    if (kind == m_design.kind)
         return;
-    Design after = m_file.design;
+    Design after = m_design;
     after.kind = kind;
     after.updateJoints();
-    m_undo.push(new DesignEditCommand(this, m_file.design, after, QStringLiteral("kind"), 0,
+    m_undo.push(new DesignEditCommand(this, m_design, after, QStringLiteral("kind"), 0,
                                       kind == GeometryKind::General ? tr("Make geometry general")
                                                                     : tr("Make geometry symmetric")));
 }
@@ -120,17 +119,16 @@ Problems DesignDocument::setDesign(const Design& after, const QString& text) {
     Problems problems = validate(after);
     if (!problems.empty())
         return problems;
-    m_undo.push(new DesignEditCommand(this, m_file.design, after, QStringLiteral("design"), 0, text));
+    m_undo.push(new DesignEditCommand(this, m_design, after, QStringLiteral("design"), 0, text));
     return {};
 }
 
 void DesignDocument::setName(const QString& name) {
-    if (name.toStdString() == m_file.design.name)
+    if (name.toStdString() == m_design.name)
         return;
-    Design after = m_file.design;
+    Design after = m_design;
     after.name = name.toStdString();
-    m_undo.push(
-        new DesignEditCommand(this, m_file.design, after, QStringLiteral("name"), 0, tr("Rename design")));
+    m_undo.push(new DesignEditCommand(this, m_design, after, QStringLiteral("name"), 0, tr("Rename design")));
 }
 
 void DesignDocument::setPoseCoordinate(int index, double value, quint64 gesture) {
@@ -160,7 +158,7 @@ DesignDocument::LegDrive DesignDocument::driveLegLengths(const Vector6& lengths,
     const Vector6& now = m_evaluation.legs.lengths;
     if (!lengths.allFinite() || (lengths.array() <= 0.0).any())
         return drive; // InvalidPath: nothing moves
-    if (lengthsViolateTriangleInequality(m_file.design, lengths)) {
+    if (lengthsViolateTriangleInequality(m_design, lengths)) {
         drive.impossible = true; // no pose has them: nothing moves
         return drive;
     }
@@ -172,7 +170,7 @@ DesignDocument::LegDrive DesignDocument::driveLegLengths(const Vector6& lengths,
     }
     const std::array<Vector6, 2> waypoints{now, lengths};
     const ContinuationOptions options;
-    const ContinuationResult path = followAssemblyMode(m_file.design, waypoints, pose(), options);
+    const ContinuationResult path = followAssemblyMode(m_design, waypoints, pose(), options);
     drive.status = path.status;
     if (path.points.size() < 2)
         return drive; // stopped where it started: nothing moves, no undo step
@@ -189,7 +187,7 @@ DesignDocument::LegDrive DesignDocument::driveLegLengths(const Vector6& lengths,
     drive.reached = std::clamp(last.s, 0.0, 1.0);
     drive.inverse_condition_number_2 = last.inverse_condition_number_2;
     Pose after = last.pose;
-    after.z -= m_file.design.home_height;
+    after.z -= m_design.home_height;
     // Leg-length targets are kept apart from the pose coordinates (0..5) so drags never merge across them.
     constexpr int kLegLengthTarget = 6;
     if (isFinite(after) && !(after == m_offset))
@@ -220,7 +218,7 @@ Problems DesignDocument::save() {
 }
 
 Problems DesignDocument::saveAs(const QString& path) {
-    Problems problems = writeDesignFile(toPath(path), m_file, true);
+    Problems problems = writeDesignFile(toPath(path), designFile(), true);
     if (!problems.empty())
         return problems;
     const QString absolute = QFileInfo(path).absoluteFilePath();
@@ -252,7 +250,7 @@ void DesignDocument::markModified() {
 }
 
 void DesignDocument::applyDesign(const Design& design) {
-    m_file.design = design;
+    m_design = design;
     emit designChanged();
     evaluate();
     emit evaluationChanged();
@@ -267,9 +265,9 @@ void DesignDocument::applyPoseOffset(const Pose& offset) {
 
 void DesignDocument::evaluate() {
     m_violations.clear();
-    evaluatePose(m_file.design, pose(), m_evaluation, ConditionMetric::Both);
-    collectViolations(m_file.design, m_evaluation.legs, m_violations);
-    m_strokeFractions = strokeFraction(m_file.design, m_evaluation.legs);
+    evaluatePose(m_design, pose(), m_evaluation, ConditionMetric::Both);
+    collectViolations(m_design, m_evaluation.legs, m_violations);
+    m_strokeFractions = strokeFraction(m_design, m_evaluation.legs);
 }
 
 void DesignDocument::updateModified() {
@@ -297,7 +295,8 @@ void DesignDocument::updateModified() {
 
 void DesignDocument::replace(DesignFile file, const QString& path) {
     m_undo.clear();
-    m_file = std::move(file);
+    m_design = std::move(file.design);
+    m_kept = std::make_shared<const nlohmann::ordered_json>(std::move(file.document));
     m_offset = Pose{};
     const bool pathChanged = path != m_path;
     m_path = path;

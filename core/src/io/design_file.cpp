@@ -639,8 +639,11 @@ Result<DesignFile> readDesignFile(const std::filesystem::path& path) {
 }
 
 Json designToJson(const DesignFile& file) {
-    const Design& d = file.design;
-    Json root = file.document.is_object() ? file.document : Json::object();
+    return designToJson(file.design, file.document);
+}
+
+Json designToJson(const Design& d, const Json& document) {
+    Json root = document.is_object() ? document : Json::object();
     root["format"] = std::string(kDesignFormat);
     root["version"] = kDesignVersion;
     root["name"] = d.name;

@@ -46,6 +46,9 @@ Result<DesignFile> readDesignFile(const std::filesystem::path& path);
 
 //! The JSON document for `file` (its unknown keys, then every known key from its design).
 nlohmann::ordered_json designToJson(const DesignFile& file);
+//! The same for `design` over a file's kept `document` (DesignFile::document), for a caller that keeps the
+//! two apart (the GUI's document shares its kept document with the autosave's snapshot).
+nlohmann::ordered_json designToJson(const Design& design, const nlohmann::ordered_json& document);
 
 //! Pretty-printed text of `designToJson`, ending in a newline.
 std::string serializeDesign(const DesignFile& file);

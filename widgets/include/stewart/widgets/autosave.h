@@ -5,11 +5,12 @@
 //! - **When**: `delayMs()` (3 s) after the last change while the document is modified; postponed while a
 //!   mouse button is down (a slider drag in progress), so a drag costs one write at its end.
 //! - **What**: the design file as Save would write it, the pose offset, the document's path and name and the
-//!   time, in one JSON file (`"format": "stewart-designer/recovery"`). The text is made on the GUI thread
-//!   (a few kB, under 1 ms; a file near the 4 MiB limit, ~0.3 s: tests/benchmarks/bench_autosave.cpp)
-//!   and written on a JobRunner worker through the core's atomic writeFileAtomically (temporary file, fsync,
-//!   rename), so a crash mid-write leaves the previous recovery file whole and the interface never waits on
-//!   the disk.
+//!   time, in one JSON file (`"format": "stewart-designer/recovery"`). The GUI thread only takes a snapshot
+//!   (the Design copied, the file's kept document shared: DesignDocument::keptDocument); the text is made
+//!   and written on a JobRunner worker, through the core's atomic writeFileAtomically (temporary file,
+//!   fsync, rename), so a crash mid-write leaves the previous recovery file whole and the interface waits
+//!   neither on the serialisation (~0.3 s for a file near the 4 MiB limit) nor on the disk
+//!   (tests/benchmarks/bench_autosave.cpp).
 //! - **Whose**: each running instance has its own file, `<instance>.recovery.json`, and holds
 //!   `<instance>.lock` (QLockFile) while it runs, so two instances never write each other's files and a start
 //!   offers only files whose owner is gone (a stale lock: the process died).
@@ -88,7 +89,8 @@ public:
     //! A write is scheduled (the timer runs) or in progress.
     [[nodiscard]] bool isPending() const { return m_timer.isActive() || m_writing; }
 
-    //! Write now (the text is made here, the file written on the worker), unless the document is unmodified.
+    //! Write now (the snapshot taken here, the text made and written on the worker), unless the document is
+    //! unmodified.
     void saveNow();
     //! Remove this instance's recovery file (and stop a scheduled write).
     void discard();

@@ -18,6 +18,7 @@
 #include <QUndoStack>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -33,8 +34,13 @@ public:
     ~DesignDocument() override;
 
     // --- state -----------------------------------------------------------------------------------------
-    [[nodiscard]] const DesignFile& designFile() const { return m_file; }
-    [[nodiscard]] const Design& design() const { return m_file.design; }
+    //! The design file as Save writes it: design() over keptDocument() (a copy of both).
+    [[nodiscard]] DesignFile designFile() const { return DesignFile{m_design, *m_kept}; }
+    [[nodiscard]] const Design& design() const { return m_design; }
+    //! The file's document as read (DesignFile::document: its unknown keys and their order; known keys are
+    //! overwritten from design() on write). Never changed in place: open, revert, reset and restore replace
+    //! it whole, so a snapshot that keeps the pointer (the autosave's) may read it on another thread.
+    [[nodiscard]] std::shared_ptr<const nlohmann::ordered_json> keptDocument() const { return m_kept; }
     //! Displacement from the home pose (x, y, z − h, rx, ry, rz) [m, rad].
     [[nodiscard]] const Pose& poseOffset() const { return m_offset; }
     //! Absolute pose q = home + offset [m, rad].
@@ -140,7 +146,8 @@ private:
     void updateModified();
     void replace(DesignFile file, const QString& path);
 
-    DesignFile m_file;
+    Design m_design;
+    std::shared_ptr<const nlohmann::ordered_json> m_kept;
     Pose m_offset{};
     PoseEvaluation m_evaluation;
     std::vector<Violation> m_violations;
