@@ -71,9 +71,8 @@ Result<JointAngleMaximum> largestJointAngle(const Design& design, const JointAng
                    countProblem("threads", options.threads, 0, kMaxWorkerThreads)})
         if (p)
             r.problems.push_back(*p);
-    if (!(options.coordinate_tolerance > 0.0) || !std::isfinite(options.coordinate_tolerance))
-        problem("coordinate_tolerance",
-                "must be a finite number > 0 m or rad, got " + formatValue(options.coordinate_tolerance));
+    if (auto p = detail::coordinateToleranceProblem("coordinate_tolerance", options.coordinate_tolerance))
+        r.problems.push_back(*p);
     if (!r.problems.empty())
         return r;
     // The set: the design's limits without the joint-angle limit (every angle is ≤ π).

@@ -249,9 +249,8 @@ Result<WorkspaceVolume> reachableWorkspace(const Design& design, const Workspace
     };
     if (auto p = countProblem("face_resolution", options.face_resolution, 2, kMaxFaceResolution))
         r.problems.push_back(*p);
-    if (!(options.extent_tolerance > 0.0) || !std::isfinite(options.extent_tolerance))
-        problem("extent_tolerance",
-                "must be a finite number > 0 m or rad, got " + formatValue(options.extent_tolerance));
+    if (auto p = detail::coordinateToleranceProblem("extent_tolerance", options.extent_tolerance))
+        r.problems.push_back(*p);
     if (!r.problems.empty())
         return r;
     detail::Workers workers(design, pool, options.threads);

@@ -2,6 +2,8 @@
 
 #include "stewart/model/validation.h"
 
+#include <cmath>
+#include <optional>
 #include <string>
 
 namespace stewart::workspace::detail {
@@ -14,6 +16,12 @@ Workers::Workers(const Design& design, WorkerPool* given, int threads) : pool(gi
     scratches.resize(static_cast<size_t>(pool->size()));
     for (auto& scratch : scratches)
         prepareDesign(design, scratch);
+}
+
+std::optional<Problem> coordinateToleranceProblem(const std::string& path, double value) {
+    if (value > 0.0 && std::isfinite(value))
+        return std::nullopt;
+    return Problem{"", path, "must be a finite number > 0 m or rad, got " + formatValue(value)};
 }
 
 Problems samplingProblems(const Design& design, const Pose& pose, double tolerance, int replicas,

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stop_token>
 #include <vector>
 
@@ -29,6 +30,10 @@ struct Workers {
 //! threads (support/limits.h).
 Problems samplingProblems(const Design& design, const Pose& pose, double tolerance, int replicas,
                           std::int64_t min_samples, std::int64_t max_samples, int threads);
+
+//! A problem at `path` unless `value` is a finite number > 0: a search's tolerance on a pose coordinate
+//! [m or rad].
+std::optional<Problem> coordinateToleranceProblem(const std::string& path, double value);
 
 inline constexpr std::int64_t kChunk = 256;
 
