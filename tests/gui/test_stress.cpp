@@ -6,7 +6,10 @@
 //   - the design is always valid (validate) and finite; a refused value changes nothing;
 //   - the undo stack is consistent (0 ≤ index ≤ count; clean ⇒ not modified; a drag is one step);
 //   - no readout shows NaN or infinity.
-// The resident memory is sampled after a warm-up and at the end and the growth is reported (qInfo); run it
+// The memory is sampled after a warm-up and at the end and the growth is reported (qInfo): the resident set,
+// its anonymous part (resident minus file-backed shared pages), the heap in use (glibc's mallinfo2: what
+// the program holds; a leak grows it) and the resident set after malloc_trim (what the allocator keeps
+// beyond that: fragmentation, not a leak). Run it
 // under the asan preset for memory errors (installer/bootstrap.sh check asan -R test_gui_stress).
 // STEWART_STRESS_ACTIONS sets the number of actions (default 3000), STEWART_STRESS_SEED the seed.
 
@@ -28,6 +31,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <malloc.h>
 #include <random>
 #include <unistd.h>
 
@@ -37,12 +41,23 @@ using namespace stewart::widgets::testing;
 
 namespace {
 
-//! Resident set size of this process [bytes], from /proc/self/statm.
-long residentBytes() {
+//! This process's memory [bytes]: the resident set and its file-backed part (/proc/self/statm), and the
+//! heap in use (mallinfo2: allocated and not freed, in the main arena and the others).
+struct MemorySample {
+    double resident = 0.0;
+    double shared = 0.0;
+    double heap_in_use = 0.0;
+    [[nodiscard]] double anonymous() const { return resident - shared; }
+};
+
+MemorySample sampleMemory() {
     std::ifstream statm("/proc/self/statm");
-    long pages = 0, resident = 0;
-    statm >> pages >> resident;
-    return resident * sysconf(_SC_PAGESIZE);
+    long pages = 0, resident = 0, shared = 0;
+    statm >> pages >> resident >> shared;
+    const double page = static_cast<double>(sysconf(_SC_PAGESIZE));
+    const struct mallinfo2 heap = mallinfo2();
+    return {static_cast<double>(resident) * page, static_cast<double>(shared) * page,
+            static_cast<double>(heap.uordblks + heap.hblkhd)};
 }
 
 bool showsNonFinite(const QString& text) {
@@ -98,7 +113,8 @@ void TestStress::randomActionsKeepTheInvariants() {
                                       "actionWorkspacePoints"};
 
     long counts[12] = {};
-    long refused = 0, warmup_rss = 0;
+    long refused = 0;
+    MemorySample warmup;
     PoseEvaluation direct;
     for (long step = 0; step < actions; ++step) {
         const int action = pick(12);
@@ -192,17 +208,24 @@ void TestStress::randomActionsKeepTheInvariants() {
             QVERIFY2(!showsNonFinite(label->text()),
                      qPrintable(QStringLiteral("step %1: readout “%2”").arg(step).arg(label->text())));
         if (step == actions / 10)
-            warmup_rss = residentBytes();
+            warmup = sampleMemory();
     }
-    const long end_rss = residentBytes();
+    const MemorySample end = sampleMemory();
+    malloc_trim(0);
+    const MemorySample trimmed = sampleMemory();
     qInfo(
         "stress: %ld actions (seed %llu): typed %ld (%ld refused), drags %ld, pose %ld, undo %ld, redo %ld, "
-        "workspace %ld, save %ld, open %ld, open bad %ld, revert %ld, new/home %ld; resident memory %.1f MB "
-        "after %ld actions, %.1f MB at the end (growth %.1f MB)",
+        "workspace %ld, save %ld, open %ld, open bad %ld, revert %ld, new/home %ld",
         actions, static_cast<unsigned long long>(seed), counts[0] + counts[1], refused, counts[2], counts[3],
-        counts[4], counts[5], counts[6], counts[7], counts[8], counts[9], counts[10], counts[11],
-        static_cast<double>(warmup_rss) / 1e6, actions / 10, static_cast<double>(end_rss) / 1e6,
-        static_cast<double>(end_rss - warmup_rss) / 1e6);
+        counts[4], counts[5], counts[6], counts[7], counts[8], counts[9], counts[10], counts[11]);
+    const auto mb = [](double bytes) { return bytes / 1e6; };
+    qInfo("stress memory [MB] after %ld actions -> at the end (growth): resident %.1f -> %.1f (%+.1f), "
+          "anonymous %.1f -> %.1f (%+.1f), heap in use %.1f -> %.1f (%+.1f); resident after malloc_trim %.1f "
+          "(%+.1f over the warm-up)",
+          actions / 10, mb(warmup.resident), mb(end.resident), mb(end.resident - warmup.resident),
+          mb(warmup.anonymous()), mb(end.anonymous()), mb(end.anonymous() - warmup.anonymous()),
+          mb(warmup.heap_in_use), mb(end.heap_in_use), mb(end.heap_in_use - warmup.heap_in_use),
+          mb(trimmed.resident), mb(trimmed.resident - warmup.resident));
 }
 
 QTEST_MAIN(TestStress)
