@@ -34,6 +34,9 @@
 #include <malloc.h>
 #include <random>
 #include <unistd.h>
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/allocator_interface.h>
+#endif
 
 using namespace stewart;
 using namespace stewart::widgets;
@@ -42,7 +45,7 @@ using namespace stewart::widgets::testing;
 namespace {
 
 //! This process's memory [bytes]: the resident set and its file-backed part (/proc/self/statm), and the
-//! heap in use (mallinfo2: allocated and not freed, in the main arena and the others).
+//! heap in use (mallinfo2, or the sanitizer allocator's count under ASan: allocated and not freed).
 struct MemorySample {
     double resident = 0.0;
     double shared = 0.0;
@@ -55,9 +58,14 @@ MemorySample sampleMemory() {
     long pages = 0, resident = 0, shared = 0;
     statm >> pages >> resident >> shared;
     const double page = static_cast<double>(sysconf(_SC_PAGESIZE));
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer replaces malloc, so glibc's counters stay at zero; its allocator counts instead.
+    const double in_use = static_cast<double>(__sanitizer_get_current_allocated_bytes());
+#else
     const struct mallinfo2 heap = mallinfo2();
-    return {static_cast<double>(resident) * page, static_cast<double>(shared) * page,
-            static_cast<double>(heap.uordblks + heap.hblkhd)};
+    const double in_use = static_cast<double>(heap.uordblks + heap.hblkhd);
+#endif
+    return {static_cast<double>(resident) * page, static_cast<double>(shared) * page, in_use};
 }
 
 bool showsNonFinite(const QString& text) {
