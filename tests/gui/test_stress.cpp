@@ -29,13 +29,15 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstddef>
 #include <fstream>
 #include <limits>
 #include <malloc.h>
 #include <random>
 #include <unistd.h>
 #if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/allocator_interface.h>
+// The sanitizer runtime's allocator statistics (GCC ships the runtime but not its header).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
 #endif
 
 using namespace stewart;
