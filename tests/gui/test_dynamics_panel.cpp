@@ -18,6 +18,7 @@
 
 #include "scene_view.h" // widgets/render: the scene behind the 3D view
 
+#include <QAbstractAxis>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -26,6 +27,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QLineSeries>
+#include <QPointer>
 #include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -140,6 +142,12 @@ private slots:
         m_panel->run();
         QVERIFY(finished.wait(300000));
         QVERIFY(!m_panel->isStale());
+        // The axes a redraw replaces are deleted (QChart::removeAxis hands them back; each redraw leaked them).
+        QList<QPointer<QAbstractAxis>> replaced;
+        for (int c = 0; c < 4; ++c)
+            for (QAbstractAxis* axis : m_panel->chartView(c)->chart()->axes())
+                replaced << axis;
+        QVERIFY(replaced.size() >= 8);
         const ParameterSpec* ki = findParameter("control.ki");
         QVERIFY(ki != nullptr);
         QVERIFY(!m_doc->setParameter(*ki, 0.5 * ki->get(m_doc->design())).has_value());
@@ -147,6 +155,8 @@ private slots:
         QVERIFY(m_panel->summaryLabel()->text().contains(QStringLiteral("Stale")));
         QVERIFY(m_panel->chartView(0)->chart()->title().contains(QStringLiteral("stale")));
         QVERIFY(m_panel->lastRun() != nullptr); // kept, and said to be stale
+        for (const QPointer<QAbstractAxis>& axis : replaced)
+            QVERIFY2(axis.isNull(), "an axis the stale redraw replaced is still alive");
         m_panel->run();
         QVERIFY(finished.wait(300000));
         QVERIFY(!m_panel->isStale());

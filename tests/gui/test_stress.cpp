@@ -188,7 +188,7 @@ void TestStress::randomActionsKeepTheInvariants() {
         case 9: { // a bad file: refused, the document unchanged
             const Design before = document->design();
             const QString path =
-                QStringLiteral(STEWART_SOURCE_DIR "/tests/data/designs/bad/") + bad[pick(bad.size())];
+                QStringLiteral(STEWART_SOURCE_DIR "/tests/data/designs/bad/") + bad[pick(static_cast<int>(bad.size()))];
             QVERIFY(!window.openFile(path, false));
             QCOMPARE(document->design().name, before.name);
             break;

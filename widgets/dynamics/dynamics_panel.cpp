@@ -83,8 +83,10 @@ QChartView* makeChartView(QWidget* parent, const QString& name) {
 //! Replace the chart's series and axes: x linear or logarithmic, titles with units.
 void resetChart(QChart* chart, const QString& title) {
     chart->removeAllSeries();
-    for (QAbstractAxis* axis : chart->axes())
-        chart->removeAxis(axis);
+    for (QAbstractAxis* axis : chart->axes()) {
+        chart->removeAxis(axis); // gives the axis back to us (LeakSanitizer: every run leaked its axes)
+        delete axis;
+    }
     chart->setTitle(title);
 }
 

@@ -125,7 +125,12 @@ DesignPanel::DesignPanel(DesignDocument* document, Options options, QWidget* par
     refresh();
 }
 
-DesignPanel::~DesignPanel() = default;
+DesignPanel::~DesignPanel() {
+    // QWidget's destructor closes a top-level panel after this object has stopped being a DesignPanel; the
+    // focus leaving the name field then emits editingFinished, which must not reach the handler below
+    // (UBSan: member access within an object that is no longer a DesignPanel).
+    disconnect(m_name, nullptr, this, nullptr);
+}
 
 bool DesignPanel::isDynamicsGroup(std::string_view group) {
     return group == "Struts" || group == "Sensors" || group == "Control" || group == "Environment";
