@@ -204,6 +204,10 @@ void TestStress::randomActionsKeepTheInvariants() {
             break;
         }
         QCoreApplication::processEvents();
+        // What the application's event loop does each turn: objects given to deleteLater (the animations
+        // of the dock layout, one per geometry change) are deleted. processEvents() called from the test
+        // function leaves them queued, which grew the heap by about 1.7 kB per action.
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
 
         // Invariants.
         QVERIFY2(validate(document->design()).empty(), qPrintable(QStringLiteral("step %1").arg(step)));
