@@ -11,7 +11,8 @@
 // the program holds; a leak grows it) and the resident set after malloc_trim (what the allocator keeps
 // beyond that: fragmentation, not a leak). Run it
 // under the asan preset for memory errors (installer/bootstrap.sh check asan -R test_gui_stress).
-// STEWART_STRESS_ACTIONS sets the number of actions (default 3000), STEWART_STRESS_SEED the seed.
+// STEWART_STRESS_ACTIONS sets the number of actions (default 3000), STEWART_STRESS_SEED the seed,
+// STEWART_STRESS_HEAP_CHECK=0 skips the check that the heap stays flat.
 
 #include "stewart/test/gui_support.h"
 
@@ -187,10 +188,16 @@ void TestStress::randomActionsKeepTheInvariants() {
             break;
         case 9: { // a bad file: refused, the document unchanged
             const Design before = document->design();
-            const QString path =
-                QStringLiteral(STEWART_SOURCE_DIR "/tests/data/designs/bad/") + bad[pick(static_cast<int>(bad.size()))];
+            const QString path = QStringLiteral(STEWART_SOURCE_DIR "/tests/data/designs/bad/") +
+                                 bad[pick(static_cast<int>(bad.size()))];
+            answers->problems.clear(); // the test's own record: kept, it would be the run's only growth
             QVERIFY(!window.openFile(path, false));
             QCOMPARE(document->design().name, before.name);
+            // One message, naming the file and at least one problem.
+            QCOMPARE(answers->problems.size(), 1);
+            QVERIFY2(answers->problems.front().contains(path) &&
+                         !answers->problems.front().section(QLatin1Char('\n'), 1).trimmed().isEmpty(),
+                     qPrintable(answers->problems.front()));
             break;
         }
         case 10:
@@ -240,6 +247,20 @@ void TestStress::randomActionsKeepTheInvariants() {
           mb(warmup.anonymous()), mb(end.anonymous()), mb(end.anonymous() - warmup.anonymous()),
           mb(warmup.heap_in_use), mb(end.heap_in_use), mb(end.heap_in_use - warmup.heap_in_use),
           mb(trimmed.resident), mb(trimmed.resident - warmup.resident));
+    // The heap stays flat: what the program holds may not grow with the number of actions. Queued
+    // deleteLater objects once grew it by 1.7 kB per action (4.6 MB over the default run); today it moves
+    // by ±0.5 MB (one-off caches: glyphs, icons). Allowed: 2 MB plus 64 B per measured action.
+    // STEWART_STRESS_HEAP_CHECK=0 turns the check off (under heaptrack, whose records share the heap).
+    if (qEnvironmentVariable("STEWART_STRESS_HEAP_CHECK") != QLatin1String("0")) {
+        const long measured = actions - actions / 10;
+        const double allowed = 2e6 + 64.0 * static_cast<double>(measured);
+        const double growth = end.heap_in_use - warmup.heap_in_use;
+        QVERIFY2(growth <= allowed,
+                 qPrintable(QStringLiteral("the heap grew %1 MB over %2 actions (allowed %3 MB)")
+                                .arg(growth / 1e6, 0, 'f', 1)
+                                .arg(measured)
+                                .arg(allowed / 1e6, 0, 'f', 1)));
+    }
 }
 
 QTEST_MAIN(TestStress)
