@@ -142,7 +142,7 @@ private slots:
         m_panel->run();
         QVERIFY(finished.wait(300000));
         QVERIFY(!m_panel->isStale());
-        // The axes a redraw replaces are deleted (QChart::removeAxis hands them back; each redraw leaked them).
+        // The axes a redraw replaces are deleted (QChart::removeAxis hands them back; a redraw leaked them).
         QList<QPointer<QAbstractAxis>> replaced;
         for (int c = 0; c < 4; ++c)
             for (QAbstractAxis* axis : m_panel->chartView(c)->chart()->axes())
