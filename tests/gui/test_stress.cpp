@@ -7,9 +7,9 @@
 //   - the undo stack is consistent (0 ≤ index ≤ count; clean ⇒ not modified; a drag is one step);
 //   - no readout shows NaN or infinity.
 // The memory is sampled after a warm-up and at the end and the growth is reported (qInfo): the resident set,
-// its anonymous part (resident minus file-backed shared pages), the heap in use (glibc's mallinfo2: what
-// the program holds; a leak grows it) and the resident set after malloc_trim (what the allocator keeps
-// beyond that: fragmentation, not a leak). Run it
+// its anonymous part (resident minus file-backed shared pages), the heap in use (glibc's mallinfo2, under
+// ASan its allocator's count: what the program holds; a leak grows it) and the resident set after
+// malloc_trim (what the allocator keeps beyond that: fragmentation, not a leak). Run it
 // under the asan preset for memory errors (installer/bootstrap.sh check asan -R test_gui_stress).
 // STEWART_STRESS_ACTIONS sets the number of actions (default 3000), STEWART_STRESS_SEED the seed,
 // STEWART_STRESS_HEAP_CHECK=0 skips the check that the heap stays flat.
@@ -248,8 +248,8 @@ void TestStress::randomActionsKeepTheInvariants() {
           mb(warmup.heap_in_use), mb(end.heap_in_use), mb(end.heap_in_use - warmup.heap_in_use),
           mb(trimmed.resident), mb(trimmed.resident - warmup.resident));
     // The heap stays flat: what the program holds may not grow with the number of actions. Queued
-    // deleteLater objects once grew it by 1.7 kB per action (4.6 MB over the default run); today it moves
-    // by ±0.5 MB (one-off caches: glyphs, icons). Allowed: 2 MB plus 64 B per measured action.
+    // deleteLater objects once grew it by 1.7 kB per action (4.9 MB over the default run, measured); today
+    // it moves by ±0.5 MB (one-off caches: glyphs, icons). Allowed: 2 MB plus 64 B per measured action.
     // STEWART_STRESS_HEAP_CHECK=0 turns the check off (under heaptrack, whose records share the heap).
     if (qEnvironmentVariable("STEWART_STRESS_HEAP_CHECK") != QLatin1String("0")) {
         const long measured = actions - actions / 10;
