@@ -2,6 +2,7 @@
 target_sources(stewart_widgets PRIVATE
   analysis_panel.cpp
   design_panel.cpp
+  display_units.cpp
   format.cpp
   joints_panel.cpp
   leg_length_panel.cpp
@@ -12,6 +13,7 @@ target_sources(stewart_widgets PRIVATE
   stroke_bar.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/analysis_panel.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/design_panel.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/display_units.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/format.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/joints_panel.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/leg_length_panel.h

@@ -14,8 +14,8 @@ namespace {
 UnitSystem g_unit_system = UnitSystem::Engineering;
 
 //! Under SI, `unit` in its SI unit with the decimals that keep its resolution (mm with 3 → m with 6).
-DisplayUnit inSystem(DisplayUnit unit, const QString& si_symbol) {
-    if (g_unit_system != UnitSystem::SI || unit.symbol == si_symbol)
+DisplayUnit inSystem(UnitSystem system, DisplayUnit unit, const QString& si_symbol) {
+    if (system != UnitSystem::SI || unit.symbol == si_symbol)
         return unit;
     const int extra = std::max(0, static_cast<int>(std::lround(std::log10(std::abs(unit.scale)))));
     return {si_symbol, 1.0, unit.decimals + extra};
@@ -31,32 +31,47 @@ UnitSystem unitSystem() {
     return g_unit_system;
 }
 
-DisplayUnit millimetres(int decimals) {
-    return inSystem({QStringLiteral("mm"), 1e3, decimals}, QStringLiteral("m"));
+DisplayUnit millimetres(UnitSystem system, int decimals) {
+    return inSystem(system, {QStringLiteral("mm"), 1e3, decimals}, QStringLiteral("m"));
 }
-DisplayUnit micrometres(int decimals) {
-    return inSystem({QStringLiteral("µm"), 1e6, decimals}, QStringLiteral("m"));
+DisplayUnit micrometres(UnitSystem system, int decimals) {
+    return inSystem(system, {QStringLiteral("µm"), 1e6, decimals}, QStringLiteral("m"));
 }
-DisplayUnit degrees(int decimals) {
+DisplayUnit degrees(UnitSystem system, int decimals) {
     // deg → rad: 57.3 per rad, two more decimals keep the resolution.
-    DisplayUnit unit{QStringLiteral("deg"), 180.0 / std::numbers::pi, decimals};
-    if (g_unit_system == UnitSystem::SI)
+    if (system == UnitSystem::SI)
         return {QStringLiteral("rad"), 1.0, decimals + 2};
-    return unit;
+    return {QStringLiteral("deg"), 180.0 / std::numbers::pi, decimals};
 }
-DisplayUnit milliradians(int decimals) {
-    return inSystem({QStringLiteral("mrad"), 1e3, decimals}, QStringLiteral("rad"));
+DisplayUnit milliradians(UnitSystem system, int decimals) {
+    return inSystem(system, {QStringLiteral("mrad"), 1e3, decimals}, QStringLiteral("rad"));
 }
 
-DisplayUnit displayUnit(const ParameterSpec& spec) {
+DisplayUnit displayUnit(const ParameterSpec& spec, UnitSystem system) {
     const DisplayUnit unit{toQString(spec.display_unit), spec.display_scale, spec.display_decimals};
-    if (g_unit_system != UnitSystem::SI || spec.si_unit.empty())
+    if (system != UnitSystem::SI || spec.si_unit.empty())
         return unit;
     if (spec.display_scale < 1.0) // an SI unit shown smaller (none today): keep it
         return unit;
     const int extra =
         spec.display_scale > 1.0 ? static_cast<int>(std::ceil(std::log10(spec.display_scale) - 1e-9)) : 0;
     return {toQString(spec.si_unit), 1.0, spec.display_decimals + extra};
+}
+
+DisplayUnit millimetres(int decimals) {
+    return millimetres(g_unit_system, decimals);
+}
+DisplayUnit micrometres(int decimals) {
+    return micrometres(g_unit_system, decimals);
+}
+DisplayUnit degrees(int decimals) {
+    return degrees(g_unit_system, decimals);
+}
+DisplayUnit milliradians(int decimals) {
+    return milliradians(g_unit_system, decimals);
+}
+DisplayUnit displayUnit(const ParameterSpec& spec) {
+    return displayUnit(spec, g_unit_system);
 }
 
 QString toQString(std::string_view text) {
@@ -93,11 +108,16 @@ QString formatOptional(const std::optional<double>& value, const QString& missin
 }
 
 QString describeViolation(const Violation& violation) {
+    return describeViolation(violation, g_unit_system);
+}
+
+QString describeViolation(const Violation& violation, UnitSystem system) {
     const std::string key = "limits." + std::string(limitName(violation.kind));
     const ParameterSpec* spec = findParameter(key);
     const bool angle =
         violation.kind == LimitKind::BaseJointAngle || violation.kind == LimitKind::PlatformJointAngle;
-    const DisplayUnit unit = spec != nullptr ? displayUnit(*spec) : (angle ? degrees(2) : millimetres(3));
+    const DisplayUnit unit =
+        spec != nullptr ? displayUnit(*spec, system) : (angle ? degrees(system, 2) : millimetres(system, 3));
     // The value and the excess with at least three decimals, so a small violation does not read "0".
     DisplayUnit fine = unit;
     fine.decimals = std::max(unit.decimals, 3);

@@ -21,20 +21,24 @@ struct DisplayUnit {
     int decimals = 3; //!< decimals shown
 };
 
-//! The GUI's unit system (View > Units; support/units.h). Every DisplayUnit below follows it: under SI,
-//! millimetres() and micrometres() are metres, degrees() and milliradians() radians, displayUnit(spec) the
-//! row's SI unit, with the decimals that keep the same resolution. Panels read it when they build their
-//! controls and whenever they refresh; MainWindow rebuilds what depends on it when it changes.
+//! The units of figures for a given unit system (the DisplayUnits object says which one the GUI shows).
+//! Under SI, millimetres() and micrometres() are metres, degrees() and milliradians() radians,
+//! displayUnit(spec) the row's SI unit, with the decimals that keep the same resolution.
+DisplayUnit millimetres(UnitSystem system, int decimals = 3);
+DisplayUnit micrometres(UnitSystem system, int decimals = 2);
+DisplayUnit degrees(UnitSystem system, int decimals = 3);
+DisplayUnit milliradians(UnitSystem system, int decimals = 3);
+//! The display unit of a parameter-table row.
+DisplayUnit displayUnit(const ParameterSpec& spec, UnitSystem system);
+
+//! TRANSITIONAL (removed when every caller passes its DisplayUnits' system): the process-wide unit system
+//! and the overloads that read it.
 void setUnitSystem(UnitSystem system);
 [[nodiscard]] UnitSystem unitSystem();
-
-//! Lengths in millimetres, angles in degrees (the defaults for readouts); SI: m and rad.
 DisplayUnit millimetres(int decimals = 3);
 DisplayUnit micrometres(int decimals = 2);
 DisplayUnit degrees(int decimals = 3);
 DisplayUnit milliradians(int decimals = 3);
-
-//! The display unit of a parameter-table row.
 DisplayUnit displayUnit(const ParameterSpec& spec);
 
 //! UTF-8 string_view to QString.
@@ -49,7 +53,9 @@ QString formatNumber(double value, int significant = 5);
 QString formatOptional(const std::optional<double>& value, const QString& missing, int significant = 5);
 
 //! "Leg 3: ℓ 362.161 mm > leg_length_max 355.0 mm by 7.161 mm": the leg, the limit (its design-file
-//! key) and by how much, in the parameter table's display units.
+//! key) and by how much, in the parameter table's display units of `system`.
+QString describeViolation(const Violation& violation, UnitSystem system);
+//! TRANSITIONAL: the same in the process-wide unit system.
 QString describeViolation(const Violation& violation);
 
 } // namespace stewart::widgets
