@@ -391,4 +391,87 @@ Result<SimulationResult> simulate(const Design& design, const Reference& referen
     return out;
 }
 
+const std::array<SimulationFigureSpec, std::size(kSimulationFigureNames)> kSimulationFigures{{
+    {.figure = SimulationFigure::RiseTime,
+     .name = "rise_time",
+     .phrase = "rise time (10-90 %)",
+     .dimension = Dimension::Duration,
+     .per_axis = false,
+     .description = "Step: the time from 10 % to 90 % of the step on the reference's main axis.",
+     .sense = Sense::LowerIsBetter},
+    {.figure = SimulationFigure::SettlingTime,
+     .name = "settling_time",
+     .phrase = "settling time (2 %)",
+     .dimension = Dimension::Duration,
+     .per_axis = false,
+     .description = "Step: the time from the step until the main axis stays within 2 % of it.",
+     .sense = Sense::LowerIsBetter},
+    {.figure = SimulationFigure::Overshoot,
+     .name = "overshoot",
+     .phrase = "overshoot",
+     .dimension = Dimension::Fraction,
+     .per_axis = false,
+     .description = "Step: (peak − step) / step on the main axis.",
+     .sense = Sense::LowerIsBetter},
+    {.figure = SimulationFigure::SteadyStateError,
+     .name = "steady_state_error",
+     .phrase = "steady-state error",
+     .dimension = Dimension::SmallLength,
+     .per_axis = true,
+     .description = "Step: the step minus the mean of the main axis over the last 10 % of the run.",
+     .sense = Sense::LowerIsBetter},
+    {.figure = SimulationFigure::RmsTrackingError,
+     .name = "rms_tracking_error",
+     .phrase = "RMS tracking error",
+     .dimension = Dimension::SmallLength,
+     .per_axis = true,
+     .description = "RMS of q − q_ref over the run, per axis.",
+     .sense = Sense::LowerIsBetter},
+    {.figure = SimulationFigure::RmsLegLengthError,
+     .name = "rms_leg_length_error",
+     .phrase = "RMS leg-length error",
+     .dimension = Dimension::SmallLength,
+     .per_axis = false,
+     .description = "RMS of ℓ_ref − ℓ over the six legs and every sample.",
+     .sense = Sense::LowerIsBetter},
+    {.figure = SimulationFigure::PeakActuatorForce,
+     .name = "peak_actuator_force",
+     .phrase = "peak actuator force",
+     .dimension = Dimension::Force,
+     .per_axis = false,
+     .description = "The largest |f| of any actuator over the run.",
+     .sense = Sense::LowerIsBetter},
+    {.figure = SimulationFigure::ForceMax,
+     .name = "force_max",
+     .phrase = "actuator force limit",
+     .dimension = Dimension::Force,
+     .per_axis = false,
+     .description = "struts.force_max, where the actuator force saturates.",
+     .sense = Sense::HigherIsBetter},
+    {.figure = SimulationFigure::PeakStroke,
+     .name = "peak_stroke",
+     .phrase = "peak stroke used",
+     .dimension = Dimension::SmallLength,
+     .per_axis = false,
+     .description = "The largest |ℓ − ℓ0| of any leg over the run.",
+     .sense = Sense::LowerIsBetter},
+}};
+
+const SimulationFigureSpec& simulationFigureSpec(SimulationFigure figure) {
+    return kSimulationFigures[static_cast<size_t>(figure)];
+}
+
+Dimension axisDimension(Dimension linear, int axis) {
+    if (axis < 3)
+        return linear;
+    switch (linear) {
+    case Dimension::Length:
+        return Dimension::Angle;
+    case Dimension::SmallLength:
+        return Dimension::SmallAngle;
+    default:
+        return linear;
+    }
+}
+
 } // namespace stewart::control

@@ -8,6 +8,7 @@ target_sources(stewart_core
   format.cpp
   html.cpp
   plot.cpp
+  requirement_checks.cpp
   sections.cpp
   section_components.cpp
   section_design.cpp
@@ -25,4 +26,5 @@ target_sources(stewart_core
     ${PROJECT_SOURCE_DIR}/core/include/stewart/report/format.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/report/html.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/report/plot.h
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/report/requirement_checks.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/report/sections.h)

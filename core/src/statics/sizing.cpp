@@ -95,4 +95,138 @@ SizingReport sizeActuators(const Design& design, const Pose& pose) {
     return r;
 }
 
+const std::array<SizingFigureSpec, std::size(kSizingFigureNames)> kSizingFigures{{
+    {.figure = SizingFigure::NetForcePeak,
+     .name = "net_force_peak",
+     .group = "Requirements",
+     .label = "Peak net force F",
+     .phrase = "net force (peak) ½ m Δx_pp (2πf)²",
+     .dimension = Dimension::Force,
+     .description = "½ m Δx_pp (2πf)²: the force that moves the payload mass m sinusoidally through the "
+                    "peak-to-peak linear travel Δx_pp at the bandwidth f."},
+    {.figure = SizingFigure::NetTorquePeak,
+     .name = "net_torque_peak",
+     .group = "Requirements",
+     .label = "Peak net torque N",
+     .phrase = "net torque (peak) ½ I Δφ_pp (2πf)²",
+     .dimension = Dimension::Torque,
+     .description = "½ I Δφ_pp (2πf)², with the largest principal moment of inertia I: the torque that turns "
+                    "the payload through the peak-to-peak angular travel Δφ_pp at the bandwidth f."},
+    {.figure = SizingFigure::TorqueToForceRatio,
+     .name = "torque_to_force_ratio",
+     .group = "Requirements",
+     .label = "Ratio N / F (suggested w)",
+     .phrase = "torque / force (suggested w)",
+     .dimension = Dimension::Length,
+     .description = "Peak net torque over peak net force: the study's first guess for the weighting length w."},
+    {.figure = SizingFigure::ForceBox,
+     .name = "force_box",
+     .group = "Peak actuator force",
+     .label = "Force requirement, box",
+     .phrase = "force requirement",
+     .dimension = Dimension::Force,
+     .description = "max_i Σ_j |(J⁻ᵀ)_ij| F over the force columns: every force component at its peak at once "
+                    "(the study's model)."},
+    {.figure = SizingFigure::ForceBall,
+     .name = "force_ball",
+     .group = "Peak actuator force",
+     .label = "Force requirement, ball",
+     .phrase = "force requirement",
+     .dimension = Dimension::Force,
+     .description = "max_i ‖row i of the force block of J⁻ᵀ‖ F: a force of magnitude F in any direction."},
+    {.figure = SizingFigure::TorqueBox,
+     .name = "torque_box",
+     .group = "Peak actuator force",
+     .label = "Torque requirement, box",
+     .phrase = "torque requirement",
+     .dimension = Dimension::Force,
+     .description = "max_i Σ_j |(J⁻ᵀ)_ij| N over the torque columns: every torque component at its peak at "
+                    "once."},
+    {.figure = SizingFigure::TorqueBall,
+     .name = "torque_ball",
+     .group = "Peak actuator force",
+     .label = "Torque requirement, ball",
+     .phrase = "torque requirement",
+     .dimension = Dimension::Force,
+     .description = "max_i ‖row i of the torque block of J⁻ᵀ‖ N: a torque of magnitude N about any axis."},
+    {.figure = SizingFigure::CombinedBox,
+     .name = "combined_box",
+     .group = "Peak actuator force",
+     .label = "Both at once, box",
+     .phrase = "both at once",
+     .dimension = Dimension::Force,
+     .description = "Force and torque requirements at their peaks at once, box model (the study's Table 1 "
+                    "figure)."},
+    {.figure = SizingFigure::CombinedBall,
+     .name = "combined_ball",
+     .group = "Peak actuator force",
+     .label = "Both at once, ball",
+     .phrase = "both at once",
+     .dimension = Dimension::Force,
+     .description = "‖row_F‖ F + ‖row_N‖ N: a force and a torque of bounded magnitude in any directions at "
+                    "once."},
+    {.figure = SizingFigure::PlatformRadiusForTorque,
+     .name = "platform_radius_for_torque",
+     .group = "Geometry and motion",
+     .label = "Platform radius for the torque",
+     .phrase = "platform radius for the torque requirement (box)",
+     .dimension = Dimension::Length,
+     .description = "Platform radius r_a at which the torque requirement needs no more actuator force than the "
+                    "force requirement (box model), scaling the whole design uniformly."},
+    {.figure = SizingFigure::LegStroke,
+     .name = "leg_stroke",
+     .group = "Geometry and motion",
+     .label = "Leg stroke",
+     .phrase = "leg stroke over the travel box",
+     .dimension = Dimension::SmallLength,
+     .description = "Largest change of any leg length over the 64 corners of the travel box (±Δx_pp/2, "
+                    "±Δφ_pp/2 about the current pose)."},
+    {.figure = SizingFigure::LegSpeedPeak,
+     .name = "leg_speed_peak",
+     .group = "Geometry and motion",
+     .label = "Peak leg speed",
+     .phrase = "peak leg speed at the bandwidth",
+     .dimension = Dimension::Velocity,
+     .description = "max_i Σ_j |J_ij| π f Δ_pp,j: the largest leg speed when every axis moves sinusoidally at "
+                    "the bandwidth with its peak velocity."},
+}};
+
+const SizingFigureSpec& sizingFigureSpec(SizingFigure figure) {
+    return kSizingFigures[static_cast<size_t>(figure)];
+}
+
+std::optional<double> sizingFigureValue(SizingFigure figure, const SizingReport& r) {
+    const auto& a = r.actuator_force_peak;
+    const auto force = [&a](double ActuatorForcePeak::*member) {
+        return a ? std::optional((*a).*member) : std::nullopt;
+    };
+    switch (figure) {
+    case SizingFigure::NetForcePeak:
+        return r.requirement.net_force_peak;
+    case SizingFigure::NetTorquePeak:
+        return r.requirement.net_torque_peak;
+    case SizingFigure::TorqueToForceRatio:
+        return r.requirement.torque_to_force_ratio;
+    case SizingFigure::ForceBox:
+        return force(&ActuatorForcePeak::force_box);
+    case SizingFigure::ForceBall:
+        return force(&ActuatorForcePeak::force_ball);
+    case SizingFigure::TorqueBox:
+        return force(&ActuatorForcePeak::torque_box);
+    case SizingFigure::TorqueBall:
+        return force(&ActuatorForcePeak::torque_ball);
+    case SizingFigure::CombinedBox:
+        return force(&ActuatorForcePeak::combined_box);
+    case SizingFigure::CombinedBall:
+        return force(&ActuatorForcePeak::combined_ball);
+    case SizingFigure::PlatformRadiusForTorque:
+        return r.platform_radius_for_torque;
+    case SizingFigure::LegStroke:
+        return r.leg_stroke;
+    case SizingFigure::LegSpeedPeak:
+        return r.leg_speed_peak;
+    }
+    return std::nullopt;
+}
+
 } // namespace stewart

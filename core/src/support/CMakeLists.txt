@@ -6,6 +6,7 @@ target_sources(stewart_core
   sampling.cpp
   worker_pool.cpp
   limits.cpp
+  units.cpp
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/enum_names.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/problems.h

@@ -13,15 +13,80 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 } // namespace
 
+const std::array<MapMetricSpec, std::size(kMapMetricNames)> kMapMetricSpecs{{
+    {.metric = MapMetric::InverseConditionNumber2,
+     .name = "inverse_condition_number_2",
+     .symbol = "1/κ₂",
+     .label = "Inverse condition number 1/κ₂ of J′ (2-norm)",
+     .dimension = Dimension::Dimensionless,
+     .description = "σ_min/σ_max of the weighted Jacobian J′, from 0 (singular) to 1 (isotropic).",
+     .sense = Sense::HigherIsBetter},
+    {.metric = MapMetric::InverseConditionNumberFrobenius,
+     .name = "inverse_condition_number_frobenius",
+     .symbol = "1/κ_F",
+     .label = "Inverse condition number 1/κ_F of J′ (Frobenius)",
+     .dimension = Dimension::Dimensionless,
+     .description = "1/(‖J′‖_F ‖J′⁻¹‖_F), the study's definition, from 0 (singular) to 1/6 (isotropic).",
+     .sense = Sense::HigherIsBetter},
+    {.metric = MapMetric::DetWeightedJacobian,
+     .name = "det_weighted_jacobian",
+     .symbol = "|det J′|",
+     .label = "Determinant |det J′| of the weighted Jacobian",
+     .dimension = Dimension::Dimensionless,
+     .description = "|det J′| = |det J| / w³, zero at a singularity.",
+     .sense = Sense::HigherIsBetter},
+    {.metric = MapMetric::ActuatorForceBox,
+     .name = "actuator_force_box",
+     .symbol = "F_max (box)",
+     .label = "Peak actuator force, box of wrenches",
+     .dimension = Dimension::Force,
+     .description = "peak leg force when every force and torque component of the requirement peaks at once "
+                    "(sum of absolute values of a pseudoinverse row).",
+     .sense = Sense::LowerIsBetter},
+    {.metric = MapMetric::ActuatorForceBall,
+     .name = "actuator_force_ball",
+     .symbol = "F_max (ball)",
+     .label = "Peak actuator force, ball of wrenches",
+     .dimension = Dimension::Force,
+     .description = "peak leg force for a force and a torque of the required magnitudes in any direction "
+                    "(Euclidean norm of a pseudoinverse row).",
+     .sense = Sense::LowerIsBetter},
+    {.metric = MapMetric::StrokeUsed,
+     .name = "stroke_used",
+     .symbol = "stroke used",
+     .label = "Stroke used by the longest leg",
+     .dimension = Dimension::Fraction,
+     .description = "the largest stroke fraction (ℓ − ℓ_min)/(ℓ_max − ℓ_min) of the six legs.",
+     .sense = Sense::LowerIsBetter},
+    {.metric = MapMetric::LegClearance,
+     .name = "leg_clearance",
+     .symbol = "leg clearance",
+     .label = "Smallest leg–leg clearance",
+     .dimension = Dimension::Length,
+     .description = "the smallest distance between two leg segments (joint centre to joint centre).",
+     .sense = Sense::HigherIsBetter},
+}};
+
+const MapMetricSpec& metricSpec(MapMetric metric) {
+    return kMapMetricSpecs[static_cast<size_t>(metric)];
+}
+
 std::string_view metricUnit(MapMetric metric) {
-    switch (metric) {
-    case MapMetric::ActuatorForceBox:
-    case MapMetric::ActuatorForceBall:
-        return "N";
-    case MapMetric::LegClearance:
-        return "m";
+    return unitSpec(metricSpec(metric).dimension).si_unit;
+}
+
+std::optional<LimitKind> reasonLimit(Reason reason) {
+    switch (reason) {
+    case kLegTooShort:
+        return LimitKind::LegLengthMin;
+    case kLegTooLong:
+        return LimitKind::LegLengthMax;
+    case kJointAngle:
+        return LimitKind::BaseJointAngle;
+    case kLegInterference:
+        return LimitKind::LegInterference;
     default:
-        return "";
+        return std::nullopt;
     }
 }
 

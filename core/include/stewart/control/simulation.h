@@ -14,6 +14,8 @@
 //! sample; the results are plain data.
 
 #include "stewart/control/reference.h"
+#include "stewart/support/enum_names.h"
+#include "stewart/support/units.h"
 
 #include <atomic>
 #include <cstdint>
@@ -65,6 +67,52 @@ struct SimulationSummary {
     int saturated_samples = 0;                    //!< output samples with a clipped leg
     double peak_stroke = 0;                       //!< max |ℓ − ℓ0| [m]
 };
+
+//! The figures of a SimulationSummary as people read them, in display order.
+enum class SimulationFigure {
+    RiseTime,
+    SettlingTime,
+    Overshoot,
+    SteadyStateError,
+    RmsTrackingError,
+    RmsLegLengthError,
+    PeakActuatorForce,
+    ForceMax,
+    PeakStroke,
+};
+inline constexpr EnumName<SimulationFigure> kSimulationFigureNames[]{
+    {SimulationFigure::RiseTime, "rise_time"},
+    {SimulationFigure::SettlingTime, "settling_time"},
+    {SimulationFigure::Overshoot, "overshoot"},
+    {SimulationFigure::SteadyStateError, "steady_state_error"},
+    {SimulationFigure::RmsTrackingError, "rms_tracking_error"},
+    {SimulationFigure::RmsLegLengthError, "rms_leg_length_error"},
+    {SimulationFigure::PeakActuatorForce, "peak_actuator_force"},
+    {SimulationFigure::ForceMax, "force_max"},
+    {SimulationFigure::PeakStroke, "peak_stroke"},
+};
+constexpr std::span<const EnumName<SimulationFigure>> enumNames(SimulationFigure) {
+    return kSimulationFigureNames;
+}
+
+//! What a simulation figure means, for every face (`stewart-cli simulate`, the report, the GUI's plots).
+struct SimulationFigureSpec {
+    SimulationFigure figure;
+    std::string_view name;        //!< as kSimulationFigureNames (the `--json` key of the summary)
+    std::string_view phrase;      //!< lower case, for a summary line: "rise time (10-90 %)"
+    Dimension dimension;          //!< of its SI value; for a per-axis figure, of the x y z axes
+    bool per_axis;                //!< its dimension follows the axis: axisDimension(dimension, axis)
+    std::string_view description; //!< how it is computed
+    Sense sense;                  //!< which way is better
+};
+
+//! Every simulation figure, one row each in SimulationFigure order (core/src/control/simulation.cpp).
+extern const std::array<SimulationFigureSpec, std::size(kSimulationFigureNames)> kSimulationFigures;
+//! The row of `figure`.
+const SimulationFigureSpec& simulationFigureSpec(SimulationFigure figure);
+//! The dimension of a per-axis figure on `axis` (0..5, x y z rx ry rz): `linear` for x y z, its angular
+//! counterpart (Length: Angle, SmallLength: SmallAngle) for rx ry rz.
+Dimension axisDimension(Dimension linear, int axis);
 
 struct SimulationResult {
     SimulationStatus status = SimulationStatus::Completed;

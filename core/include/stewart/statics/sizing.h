@@ -8,8 +8,12 @@
 //!   ball — a force (torque) of bounded magnitude in any direction: |u_i| ≤ ‖row i of the block‖ · peak.
 
 #include "stewart/model/design.h"
+#include "stewart/support/enum_names.h"
+#include "stewart/support/units.h"
 
+#include <array>
 #include <optional>
+#include <string_view>
 
 namespace stewart {
 
@@ -57,5 +61,59 @@ std::optional<ActuatorForcePeak> actuatorForcePeak(const Matrix6& jacobian,
 
 //! Full sizing of `design` at `pose` (usually the home pose).
 SizingReport sizeActuators(const Design& design, const Pose& pose);
+
+//! The figures of a SizingReport (the study's Table 1 output), in display order.
+enum class SizingFigure {
+    NetForcePeak,
+    NetTorquePeak,
+    TorqueToForceRatio,
+    ForceBox,
+    ForceBall,
+    TorqueBox,
+    TorqueBall,
+    CombinedBox,
+    CombinedBall,
+    PlatformRadiusForTorque,
+    LegStroke,
+    LegSpeedPeak,
+};
+inline constexpr EnumName<SizingFigure> kSizingFigureNames[]{
+    {SizingFigure::NetForcePeak, "net_force_peak"},
+    {SizingFigure::NetTorquePeak, "net_torque_peak"},
+    {SizingFigure::TorqueToForceRatio, "torque_to_force_ratio"},
+    {SizingFigure::ForceBox, "force_box"},
+    {SizingFigure::ForceBall, "force_ball"},
+    {SizingFigure::TorqueBox, "torque_box"},
+    {SizingFigure::TorqueBall, "torque_ball"},
+    {SizingFigure::CombinedBox, "combined_box"},
+    {SizingFigure::CombinedBall, "combined_ball"},
+    {SizingFigure::PlatformRadiusForTorque, "platform_radius_for_torque"},
+    {SizingFigure::LegStroke, "leg_stroke"},
+    {SizingFigure::LegSpeedPeak, "leg_speed_peak"},
+};
+constexpr std::span<const EnumName<SizingFigure>> enumNames(SizingFigure) {
+    return kSizingFigureNames;
+}
+inline constexpr auto kSizingFigureList = enumValueArray<SizingFigure, std::size(kSizingFigureNames)>();
+
+//! What a sizing figure means, for every face (the GUI's sizing panel, `stewart-cli size`, the report's
+//! sizing section, docs/sizing.md).
+struct SizingFigureSpec {
+    SizingFigure figure;
+    std::string_view name;        //!< as kSizingFigureNames (the `--json` key: "net_force_peak")
+    std::string_view group;       //!< the group it is shown in: "Requirements", "Peak actuator force", ...
+    std::string_view label;       //!< capitalised, for a form: "Peak net force F"
+    std::string_view phrase;      //!< lower case, for a table row: "net force (peak) ½ m Δx_pp (2πf)²"; the
+                                  //!< box and ball figures of one requirement share it (the columns say which)
+    Dimension dimension;          //!< of its SI value
+    std::string_view description; //!< how it is computed (a tooltip)
+};
+
+//! Every sizing figure, one row each in SizingFigure order (core/src/statics/sizing.cpp).
+extern const std::array<SizingFigureSpec, std::size(kSizingFigureNames)> kSizingFigures;
+//! The row of `figure`.
+const SizingFigureSpec& sizingFigureSpec(SizingFigure figure);
+//! `figure` of `report` [SI]; nullopt when it does not exist (the actuator forces at a singular pose).
+std::optional<double> sizingFigureValue(SizingFigure figure, const SizingReport& report);
 
 } // namespace stewart

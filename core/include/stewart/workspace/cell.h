@@ -16,8 +16,10 @@
 //! the limits; the reasons say which cells are reachable.
 
 #include "stewart/kinematics/jacobian.h"
+#include "stewart/kinematics/limits.h"
 #include "stewart/statics/sizing.h"
 #include "stewart/support/enum_names.h"
+#include "stewart/support/units.h"
 
 #include <array>
 #include <cstdint>
@@ -57,7 +59,23 @@ inline constexpr auto kMapMetrics = enumValueArray<MapMetric, std::size(kMapMetr
 inline std::string_view metricName(MapMetric metric) {
     return enumName(metric);
 }
-//! SI unit of the metric: "" (unitless), "N" or "m".
+//! What a map metric means, for every face (GUI heat map, `stewart-cli map`, the report, docs/heatmaps.md).
+struct MapMetricSpec {
+    MapMetric metric;
+    std::string_view name;        //!< as kMapMetricNames: "inverse_condition_number_2"
+    std::string_view symbol;      //!< short, for axes and legends: "1/κ₂"
+    std::string_view label;       //!< one line: "Inverse condition number 1/κ₂ of J′ (2-norm)"
+    Dimension dimension;          //!< of its SI value
+    std::string_view description; //!< one sentence: what it is and its range
+    Sense sense;                  //!< which way is better
+};
+
+//! Every metric, one row each in kMapMetricNames order (core/src/workspace/cell.cpp).
+extern const std::array<MapMetricSpec, std::size(kMapMetricNames)> kMapMetricSpecs;
+//! The row of `metric`.
+const MapMetricSpec& metricSpec(MapMetric metric);
+
+//! SI unit of the metric: "" (unitless), "N" or "m" (its spec's dimension).
 std::string_view metricUnit(MapMetric metric);
 //! The metric named `name`, or nullopt.
 inline std::optional<MapMetric> metricFromName(std::string_view name) {
@@ -92,6 +110,9 @@ inline constexpr auto kReasons = enumValueArray<Reason, std::size(kReasonNames)>
 inline std::string_view reasonName(Reason reason) {
     return enumName(reason);
 }
+//! The design-file limit a reason is about (its `limitName` is the parameter: leg_length_min, leg_length_max,
+//! joint_angle_max, leg_diameter); nullopt for reasons that are no limit (invalid_design, singular).
+std::optional<LimitKind> reasonLimit(Reason reason);
 //! The first reason of `mask` in kReasons order (kReachable when none).
 Reason primaryReason(ReasonMask mask);
 //! True when no limit is violated (the singular bit is ignored: reachability is decided by the limits).
