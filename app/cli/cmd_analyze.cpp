@@ -12,24 +12,25 @@
 namespace stewart::cli {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
-
 //! True for the joint-angle limits (values in rad), false for lengths (m).
 bool angleLimit(LimitKind kind) {
     return kind == LimitKind::BaseJointAngle || kind == LimitKind::PlatformJointAngle;
 }
 
 void printTable(std::ostream& out, const Design& design, const Pose& pose, const PoseEvaluation& e,
-                const std::vector<Violation>& violations) {
+                const std::vector<Violation>& violations, UnitSystem units) {
     out << "design: " << design.name << "\n";
-    out << "pose: x " << human(pose.x, 1e3, "mm") << ", y " << human(pose.y, 1e3, "mm") << ", z "
-        << human(pose.z, 1e3, "mm") << ", rx " << human(pose.rx, 1e3, "mrad") << ", ry "
-        << human(pose.ry, 1e3, "mrad") << ", rz " << human(pose.rz, 1e3, "mrad") << "\n\n";
+    out << "pose: x " << human(pose.x, Dimension::Length, units) << ", y "
+        << human(pose.y, Dimension::Length, units) << ", z " << human(pose.z, Dimension::Length, units)
+        << ", rx " << human(pose.rx, Dimension::Angle, units) << ", ry "
+        << human(pose.ry, Dimension::Angle, units) << ", rz " << human(pose.rz, Dimension::Angle, units)
+        << "\n\n";
     out << "leg  length         base angle   platform angle\n";
     for (int i = 0; i < kLegCount; ++i)
-        out << std::left << std::setw(5) << i + 1 << std::setw(15) << human(e.legs.lengths[i], 1e3, "mm", 8)
-            << std::setw(13) << human(e.legs.base_joint_angles[i], kDeg, "deg", 5)
-            << human(e.legs.platform_joint_angles[i], kDeg, "deg", 5) << "\n";
+        out << std::left << std::setw(5) << i + 1 << std::setw(15)
+            << human(e.legs.lengths[i], Dimension::Length, units, 8) << std::setw(13)
+            << human(e.legs.base_joint_angles[i], Dimension::Angle, units, 5)
+            << human(e.legs.platform_joint_angles[i], Dimension::Angle, units, 5) << "\n";
     out << "\nJacobian J (rows: legs 1-6; columns: x y z [1], rx ry rz [m]):\n";
     out << std::right;
     for (int r = 0; r < 6; ++r) {
@@ -37,13 +38,13 @@ void printTable(std::ostream& out, const Design& design, const Pose& pose, const
             out << std::setw(13) << std::setprecision(6) << e.jacobian(r, c);
         out << "\n";
     }
-    out << "\nweighting length w:          " << human(design.weighting_length, 1e3, "mm") << "\n";
-    out << "|det J'|:                     " << human(std::abs(e.det_weighted_jacobian), 1.0, "") << "\n";
-    out << "condition number (2-norm):    "
-        << (e.singular ? std::string("none (singular pose)") : human(e.conditionNumber2(), 1.0, "")) << "\n";
-    out << "condition number (Frobenius): "
-        << (e.singular ? std::string("none (singular pose)") : human(e.conditionNumberFrobenius(), 1.0, ""))
+    out << "\nweighting length w:          " << human(design.weighting_length, Dimension::Length, units)
         << "\n";
+    out << "|det J'|:                     " << plain(std::abs(e.det_weighted_jacobian)) << "\n";
+    out << "condition number (2-norm):    "
+        << (e.singular ? std::string("none (singular pose)") : plain(e.conditionNumber2())) << "\n";
+    out << "condition number (Frobenius): "
+        << (e.singular ? std::string("none (singular pose)") : plain(e.conditionNumberFrobenius())) << "\n";
     out << "singular values of J':       ";
     for (int k = 0; k < 6; ++k)
         out << " " << std::setprecision(6) << e.singular_values[k];
@@ -51,19 +52,24 @@ void printTable(std::ostream& out, const Design& design, const Pose& pose, const
     for (const auto& v : violations) {
         const bool angle = v.kind == LimitKind::BaseJointAngle || v.kind == LimitKind::PlatformJointAngle;
         if (v.kind == LimitKind::LegInterference) {
-            out << "  legs " << v.leg << " and " << v.other_leg << ": " << human(v.value, 1e3, "mm")
-                << " apart, closer than leg_diameter " << human(v.bound, 1e3, "mm") << "\n";
+            out << "  legs " << v.leg << " and " << v.other_leg << ": "
+                << human(v.value, Dimension::Length, units) << " apart, closer than leg_diameter "
+                << human(v.bound, Dimension::Length, units) << "\n";
             continue;
         }
         out << "  leg " << v.leg << ": " << limitName(v.kind);
         if (!limitSide(v.kind).empty())
             out << " (" << limitSide(v.kind) << " joint)";
-        out << " " << (angle ? human(v.value, kDeg, "deg") : human(v.value, 1e3, "mm")) << " vs "
-            << (angle ? human(v.bound, kDeg, "deg") : human(v.bound, 1e3, "mm")) << "\n";
+        out << " "
+            << (angle ? human(v.value, Dimension::Angle, units) : human(v.value, Dimension::Length, units))
+            << " vs "
+            << (angle ? human(v.bound, Dimension::Angle, units) : human(v.bound, Dimension::Length, units))
+            << "\n";
     }
 }
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     const auto pose = read.pose(design);
@@ -78,21 +84,21 @@ int run(const Invocation& in) {
     if (in.args.flag("json"))
         in.out << analysisToJson(design, *pose, e, violations).dump(2) << "\n";
     else
-        printTable(in.out, design, *pose, e, violations);
+        printTable(in.out, design, *pose, e, violations, units);
 
     int status = kExitSuccess;
     for (const auto& v : violations) {
         status = kExitInvalid;
         if (v.kind == LimitKind::LegInterference) {
             in.err << in.design_path << ": --pose: not reachable: legs " << v.leg << " and " << v.other_leg
-                   << " are " << humanSi(v.value, "m", 10) << " apart, closer than limits.leg_diameter "
-                   << humanSi(v.bound, "m", 10) << "\n";
+                   << " are " << humanSi(v.value, "m", units, 10)
+                   << " apart, closer than limits.leg_diameter " << humanSi(v.bound, "m", units, 10) << "\n";
             continue;
         }
         in.err << in.design_path << ": --pose: not reachable: leg " << v.leg << " " << limitName(v.kind)
                << (limitSide(v.kind).empty() ? "" : " (" + std::string(limitSide(v.kind)) + " joint)") << ": "
-               << humanSi(v.value, angleLimit(v.kind) ? "rad" : "m", 10) << " beyond the bound "
-               << humanSi(v.bound, angleLimit(v.kind) ? "rad" : "m", 10) << "\n";
+               << humanSi(v.value, angleLimit(v.kind) ? "rad" : "m", units, 10) << " beyond the bound "
+               << humanSi(v.bound, angleLimit(v.kind) ? "rad" : "m", units, 10) << "\n";
     }
     if (e.singular) {
         in.err

@@ -75,6 +75,7 @@ Json figuresJson(const DesignFigures& f) {
 }
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     OptionReader read(in.args, in.err);
     std::optional<Kind> kind;
     if (in.args.value("kind")) {
@@ -151,11 +152,13 @@ int run(const Invocation& in) {
         in.out << j.dump(2) << "\n";
     } else {
         in.out << "design: " << file.design.name << "\n";
-        in.out << "requirements at home: F_box " << human(figures.force_box, 1.0, "N") << ", F_ball "
-               << human(figures.force_ball, 1.0, "N") << ", s_req " << human(figures.stroke, 1e6, "µm")
-               << ", v_req " << human(figures.speed, 1e3, "mm/s") << ", f_req "
-               << human(figures.bandwidth, 1.0, "Hz") << ", θ_req " << human(figures.joint_angle, 1e3, "mrad")
-               << ", lowest mode " << human(figures.lowest_mode, 1.0, "Hz") << "\n";
+        in.out << "requirements at home: F_box " << human(figures.force_box, stewart::Dimension::Force, units)
+               << ", F_ball " << human(figures.force_ball, stewart::Dimension::Force, units) << ", s_req "
+               << human(figures.stroke, stewart::Dimension::SmallLength, units) << ", v_req "
+               << human(figures.speed, stewart::Dimension::Velocity, units) << ", f_req "
+               << human(figures.bandwidth, stewart::Dimension::Frequency, units) << ", θ_req "
+               << human(figures.joint_angle, stewart::Dimension::Angle, units) << ", lowest mode "
+               << human(figures.lowest_mode, stewart::Dimension::Frequency, units) << "\n";
         in.out << "θ_req " << jointAngleSetText(figures) << "\n";
         for (const std::string& c : changes)
             in.out << "chosen: " << c << "\n";

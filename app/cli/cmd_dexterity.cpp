@@ -12,22 +12,25 @@ namespace {
 
 using namespace stewart::workspace;
 
-void printTable(std::ostream& out, const Design& design, const DexterityResult& d, double seconds) {
+void printTable(std::ostream& out, const Design& design, const DexterityResult& d, double seconds,
+                UnitSystem units) {
     out << "design: " << design.name << "\n";
-    out << "region V*: pose ±(" << human(d.half_ranges[0], 1e3, "mm") << ", "
-        << human(d.half_ranges[1], 1e3, "mm") << ", " << human(d.half_ranges[2], 1e3, "mm") << ", "
-        << human(d.half_ranges[3], 1e3, "mrad") << ", " << human(d.half_ranges[4], 1e3, "mrad") << ", "
-        << human(d.half_ranges[5], 1e3, "mrad") << ")\n";
+    out << "region V*: pose ±(" << human(d.half_ranges[0], Dimension::Length, units) << ", "
+        << human(d.half_ranges[1], Dimension::Length, units) << ", "
+        << human(d.half_ranges[2], Dimension::Length, units) << ", "
+        << human(d.half_ranges[3], Dimension::Angle, units) << ", "
+        << human(d.half_ranges[4], Dimension::Angle, units) << ", "
+        << human(d.half_ranges[5], Dimension::Angle, units) << ")\n";
     const std::string kappa = d.kappa == ConditionKind::Frobenius ? "κ_F (Frobenius)" : "κ_2 (σmax/σmin)";
     out << "condition number: " << kappa << " of J'\n";
-    out << "dexterity index 1/mean κ over V*:       " << human(d.dexterity_index, 1.0, "") << " ± "
-        << human(d.dexterity_index_error, 1.0, "") << "\n";
+    out << "dexterity index 1/mean κ over V*:       " << plain(d.dexterity_index) << " ± "
+        << plain(d.dexterity_index_error) << "\n";
     out << "global conditioning index mean 1/κ over "
         << (d.gci_domain == GciDomain::ReachableRegion ? "the reachable part of V*: "
                                                        : "the reachable workspace: ")
-        << human(d.global_conditioning_index, 1.0, "") << " ± "
-        << (d.global_conditioning_index ? human(d.global_conditioning_index_error, 1.0, "") : "n/a") << "\n";
-    out << "reachable fraction of V*: " << human(d.reachable_fraction, 1.0, "") << "\n";
+        << plain(d.global_conditioning_index) << " ± "
+        << (d.global_conditioning_index ? plain(d.global_conditioning_index_error) : "n/a") << "\n";
+    out << "reachable fraction of V*: " << plain(d.reachable_fraction) << "\n";
     out << "samples: " << d.samples << " of V*";
     if (d.gci_domain == GciDomain::ReachableWorkspace)
         out << ", " << d.gci_samples << " of the workspace box";
@@ -51,6 +54,7 @@ void readRegion(OptionReader& read, const std::string& text, Vector6& half_range
 }
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     DexterityOptions options;
     OptionReader read(in.args, in.err);
@@ -69,7 +73,7 @@ int run(const Invocation& in) {
     if (in.args.flag("json"))
         in.out << dexterityToJson(*result.value).dump(2) << "\n";
     else
-        printTable(in.out, design, *result.value, seconds);
+        printTable(in.out, design, *result.value, seconds, units);
     if (!result.value->converged)
         in.err << in.design_path << ": warning: the tolerance was not reached within --max-samples\n";
     return kExitSuccess;

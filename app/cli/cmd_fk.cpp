@@ -12,28 +12,29 @@
 namespace stewart::cli {
 namespace {
 
-void printMode(std::ostream& out, int number, const AssemblyMode& m) {
+void printMode(std::ostream& out, int number, const AssemblyMode& m, UnitSystem units) {
     const Pose& p = m.pose;
-    out << std::setw(3) << number << "  x " << human(p.x, 1e3, "mm", 7) << ", y " << human(p.y, 1e3, "mm", 7)
-        << ", z " << human(p.z, 1e3, "mm", 7) << ", rx " << human(p.rx, 1e3, "mrad", 7) << ", ry "
-        << human(p.ry, 1e3, "mrad", 7) << ", rz " << human(p.rz, 1e3, "mrad", 7) << "\n"
-        << "     residual " << human(m.residual, 1e9, "nm", 3) << ", det J "
+    out << std::setw(3) << number << "  x " << human(p.x, Dimension::Length, units, 7) << ", y "
+        << human(p.y, Dimension::Length, units, 7) << ", z " << human(p.z, Dimension::Length, units, 7)
+        << ", rx " << human(p.rx, Dimension::Angle, units, 7) << ", ry "
+        << human(p.ry, Dimension::Angle, units, 7) << ", rz " << human(p.rz, Dimension::Angle, units, 7)
+        << "\n"
+        << "     residual " << human(m.residual, Dimension::TinyLength, units, 3) << ", det J "
         << (m.det_jacobian_sign > 0   ? "> 0"
             : m.det_jacobian_sign < 0 ? "< 0"
                                       : "= 0 (singular)")
         << ", condition number (2-norm) "
-        << (m.condition_number_2 ? human(*m.condition_number_2, 1.0, "", 5) : std::string("none (singular)"))
-        << ", " << (m.reachable ? "reachable" : "NOT reachable") << "\n";
+        << (m.condition_number_2 ? plain(*m.condition_number_2, 5) : std::string("none (singular)")) << ", "
+        << (m.reachable ? "reachable" : "NOT reachable") << "\n";
     for (const Violation& v : m.violations) {
         const bool angle = !limitSide(v.kind).empty();
-        const double scale = angle ? 180.0 / std::numbers::pi : 1e3;
-        const std::string unit = angle ? "deg" : "mm";
+        const Dimension dimension = angle ? Dimension::Angle : Dimension::Length;
         out << "     leg " << v.leg;
         if (v.kind == LimitKind::LegInterference)
             out << " and leg " << v.other_leg;
         out << ": " << (angle ? std::string(limitSide(v.kind)) + " joint angle " : std::string())
-            << human(v.value, scale, unit, 5) << (v.value > v.bound ? " > " : " < ") << limitName(v.kind)
-            << " " << human(v.bound, scale, unit, 5) << "\n";
+            << human(v.value, dimension, units, 5) << (v.value > v.bound ? " > " : " < ") << limitName(v.kind)
+            << " " << human(v.bound, dimension, units, 5) << "\n";
     }
 }
 
@@ -55,6 +56,7 @@ std::optional<Vector6> lengthsOption(const Invocation& in, OptionReader& read) {
 }
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     const auto lengths = lengthsOption(in, read);
@@ -72,7 +74,7 @@ int run(const Invocation& in) {
                    << r.complex_count << " complex, " << r.at_infinity_count << " at infinity of "
                    << r.path_count << " paths (" << r.method << ", " << enumName(r.status) << ")\n";
             for (size_t k = 0; k < r.solutions.size(); ++k)
-                printMode(in.out, static_cast<int>(k + 1), r.solutions[k]);
+                printMode(in.out, static_cast<int>(k + 1), r.solutions[k], units);
         }
         switch (r.status) {
         case AssemblyModesStatus::Complete:
@@ -107,13 +109,16 @@ int run(const Invocation& in) {
     if (json) {
         in.out << trackingToJson(r, mode).dump(2) << "\n";
     } else {
-        in.out << "design: " << design.name << "\ntracking from x " << human(guess->x, 1e3, "mm") << ", y "
-               << human(guess->y, 1e3, "mm") << ", z " << human(guess->z, 1e3, "mm") << ", rx "
-               << human(guess->rx, 1e3, "mrad") << ", ry " << human(guess->ry, 1e3, "mrad") << ", rz "
-               << human(guess->rz, 1e3, "mrad") << ": " << enumName(r.status) << " after " << r.iterations
-               << " iterations\n";
+        in.out << "design: " << design.name << "\ntracking from x "
+               << human(guess->x, Dimension::Length, units) << ", y "
+               << human(guess->y, Dimension::Length, units) << ", z "
+               << human(guess->z, Dimension::Length, units) << ", rx "
+               << human(guess->rx, Dimension::Angle, units) << ", ry "
+               << human(guess->ry, Dimension::Angle, units) << ", rz "
+               << human(guess->rz, Dimension::Angle, units) << ": " << enumName(r.status) << " after "
+               << r.iterations << " iterations\n";
         if (mode)
-            printMode(in.out, 1, *mode);
+            printMode(in.out, 1, *mode, units);
     }
     if (mode)
         return kExitSuccess;

@@ -56,15 +56,16 @@ std::optional<MapAxis> axisOption(OptionReader& read, const std::string& option,
     return axis.value;
 }
 
-void printSummary(std::ostream& out, const Design& design, const MapResult& result, double seconds) {
+void printSummary(std::ostream& out, const Design& design, const MapResult& result, double seconds,
+                  UnitSystem units) {
     const MapSpec& spec = result.spec();
     out << "design: " << design.name << "\n";
     out << "metric: " << metricName(spec.metric)
         << (metricUnit(spec.metric).empty() ? "" : " [" + std::string(metricUnit(spec.metric)) + "]") << "\n";
     for (const MapAxis* a : {&spec.x, &spec.y})
         out << (a == &spec.x ? "x axis: " : "y axis: ") << a->name() << " from "
-            << humanSi(a->minimum, a->unit()) << " to " << humanSi(a->maximum, a->unit()) << ", " << a->count
-            << " values\n";
+            << humanSi(a->minimum, a->unit(), units) << " to " << humanSi(a->maximum, a->unit(), units)
+            << ", " << a->count << " values\n";
     out << "pose: " << (spec.pose ? "fixed" : "home pose of each cell's design") << "\n";
     double lo = INFINITY, hi = -INFINITY;
     long reachable = 0;
@@ -95,6 +96,7 @@ void printSummary(std::ostream& out, const Design& design, const MapResult& resu
 }
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     const auto x = axisOption(read, "x", *in.args.value("x"));
@@ -147,7 +149,7 @@ int run(const Invocation& in) {
         });
         in.out << "\n";
     } else if (!csv)
-        printSummary(in.out, design, result, seconds);
+        printSummary(in.out, design, result, seconds, units);
     else
         in.out << "wrote " << *csv << ": " << result.rows() * result.columns() << " cells ("
                << milliseconds(seconds) << ")\n";

@@ -13,6 +13,7 @@ namespace stewart::cli {
 namespace {
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     const auto pose = read.pose(design);
@@ -50,20 +51,21 @@ int run(const Invocation& in) {
               "1 µrad)\n";
     for (int k = 0; k < 6; ++k) {
         in.out << std::left << std::setw(6) << k + 1 << std::setw(15)
-               << human(modes.frequencies[k], 1.0, "Hz") << std::setw(10)
-               << human(modes.damping_ratios[k], 1.0, "", 3) << std::right;
+               << human(modes.frequencies[k], Dimension::Frequency, units) << std::setw(10)
+               << plain(modes.damping_ratios[k], 3) << std::right;
         for (int a = 0; a < 6; ++a)
             in.out << std::setw(9) << std::fixed << std::setprecision(3) << modes.shapes(a, k);
         in.out << std::defaultfloat << "\n";
     }
     in.out << "\nclosed-loop poles (" << enumName(design.control.kind) << ", "
-           << (design.control.sample_rate > 0 ? "digital at " + human(design.control.sample_rate, 1.0, "Hz") +
-                                                    " as its analog prototype with a Padé delay"
-                                              : std::string("analog"))
+           << (design.control.sample_rate > 0
+                   ? "digital at " + human(design.control.sample_rate, Dimension::Frequency, units) +
+                         " as its analog prototype with a Padé delay"
+                   : std::string("analog"))
            << "):\nfrequency      damping\n";
     for (const auto& pole : poles)
-        in.out << std::left << std::setw(15) << human(pole.frequency, 1.0, "Hz")
-               << human(pole.damping_ratio, 1.0, "", 4) << "\n";
+        in.out << std::left << std::setw(15) << human(pole.frequency, Dimension::Frequency, units)
+               << plain(pole.damping_ratio, 4) << "\n";
     return kExitSuccess;
 }
 

@@ -149,35 +149,35 @@ nlohmann::ordered_json constraintJson(const ConstraintResult& c) {
 }
 
 void printHuman(std::ostream& out, const Design& start, const OptimisationResult& r,
-                const OptimisationOptions& o, bool constrained) {
+                const OptimisationOptions& o, bool constrained, UnitSystem units) {
     out << "design: " << start.name << "\n\n";
     out << pad("variable", 26) << pad("initial", 16) << pad("final", 16) << "bounds\n";
     for (const VariableResult& v : r.variables) {
         const std::string unit(v.variable.unit());
-        out << pad(v.variable.name, 26) << pad(humanSi(v.initial, unit), 16)
-            << pad(humanSi(v.final, unit), 16) << "[" << humanSi(v.variable.minimum, unit) << ", "
-            << humanSi(v.variable.maximum, unit) << "]\n";
+        out << pad(v.variable.name, 26) << pad(humanSi(v.initial, unit, units), 16)
+            << pad(humanSi(v.final, unit, units), 16) << "[" << humanSi(v.variable.minimum, unit, units)
+            << ", " << humanSi(v.variable.maximum, unit, units) << "]\n";
     }
     out << "\n" << pad("objective", 40) << pad("weight", 8) << pad("initial", 16) << "final\n";
     for (const ObjectiveResult& ob : r.objectives) {
         const std::string unit(objectiveUnit(ob.term.kind));
         out << pad(std::string(enumName(ob.term.kind)) + (maximised(ob.term.kind) ? " (max)" : " (min)"), 40)
-            << pad(human(ob.term.weight, 1.0, "", 4), 8) << pad(human(ob.initial, 1.0, unit), 16)
-            << human(ob.final, 1.0, unit) << "\n";
+            << pad(plain(ob.term.weight, 4), 8) << pad(humanSi(ob.initial, unit, units), 16)
+            << humanSi(ob.final, unit, units) << "\n";
     }
-    out << "score (weighted sum relative to the start): " << human(r.initial_score, 1.0, "") << " -> "
-        << human(r.score, 1.0, "") << "\n";
+    out << "score (weighted sum relative to the start): " << plain(r.initial_score) << " -> "
+        << plain(r.score) << "\n";
     if (!r.constraints.empty()) {
         out << "\n"
             << pad("constraint", 26) << pad("value", 14) << pad("bound", 14) << pad("margin", 24)
             << "initial margin\n";
         for (const ConstraintResult& c : r.constraints) {
-            const std::string status = !c.met     ? "VIOLATED " + human(c.final.margin, 1.0, "", 3)
-                                       : c.active ? "active (" + human(c.final.margin, 1.0, "", 3) + ")"
-                                                  : "met by " + human(c.final.margin, 1.0, "", 3);
-            out << pad(c.final.name, 26) << pad(human(c.final.value, 1.0, c.final.unit, 5), 14)
-                << pad(human(c.final.bound, 1.0, c.final.unit, 5), 14) << pad(status, 24)
-                << human(c.initial.margin, 1.0, "", 3) << "\n";
+            const std::string status = !c.met     ? "VIOLATED " + plain(c.final.margin, 3)
+                                       : c.active ? "active (" + plain(c.final.margin, 3) + ")"
+                                                  : "met by " + plain(c.final.margin, 3);
+            out << pad(c.final.name, 26) << pad(humanSi(c.final.value, c.final.unit, units, 5), 14)
+                << pad(humanSi(c.final.bound, c.final.unit, units, 5), 14) << pad(status, 24)
+                << plain(c.initial.margin, 3) << "\n";
         }
         out << "(margins are normalised: travel in fractions of each limit's range, the others relative to "
                "their bound)\n";
@@ -190,6 +190,7 @@ void printHuman(std::ostream& out, const Design& start, const OptimisationResult
 }
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     OptimisationProblem problem;
@@ -278,7 +279,7 @@ int run(const Invocation& in) {
         j["written"] = write && r.feasible ? nlohmann::ordered_json(*write) : nlohmann::ordered_json(nullptr);
         in.out << j.dump(2) << "\n";
     } else {
-        printHuman(in.out, design, r, options, !problem.constraints.empty());
+        printHuman(in.out, design, r, options, !problem.constraints.empty(), units);
         if (write)
             in.out << (r.feasible ? "wrote " + *write : "not written (infeasible): " + *write) << "\n";
     }

@@ -34,6 +34,7 @@ std::string toCsv(const control::FrequencyResponse& r) {
 }
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     const auto pose = read.pose(design);
@@ -105,8 +106,9 @@ int run(const Invocation& in) {
         return kExitSuccess;
     }
     in.out << "design: " << design.name << "\n"
-           << enumName(kind) << " response, " << points << " points from " << human(from, 1.0, "Hz") << " to "
-           << human(to, 1.0, "Hz") << "\n";
+           << enumName(kind) << " response, " << points << " points from "
+           << human(from, Dimension::Frequency, units) << " to " << human(to, Dimension::Frequency, units)
+           << "\n";
     const bool ratio = kind != control::ResponseKind::Compliance;
     in.out << "frequency [Hz]";
     for (auto n : kPoseCoordinateNames)
@@ -114,7 +116,7 @@ int run(const Invocation& in) {
     in.out << "\n";
     const size_t every = std::max<size_t>(1, r.frequency.size() / 20);
     for (size_t p = 0; p < r.frequency.size(); p += every) {
-        in.out << std::left << std::setw(14) << human(r.frequency[p], 1.0, "", 5) << std::right;
+        in.out << std::left << std::setw(14) << plain(r.frequency[p], 5) << std::right;
         for (int k = 0; k < 6; ++k) {
             if (ratio)
                 in.out << std::setw(15) << std::fixed << std::setprecision(2)
@@ -132,10 +134,11 @@ int run(const Invocation& in) {
         for (int k = 0; k < 6; ++k)
             in.out << " " << kPoseCoordinateNames[static_cast<size_t>(k)] << " "
                    << (r.bandwidth[static_cast<size_t>(k)]
-                           ? human(r.bandwidth[static_cast<size_t>(k)], 1.0, "Hz", 4)
-                           : "> " + human(to, 1.0, "Hz"));
-        in.out << "\nrequirement " << human(design.requirements.bandwidth, 1.0, "Hz") << ": "
-               << (r.meets_bandwidth_requirement ? "met on every axis" : "NOT met") << " (linear model)\n";
+                           ? human(r.bandwidth[static_cast<size_t>(k)], Dimension::Frequency, units, 4)
+                           : "> " + human(to, Dimension::Frequency, units));
+        in.out << "\nrequirement " << human(design.requirements.bandwidth, Dimension::Frequency, units)
+               << ": " << (r.meets_bandwidth_requirement ? "met on every axis" : "NOT met")
+               << " (linear model)\n";
     }
     return kExitSuccess;
 }

@@ -13,6 +13,7 @@ namespace stewart::cli {
 namespace {
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     const auto pose = read.pose(design);
@@ -87,13 +88,15 @@ int run(const Invocation& in) {
         in.out << j.dump(2) << "\n";
     } else {
         in.out << "design: " << design.name << "\n";
-        in.out << "reference: " << *in.args.value("reference") << ", " << human(options.duration, 1e3, "ms")
-               << ", control " << enumName(design.control.kind) << " "
-               << (design.control.sample_rate > 0 ? "at " + human(design.control.sample_rate, 1.0, "Hz")
-                                                  : std::string("analog"))
-               << ", Runge-Kutta step " << human(r.integration_step, 1e6, "µs") << "\n";
+        in.out << "reference: " << *in.args.value("reference") << ", "
+               << human(options.duration, Dimension::Duration, units) << ", control "
+               << enumName(design.control.kind) << " "
+               << (design.control.sample_rate > 0
+                       ? "at " + human(design.control.sample_rate, Dimension::Frequency, units)
+                       : std::string("analog"))
+               << ", Runge-Kutta step " << human(r.integration_step, Dimension::ShortDuration, units) << "\n";
         in.out << "status: " << enumName(r.status) << " (" << r.message << ")\n\n";
-        printSummary(in.out, r.summary);
+        printSummary(in.out, r.summary, units);
         if (csv)
             in.out << "\nwrote " << *csv << ": " << r.samples.size() << " samples\n";
     }

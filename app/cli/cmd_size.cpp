@@ -5,40 +5,58 @@
 
 #include "stewart/io/analysis_json.h"
 
+#include <algorithm>
 #include <ostream>
+#include <string_view>
+#include <utility>
 
 namespace stewart::cli {
 namespace {
 
-void printTable(std::ostream& out, const Design& design, const SizingReport& r) {
-    const auto& q = r.requirement;
+//! Characters of UTF-8 `text` (its width in a terminal for the phrases of kSizingFigures).
+size_t width(std::string_view text) {
+    return static_cast<size_t>(std::count_if(
+        text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
+//! `text` padded with spaces to `columns` characters (at least one space after it).
+std::string padded(std::string text, size_t columns) {
+    const size_t w = width(text);
+    text.append(w < columns ? columns - w : 1, ' ');
+    return text;
+}
+
+//! One figure of `r` in its unit: the phrase and a colon padded to `columns`, then the value.
+std::string line(SizingFigure figure, const SizingReport& r, UnitSystem units, size_t columns) {
+    const SizingFigureSpec& spec = sizingFigureSpec(figure);
+    return padded(std::string(spec.phrase) + ":", columns) +
+           human(sizingFigureValue(figure, r), spec.dimension, units) + "\n";
+}
+
+void printTable(std::ostream& out, const Design& design, const SizingReport& r, UnitSystem units) {
     out << "design: " << design.name << "\n\nrequirements\n";
-    out << "  net force (peak)  ½ m Δx_pp (2πf)²:      " << human(q.net_force_peak, 1.0, "N") << "\n";
-    out << "  net torque (peak) ½ I Δφ_pp (2πf)²:      " << human(q.net_torque_peak, 1.0, "N m") << "\n";
-    out << "  torque / force (suggested w):            " << human(q.torque_to_force_ratio, 1e3, "mm") << "\n";
+    for (SizingFigure f :
+         {SizingFigure::NetForcePeak, SizingFigure::NetTorquePeak, SizingFigure::TorqueToForceRatio})
+        out << "  " << line(f, r, units, 41);
     out << "\npeak actuator force            box model      ball model\n";
-    auto row = [&](const char* label, std::optional<double> box, std::optional<double> ball) {
-        out << "  " << label << human(box, 1.0, "N")
-            << std::string(15 - std::min<size_t>(14, human(box, 1.0, "N").size()), ' ')
-            << human(ball, 1.0, "N") << "\n";
-    };
-    const auto& a = r.actuator_force_peak;
-    row("force requirement            ", a ? std::optional(a->force_box) : std::nullopt,
-        a ? std::optional(a->force_ball) : std::nullopt);
-    row("torque requirement           ", a ? std::optional(a->torque_box) : std::nullopt,
-        a ? std::optional(a->torque_ball) : std::nullopt);
-    row("both at once                 ", a ? std::optional(a->combined_box) : std::nullopt,
-        a ? std::optional(a->combined_ball) : std::nullopt);
-    if (!a)
+    for (const auto& [box, ball] : {std::pair{SizingFigure::ForceBox, SizingFigure::ForceBall},
+                                    std::pair{SizingFigure::TorqueBox, SizingFigure::TorqueBall},
+                                    std::pair{SizingFigure::CombinedBox, SizingFigure::CombinedBall}}) {
+        const auto& spec = sizingFigureSpec(box);
+        out << "  " << padded(std::string(spec.phrase), 29)
+            << padded(human(sizingFigureValue(box, r), spec.dimension, units), 15)
+            << human(sizingFigureValue(ball, r), sizingFigureSpec(ball).dimension, units) << "\n";
+    }
+    if (!r.actuator_force_peak)
         out << "  (singular pose: no finite leg forces produce every wrench)\n";
-    out << "\nplatform radius for the torque requirement (box): "
-        << human(r.platform_radius_for_torque, 1e3, "mm") << "\n";
-    out << "leg stroke over the travel box:                   " << human(r.leg_stroke, 1e6, "µm") << "\n";
-    out << "peak leg speed at the bandwidth:                  " << human(r.leg_speed_peak, 1e3, "mm/s")
-        << "\n";
+    out << "\n";
+    for (SizingFigure f :
+         {SizingFigure::PlatformRadiusForTorque, SizingFigure::LegStroke, SizingFigure::LegSpeedPeak})
+        out << line(f, r, units, 50);
 }
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     const auto pose = read.pose(design);
@@ -48,7 +66,7 @@ int run(const Invocation& in) {
     if (in.args.flag("json"))
         in.out << sizingToJson(report).dump(2) << "\n";
     else
-        printTable(in.out, design, report);
+        printTable(in.out, design, report, units);
     if (!report.actuator_force_peak) {
         in.err << in.design_path << ": singular pose: actuator forces do not exist\n";
         return kExitInvalid;

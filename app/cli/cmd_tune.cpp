@@ -11,6 +11,7 @@ namespace stewart::cli {
 namespace {
 
 int run(const Invocation& in) {
+    const UnitSystem units = in.units;
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     double bandwidth = design.requirements.bandwidth;
@@ -57,20 +58,20 @@ int run(const Invocation& in) {
         j["note"] = t.note;
         in.out << j.dump(2) << "\n";
     } else {
-        in.out << "design: " << design.name << "\ntarget bandwidth: " << human(bandwidth, 1.0, "Hz") << "\n";
+        in.out << "design: " << design.name
+               << "\ntarget bandwidth: " << human(bandwidth, Dimension::Frequency, units) << "\n";
         in.out << "rule: kp = 0; kd for modal damping 0.5 of the lowest mode; largest ki keeping every "
                   "closed-loop damping ratio >= 0.2 and the linear bandwidth <= the target\n\n";
-        in.out << "kp: " << human(t.controller.kp, 1.0, "N/m")
-               << "\nki: " << human(t.controller.ki, 1.0, "N/(m·s)")
-               << "\nkd: " << human(t.controller.kd, 1.0, "N·s/m") << "\n";
-        in.out << "smallest closed-loop damping ratio: " << human(t.minimum_damping_ratio, 1.0, "", 3)
-               << "\n\n";
+        in.out << "kp: " << human(t.controller.kp, Dimension::Stiffness, units)
+               << "\nki: " << human(t.controller.ki, Dimension::IntegralGain, units)
+               << "\nkd: " << human(t.controller.kd, Dimension::Damping, units) << "\n";
+        in.out << "smallest closed-loop damping ratio: " << plain(t.minimum_damping_ratio, 3) << "\n\n";
         in.out << "axis  linear -3 dB    simulated |q|/|q_ref| at the target\n";
         for (int k = 0; k < 6; ++k)
             in.out << kPoseCoordinateNames[static_cast<size_t>(k)]
                    << std::string(6 - kPoseCoordinateNames[static_cast<size_t>(k)].size(), ' ')
-                   << human(t.linear_bandwidth[static_cast<size_t>(k)], 1.0, "Hz", 4) << "      "
-                   << human(t.simulated_amplitude_ratio[k], 1.0, "", 4) << "\n";
+                   << human(t.linear_bandwidth[static_cast<size_t>(k)], Dimension::Frequency, units, 4)
+                   << "      " << plain(t.simulated_amplitude_ratio[k], 4) << "\n";
         in.out << "\nsimulation " << (t.simulation_meets_target ? "shows" : "does NOT show")
                << " the target on every axis (" << t.note << ")\n";
         if (write)

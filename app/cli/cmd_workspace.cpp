@@ -12,7 +12,8 @@ namespace {
 
 using namespace stewart::workspace;
 
-void printTable(std::ostream& out, const Design& design, const WorkspaceVolume& v, double seconds) {
+void printTable(std::ostream& out, const Design& design, const WorkspaceVolume& v, double seconds,
+                UnitSystem units) {
     const bool position = v.kind == WorkspaceKind::Position;
     out << "design: " << design.name << "\n";
     out << "workspace: " << workspaceKindName(v.kind)
@@ -21,19 +22,17 @@ void printTable(std::ostream& out, const Design& design, const WorkspaceVolume& 
                                                    : " (6D)")
         << "\n";
     const std::string unit(workspaceVolumeUnit(v.kind));
-    const double scale = position ? 1e6 : 1.0; // cm³ for positions
-    const std::string shown = position ? "cm³" : unit;
-    out << "volume: " << human(v.volume, scale, shown) << " ± " << human(v.volume_error, scale, shown)
+    out << "volume: " << humanSi(v.volume, unit, units) << " ± " << humanSi(v.volume_error, unit, units)
         << " (standard error)\n";
     const auto coords = workspaceCoordinates(v.kind);
     out << "extent of the workspace (to " << v.extent_tolerance << " m or rad in each coordinate):\n";
     for (size_t k = 0; k < coords.size(); ++k) {
         const bool metres = coords[k] < 3;
         out << "  " << kPoseCoordinateNames[static_cast<size_t>(coords[k])] << ": "
-            << human(v.extent.minimum[k], metres ? 1e3 : 1e3, metres ? "mm" : "mrad") << " to "
-            << human(v.extent.maximum[k], metres ? 1e3 : 1e3, metres ? "mm" : "mrad") << "\n";
+            << human(v.extent.minimum[k], metres ? Dimension::Length : Dimension::Angle, units) << " to "
+            << human(v.extent.maximum[k], metres ? Dimension::Length : Dimension::Angle, units) << "\n";
     }
-    out << "singular fraction of the reachable samples: " << human(v.singular_fraction, 1.0, "") << "\n";
+    out << "singular fraction of the reachable samples: " << plain(v.singular_fraction) << "\n";
     out << "samples: " << v.samples << " (" << v.reachable_samples << " reachable), " << v.replicas
         << " replicas, seed " << v.seed << (v.converged ? ", converged" : ", NOT converged") << ", "
         << milliseconds(seconds) << "\n";
@@ -56,7 +55,7 @@ int run(const Invocation& in) {
     if (in.args.flag("json"))
         in.out << workspaceToJson(*result.value).dump(2) << "\n";
     else
-        printTable(in.out, design, *result.value, seconds);
+        printTable(in.out, design, *result.value, seconds, in.units);
     if (!result.value->converged)
         in.err << in.design_path
                << ": warning: the volume did not reach the tolerance within --max-samples\n";

@@ -75,7 +75,7 @@ int runCommand(const Command& command, const std::vector<std::string>& args, std
     // --units is every command's (one formatter prints every figure): taken out before the command's own
     // options are parsed.
     std::vector<std::string> rest;
-    setUnitSystem(UnitSystem::Engineering);
+    UnitSystem units = UnitSystem::Engineering;
     for (size_t i = 0; i < args.size(); ++i) {
         std::optional<std::string> value;
         if (args[i] == "--units") {
@@ -97,7 +97,7 @@ int runCommand(const Command& command, const std::vector<std::string>& args, std
                 << enumNameList<UnitSystem>(", ", " or ") << ", got '" << *value << "'\n";
             return kExitUsage;
         }
-        setUnitSystem(*system);
+        units = *system;
     }
     std::string error;
     const auto parsed = parseArguments(rest, command.options, error);
@@ -120,7 +120,7 @@ int runCommand(const Command& command, const std::vector<std::string>& args, std
         const auto file = loadDesign(*parsed, err);
         if (!file)
             return kExitInvalid;
-        return command.run(Invocation{*parsed, parsed->positional.front(), *file, out, err});
+        return command.run(Invocation{*parsed, parsed->positional.front(), *file, out, err, units});
     } catch (const std::exception& e) {
         err << "stewart-cli " << command.name << ": internal error: " << e.what() << "\n";
         return kExitInternal;

@@ -9,6 +9,7 @@
 #include "arguments.h"
 
 #include "stewart/io/design_file.h"
+#include "stewart/support/units.h"
 
 #include <iosfwd>
 #include <string>
@@ -28,10 +29,11 @@ enum ExitStatus : int {
 //! What a command's `run` gets once runCli has parsed its arguments and read DESIGN.
 struct Invocation {
     const Arguments& args;
-    const std::string& design_path; //!< DESIGN as given on the command line
-    const DesignFile& file;         //!< DESIGN, read and validated
-    std::ostream& out;              //!< the result
-    std::ostream& err;              //!< problems (one per line) and warnings
+    const std::string& design_path;             //!< DESIGN as given on the command line
+    const DesignFile& file;                     //!< DESIGN, read and validated
+    std::ostream& out;                          //!< the result
+    std::ostream& err;                          //!< problems (one per line) and warnings
+    UnitSystem units = UnitSystem::Engineering; //!< of every human-readable figure (`--units`)
 };
 
 struct Command {

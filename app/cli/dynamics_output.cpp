@@ -2,6 +2,7 @@
 
 #include "output.h"
 
+#include <algorithm>
 #include <ostream>
 
 namespace stewart::cli {
@@ -46,28 +47,56 @@ Json toJson(const control::SimulationSummary& s) {
     return j;
 }
 
-std::string humanAxis(std::optional<double> value, int axis) {
-    return axis < 3 ? human(value, 1e6, "µm") : human(value, 1e6, "µrad");
+namespace {
+
+using control::SimulationFigure;
+
+//! "rise time (10-90 %):  ": a figure's phrase and a colon, padded so the values line up.
+std::string label(SimulationFigure figure) {
+    std::string text(control::simulationFigureSpec(figure).phrase);
+    text += ":";
+    // The phrases are ASCII: their byte count is their width.
+    text.resize(std::max<size_t>(text.size() + 1, 22), ' ');
+    return text;
 }
 
-void printSummary(std::ostream& out, const control::SimulationSummary& s) {
+//! `value` of `figure` on pose axis `axis` (0..5) for people.
+std::string figure(SimulationFigure figure, std::optional<double> value, UnitSystem units, int axis = 0) {
+    const auto& spec = control::simulationFigureSpec(figure);
+    return human(value, spec.per_axis ? control::axisDimension(spec.dimension, axis) : spec.dimension, units);
+}
+
+} // namespace
+
+void printSummary(std::ostream& out, const control::SimulationSummary& s, UnitSystem units) {
     const int k = s.axis;
     out << "axis:                 " << kPoseCoordinateNames[static_cast<size_t>(k)] << "\n";
-    out << "rise time (10-90 %):  " << human(s.rise_time, 1e3, "ms") << "\n";
-    out << "settling time (2 %):  " << human(s.settling_time, 1e3, "ms") << "\n";
-    out << "overshoot:            " << human(s.overshoot, 100, "%") << "\n";
-    out << "steady-state error:   " << humanAxis(s.steady_state_error, k) << "\n";
-    out << "RMS tracking error:   ";
+    for (SimulationFigure f :
+         {SimulationFigure::RiseTime, SimulationFigure::SettlingTime, SimulationFigure::Overshoot})
+        out << label(f)
+            << figure(f,
+                      f == SimulationFigure::RiseTime       ? s.rise_time
+                      : f == SimulationFigure::SettlingTime ? s.settling_time
+                                                            : s.overshoot,
+                      units)
+            << "\n";
+    out << label(SimulationFigure::SteadyStateError)
+        << figure(SimulationFigure::SteadyStateError, s.steady_state_error, units, k) << "\n";
+    out << label(SimulationFigure::RmsTrackingError);
     for (int a = 0; a < 6; ++a)
-        out << kPoseCoordinateNames[static_cast<size_t>(a)] << " " << humanAxis(s.rms_tracking_error[a], a)
+        out << kPoseCoordinateNames[static_cast<size_t>(a)] << " "
+            << figure(SimulationFigure::RmsTrackingError, s.rms_tracking_error[a], units, a)
             << (a < 5 ? ", " : "\n");
-    out << "RMS leg-length error: " << human(s.rms_leg_length_error, 1e6, "µm") << "\n";
-    out << "peak actuator force:  " << human(s.peak_actuator_force, 1.0, "N") << " of "
-        << human(s.force_max, 1.0, "N")
+    out << label(SimulationFigure::RmsLegLengthError)
+        << figure(SimulationFigure::RmsLegLengthError, s.rms_leg_length_error, units) << "\n";
+    out << label(SimulationFigure::PeakActuatorForce)
+        << figure(SimulationFigure::PeakActuatorForce, s.peak_actuator_force, units) << " of "
+        << figure(SimulationFigure::ForceMax, s.force_max, units)
         << (s.saturated_samples > 0 ? " (saturated in " + std::to_string(s.saturated_samples) + " samples)"
                                     : "")
         << "\n";
-    out << "peak stroke used:     " << human(s.peak_stroke, 1e6, "µm") << "\n";
+    out << label(SimulationFigure::PeakStroke) << figure(SimulationFigure::PeakStroke, s.peak_stroke, units)
+        << "\n";
 }
 
 } // namespace stewart::cli

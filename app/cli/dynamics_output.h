@@ -18,10 +18,7 @@ nlohmann::ordered_json toJson(const Pose& p);
 //! The simulation's summary figures, snake_case.
 nlohmann::ordered_json toJson(const control::SimulationSummary& s);
 
-//! A length [m] or angle [rad] of pose axis k (0..5) for people: µm or µrad.
-std::string humanAxis(std::optional<double> value, int axis);
-
-//! The summary as a table with units.
-void printSummary(std::ostream& out, const control::SimulationSummary& s);
+//! The summary as a table with units (the figures' phrases and dimensions: control::kSimulationFigures).
+void printSummary(std::ostream& out, const control::SimulationSummary& s, UnitSystem units);
 
 } // namespace stewart::cli

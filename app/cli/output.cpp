@@ -8,74 +8,21 @@
 
 namespace stewart::cli {
 
-namespace {
-
-UnitSystem g_unit_system = UnitSystem::Engineering;
-
-//! A unit shown to people, its SI unit and the engineering unit used for its dimension.
-struct UnitRow {
-    std::string_view shown;       //!< as the commands ask for it
-    std::string_view si;          //!< its SI unit
-    std::string_view engineering; //!< the engineering unit of the dimension
-    double engineering_scale;     //!< engineering value per SI value
-};
-
-constexpr double kDegPerRad = 57.295779513082320876798;
-
-// clang-format off
-constexpr UnitRow kUnits[]{
-    {"m", "m", "mm", 1e3},       {"mm", "m", "mm", 1e3},       {"µm", "m", "µm", 1e6},
-    {"rad", "rad", "deg", kDegPerRad}, {"mrad", "rad", "deg", kDegPerRad}, {"deg", "rad", "deg", kDegPerRad},
-    {"m/s", "m/s", "mm/s", 1e3}, {"mm/s", "m/s", "mm/s", 1e3},
-    {"m^3", "m³", "cm³", 1e6},   {"m³", "m³", "cm³", 1e6},     {"cm³", "m³", "cm³", 1e6},
-};
-// clang-format on
-
-const UnitRow* findUnit(std::string_view unit) {
-    for (const UnitRow& row : kUnits)
-        if (row.shown == unit)
-            return &row;
-    return nullptr;
+std::string human(std::optional<double> v, Dimension dimension, UnitSystem units, int digits) {
+    return formatQuantity(v, dimension, units, digits);
 }
 
-std::string number(double value, int digits, std::string_view unit) {
-    std::ostringstream s;
-    s << std::setprecision(digits) << value;
-    if (!unit.empty())
-        s << " " << unit;
-    return s.str();
+std::string plain(std::optional<double> v, int digits) {
+    return formatQuantity(v, Dimension::Dimensionless, UnitSystem::SI, digits);
 }
 
-} // namespace
-
-void setUnitSystem(UnitSystem system) {
-    g_unit_system = system;
-}
-
-UnitSystem unitSystem() {
-    return g_unit_system;
-}
-
-std::string human(std::optional<double> v, double scale, const std::string& unit, int digits) {
-    if (!v || !std::isfinite(*v))
-        return "n/a";
-    if (const UnitRow* row = findUnit(unit)) {
-        if (g_unit_system == UnitSystem::SI)
-            return number(*v, digits, row->si);
-        if (row->engineering != unit) // one unit per dimension: every angle in deg
-            return number(*v * row->engineering_scale, digits, row->engineering);
-    }
-    return number(*v * scale, digits, unit);
-}
-
-std::string humanSi(std::optional<double> v, std::string_view si_unit, int digits) {
-    if (!v || !std::isfinite(*v))
-        return "n/a";
-    if (const UnitRow* row = findUnit(si_unit))
-        return g_unit_system == UnitSystem::SI
-                   ? number(*v, digits, row->si)
-                   : number(*v * row->engineering_scale, digits, row->engineering);
-    return number(*v, digits, si_unit);
+std::string humanSi(std::optional<double> v, std::string_view si_unit, UnitSystem units, int digits) {
+    if (const auto dimension = dimensionOfSiUnit(si_unit))
+        return formatQuantity(v, *dimension, units, digits);
+    std::string text = plain(v, digits);
+    if (text != "n/a" && !si_unit.empty())
+        text.append(" ").append(si_unit);
+    return text;
 }
 
 double Stopwatch::seconds() const {
@@ -83,7 +30,7 @@ double Stopwatch::seconds() const {
 }
 
 std::string milliseconds(double seconds) {
-    return number(seconds * 1e3, 4, "ms");
+    return formatQuantity(seconds, Dimension::Duration, UnitSystem::Engineering, 4);
 }
 
 void printProblems(std::ostream& err, const Problems& problems, std::string_view prefix) {

@@ -118,15 +118,17 @@ const std::array<SizingFigureSpec, std::size(kSizingFigureNames)> kSizingFigures
      .label = "Ratio N / F (suggested w)",
      .phrase = "torque / force (suggested w)",
      .dimension = Dimension::Length,
-     .description = "Peak net torque over peak net force: the study's first guess for the weighting length w."},
+     .description =
+         "Peak net torque over peak net force: the study's first guess for the weighting length w."},
     {.figure = SizingFigure::ForceBox,
      .name = "force_box",
      .group = "Peak actuator force",
      .label = "Force requirement, box",
      .phrase = "force requirement",
      .dimension = Dimension::Force,
-     .description = "max_i Σ_j |(J⁻ᵀ)_ij| F over the force columns: every force component at its peak at once "
-                    "(the study's model)."},
+     .description =
+         "max_i Σ_j |(J⁻ᵀ)_ij| F over the force columns: every force component at its peak at once "
+         "(the study's model)."},
     {.figure = SizingFigure::ForceBall,
      .name = "force_ball",
      .group = "Peak actuator force",
@@ -171,8 +173,9 @@ const std::array<SizingFigureSpec, std::size(kSizingFigureNames)> kSizingFigures
      .label = "Platform radius for the torque",
      .phrase = "platform radius for the torque requirement (box)",
      .dimension = Dimension::Length,
-     .description = "Platform radius r_a at which the torque requirement needs no more actuator force than the "
-                    "force requirement (box model), scaling the whole design uniformly."},
+     .description =
+         "Platform radius r_a at which the torque requirement needs no more actuator force than the "
+         "force requirement (box model), scaling the whole design uniformly."},
     {.figure = SizingFigure::LegStroke,
      .name = "leg_stroke",
      .group = "Geometry and motion",
@@ -187,8 +190,9 @@ const std::array<SizingFigureSpec, std::size(kSizingFigureNames)> kSizingFigures
      .label = "Peak leg speed",
      .phrase = "peak leg speed at the bandwidth",
      .dimension = Dimension::Velocity,
-     .description = "max_i Σ_j |J_ij| π f Δ_pp,j: the largest leg speed when every axis moves sinusoidally at "
-                    "the bandwidth with its peak velocity."},
+     .description =
+         "max_i Σ_j |J_ij| π f Δ_pp,j: the largest leg speed when every axis moves sinusoidally at "
+         "the bandwidth with its peak velocity."},
 }};
 
 const SizingFigureSpec& sizingFigureSpec(SizingFigure figure) {

@@ -136,6 +136,17 @@ const UnitSpec& unitSpec(Dimension dimension) {
     return kUnitSpecs[index];
 }
 
+std::optional<Dimension> dimensionOfSiUnit(std::string_view si_unit) {
+    if (si_unit == "m^3")
+        return Dimension::Volume;
+    if (si_unit.empty())
+        return std::nullopt;
+    for (const UnitSpec& row : kUnitSpecs)
+        if (row.si_unit == si_unit)
+            return row.dimension;
+    return std::nullopt;
+}
+
 ShownUnit shownUnit(Dimension dimension, UnitSystem system) {
     const UnitSpec& row = unitSpec(dimension);
     if (system == UnitSystem::SI)

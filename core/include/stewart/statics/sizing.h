@@ -100,12 +100,12 @@ inline constexpr auto kSizingFigureList = enumValueArray<SizingFigure, std::size
 //! sizing section, docs/sizing.md).
 struct SizingFigureSpec {
     SizingFigure figure;
-    std::string_view name;        //!< as kSizingFigureNames (the `--json` key: "net_force_peak")
-    std::string_view group;       //!< the group it is shown in: "Requirements", "Peak actuator force", ...
-    std::string_view label;       //!< capitalised, for a form: "Peak net force F"
-    std::string_view phrase;      //!< lower case, for a table row: "net force (peak) ½ m Δx_pp (2πf)²"; the
-                                  //!< box and ball figures of one requirement share it (the columns say which)
-    Dimension dimension;          //!< of its SI value
+    std::string_view name;   //!< as kSizingFigureNames (the `--json` key: "net_force_peak")
+    std::string_view group;  //!< the group it is shown in: "Requirements", "Peak actuator force", ...
+    std::string_view label;  //!< capitalised, for a form: "Peak net force F"
+    std::string_view phrase; //!< lower case, for a table row: "net force (peak) ½ m Δx_pp (2πf)²"; the
+                             //!< box and ball figures of one requirement share it (the columns say which)
+    Dimension dimension;     //!< of its SI value
     std::string_view description; //!< how it is computed (a tooltip)
 };
 

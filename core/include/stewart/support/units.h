@@ -1,7 +1,8 @@
 #pragma once
 //! The one display-unit choice for every human-readable text, and the one unit table: the GUI's View > Units
 //! preference and `stewart-cli --units`. Engineering (the default): mm, µm, deg, N, mm/s, cm³, ms; SI: the
-//! SI unit of each dimension at scale 1 (m, rad, N, m/s, m³, s). Files and `--json` are SI whatever the choice.
+//! SI unit of each dimension at scale 1 (m, rad, N, m/s, m³, s). Files and `--json` are SI whatever the
+//! choice.
 //!
 //! Every figure a face prints has a Dimension; `kUnitSpecs` gives, per dimension, its SI unit, its
 //! engineering unit and scale, and the digits it is printed with. The CLI and the report format through
@@ -96,6 +97,11 @@ extern const std::array<UnitSpec, std::size(kDimensionNames)> kUnitSpecs;
 
 //! The row of `dimension`.
 const UnitSpec& unitSpec(Dimension dimension);
+
+//! The dimension a figure stored in `si_unit` is shown as: the first row of kUnitSpecs with that SI unit
+//! ("m": Length, "rad": Angle, "m/s": Velocity, "m³" or "m^3": Volume, "N": Force), or nullopt for a unit
+//! the table does not have ("kg·m²", "rad^3") or none ("").
+std::optional<Dimension> dimensionOfSiUnit(std::string_view si_unit);
 
 //! A unit as shown: value shown = SI value × scale.
 struct ShownUnit {
