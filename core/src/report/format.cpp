@@ -22,6 +22,15 @@ Cell numberCell(std::optional<double> si_value, double scale, std::string unit, 
     return cell;
 }
 
+Cell numberCell(std::optional<double> si_value, Dimension dimension, int digits) {
+    const ShownUnit unit = shownUnit(dimension, UnitSystem::Engineering);
+    return numberCell(si_value, unit.scale, std::string(unit.symbol), digits);
+}
+
+std::string quantity(std::optional<double> si_value, Dimension dimension, int digits) {
+    return formatQuantity(si_value, dimension, UnitSystem::Engineering, digits);
+}
+
 Cell textCell(std::string text) {
     return Cell{.text = std::move(text)};
 }

@@ -51,12 +51,13 @@ Block stepBlock(const Design& design, const ReportOptions& o, double duration) {
     }
     LinePlot plot{.x_label = "time [ms]", .y_label = "z − h [µm]", .series = {ref, z}};
     std::string caption =
-        "Step of " + formatNumber(o.step_amplitude * 1e6) + " µm on z from home, simulated for " +
-        formatNumber(duration * 1e3, 3) + " ms (" + std::string(enumName(r.status)) + "): rise time " +
+        "Step of " + quantity(o.step_amplitude, Dimension::SmallLength) + " on z from home, simulated for " +
+        quantity(duration, Dimension::Duration, 3) + " (" + std::string(enumName(r.status)) +
+        "): rise time " +
         formatNumber(r.summary.rise_time ? std::optional(*r.summary.rise_time * 1e3) : std::nullopt) +
         " ms, overshoot " +
         formatNumber(r.summary.overshoot ? std::optional(*r.summary.overshoot * 100) : std::nullopt, 3) +
-        " %, peak actuator force " + formatNumber(r.summary.peak_actuator_force, 4) + " N.";
+        " %, peak actuator force " + quantity(r.summary.peak_actuator_force, Dimension::Force, 4) + ".";
     return linePlotFigure(plot, 440, 260, caption);
 }
 
@@ -76,8 +77,9 @@ Section dynamicsSection(const ReportInput& input) {
     for (int k = 0; k < 6; ++k) {
         int largest = 0;
         modes.shapes.col(k).cwiseAbs().maxCoeff(&largest);
-        m.rows.push_back({textCell(std::to_string(k + 1)), numberCell(modes.frequencies[k], 1.0, "Hz"),
-                          numberCell(modes.damping_ratios[k], 1.0, "", 4),
+        m.rows.push_back({textCell(std::to_string(k + 1)),
+                          numberCell(modes.frequencies[k], Dimension::Frequency),
+                          numberCell(modes.damping_ratios[k], Dimension::Dimensionless, 4),
                           textCell(std::string(kPoseCoordinates[static_cast<size_t>(largest)].name))});
     }
     section.blocks.push_back(std::move(m));
@@ -88,8 +90,9 @@ Section dynamicsSection(const ReportInput& input) {
     Table poles{.header = {"pole", "frequency", "damping ratio"},
                 .caption = "Closed-loop poles (one per complex pair), lowest 8 by frequency"};
     for (size_t k = 0; k < std::min<size_t>(8, loop.poles.size()); ++k)
-        poles.rows.push_back({textCell(std::to_string(k + 1)), numberCell(loop.poles[k].frequency, 1.0, "Hz"),
-                              numberCell(loop.poles[k].damping_ratio, 1.0, "", 4)});
+        poles.rows.push_back({textCell(std::to_string(k + 1)),
+                              numberCell(loop.poles[k].frequency, Dimension::Frequency),
+                              numberCell(loop.poles[k].damping_ratio, Dimension::Dimensionless, 4)});
     section.blocks.push_back(std::move(poles));
     section.blocks.push_back(stepBlock(design, input.options, stepDuration(input.options, loop.poles)));
 
@@ -126,8 +129,8 @@ Section dynamicsSection(const ReportInput& input) {
         const bool pass = !b || *b >= design.requirements.bandwidth; // none in range: above kResponseTo
         bw.rows.push_back(
             {textCell(std::string(kPoseCoordinates[static_cast<size_t>(a)].name)),
-             b ? numberCell(*b, 1.0, "Hz", 5) : textCell("> " + formatNumber(kResponseTo) + " Hz"),
-             numberCell(design.requirements.bandwidth, 1.0, "Hz"), verdictCell(pass)});
+             b ? numberCell(*b, Dimension::Frequency, 5) : textCell("> " + formatNumber(kResponseTo) + " Hz"),
+             numberCell(design.requirements.bandwidth, Dimension::Frequency), verdictCell(pass)});
     }
     section.blocks.push_back(std::move(bw));
     return section;

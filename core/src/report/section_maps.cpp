@@ -13,12 +13,13 @@
 namespace stewart::report {
 namespace {
 
+constexpr auto kMetric = workspace::MapMetric::InverseConditionNumberFrobenius;
+
 struct MapChoice {
-    int x;             //!< pose coordinate of the columns, 0..5 (x y z rx ry rz)
-    int y;             //!< of the rows
-    double half_range; //!< [m or rad]
-    double scale;      //!< display scale
-    const char* unit;
+    int x;               //!< pose coordinate of the columns, 0..5 (x y z rx ry rz)
+    int y;               //!< of the rows
+    double half_range;   //!< [m or rad]
+    Dimension dimension; //!< of both axes
 };
 
 Block mapBlock(const Design& design, const MapChoice& c, const ReportOptions& o) {
@@ -30,21 +31,24 @@ Block mapBlock(const Design& design, const MapChoice& c, const ReportOptions& o)
     auto y = workspace::makeMapAxis(yn, cy - c.half_range, cy + c.half_range, o.map_resolution);
     if (!x.ok() || !y.ok())
         return Paragraph{"The " + xn + "–" + yn + " map cannot be computed: its axes are invalid."};
-    workspace::MapSpec spec{design, *x.value, *y.value, workspace::MapMetric::InverseConditionNumberFrobenius,
-                            home};
+    workspace::MapSpec spec{design, *x.value, *y.value, kMetric, home};
     if (!workspace::validateMapSpec(spec).empty())
         return Paragraph{"The " + xn + "–" + yn + " map cannot be computed: its spec is invalid."};
     workspace::MapResult result(spec);
     workspace::computeMap(result, {.coarsest_stride = 1, .threads = o.threads});
+    const ShownUnit unit = shownUnit(c.dimension, UnitSystem::Engineering);
+    const workspace::MapMetricSpec& metric = workspace::metricSpec(kMetric);
+    const std::string metric_unit(unitSpec(metric.dimension).si_unit);
+    const std::string symbol(metric.symbol);
     HeatMap map{.columns = result.columns(),
                 .rows = result.rows(),
-                .x_minimum = (cx - c.half_range) * c.scale,
-                .x_maximum = (cx + c.half_range) * c.scale,
-                .y_minimum = (cy - c.half_range) * c.scale,
-                .y_maximum = (cy + c.half_range) * c.scale,
-                .x_label = xn + " [" + c.unit + "]",
-                .y_label = yn + " [" + c.unit + "]",
-                .value_label = "1/κ_F [1]"};
+                .x_minimum = (cx - c.half_range) * unit.scale,
+                .x_maximum = (cx + c.half_range) * unit.scale,
+                .y_minimum = (cy - c.half_range) * unit.scale,
+                .y_maximum = (cy + c.half_range) * unit.scale,
+                .x_label = xn + " [" + std::string(unit.symbol) + "]",
+                .y_label = yn + " [" + std::string(unit.symbol) + "]",
+                .value_label = symbol + " [" + (metric_unit.empty() ? "1" : metric_unit) + "]"};
     map.values.resize(result.values().size());
     int reachable = 0;
     for (int r = 0; r < result.rows(); ++r)
@@ -57,7 +61,7 @@ Block mapBlock(const Design& design, const MapChoice& c, const ReportOptions& o)
             reachable += ok;
         }
     return heatMapFigure(map, 440, 330,
-                         "1/κ_F of J' over " + xn + "–" + yn + " (the other coordinates at home), " +
+                         symbol + " of J' over " + xn + "–" + yn + " (the other coordinates at home), " +
                              std::to_string(map.columns) + " × " + std::to_string(map.rows) + " cells, " +
                              std::to_string(reachable) + " reachable; grey: unreachable.");
 }
@@ -71,8 +75,8 @@ Section mapsSection(const ReportInput& input) {
     for (int i = 0; i < 6; ++i)
         radius = std::max(radius, design.platform_joints.col(i).head<2>().norm());
     const double position_range = std::max(1e-3, 0.55 * radius);
-    section.blocks.push_back(mapBlock(design, {0, 1, position_range, 1e3, "mm"}, input.options));
-    section.blocks.push_back(mapBlock(design, {3, 4, 0.2, 180 / std::numbers::pi, "deg"}, input.options));
+    section.blocks.push_back(mapBlock(design, {0, 1, position_range, Dimension::Length}, input.options));
+    section.blocks.push_back(mapBlock(design, {3, 4, 0.2, Dimension::Angle}, input.options));
     return section;
 }
 

@@ -15,11 +15,13 @@ Section meritSection(const ReportInput& input) {
     evaluatePose(design, design.homePose(), e, ConditionMetric::Both);
     Table merit{.header = {"figure of merit", "value"},
                 .caption = "At the home pose (0, 0, h, 0, 0, 0), weighting length w = " +
-                           formatNumber(design.weighting_length * 1e3) + " mm"};
-    merit.rows.push_back({textCell("|det J'|"), numberCell(std::abs(e.det_weighted_jacobian), 1.0, "")});
-    merit.rows.push_back({textCell("condition number κ_2 of J'"), numberCell(e.conditionNumber2(), 1.0, "")});
+                           quantity(design.weighting_length, Dimension::Length)};
+    merit.rows.push_back(
+        {textCell("|det J'|"), numberCell(std::abs(e.det_weighted_jacobian), Dimension::Dimensionless)});
+    merit.rows.push_back(
+        {textCell("condition number κ_2 of J'"), numberCell(e.conditionNumber2(), Dimension::Dimensionless)});
     merit.rows.push_back({textCell("condition number κ_F of J' (Frobenius)"),
-                          numberCell(e.conditionNumberFrobenius(), 1.0, "")});
+                          numberCell(e.conditionNumberFrobenius(), Dimension::Dimensionless)});
     std::string sv;
     for (int k = 0; k < 6; ++k)
         sv += (k ? "  " : "") + formatNumber(e.singular ? std::nullopt : std::optional(e.singular_values[k]));
@@ -34,13 +36,14 @@ Section meritSection(const ReportInput& input) {
 
     Table legs{.header = {"leg", "length", "base joint angle", "platform joint angle"},
                .caption = "Leg lengths and joint angles at home (limits " +
-                          formatNumber(design.limits.leg_length_min * 1e3) + " mm to " +
-                          formatNumber(design.limits.leg_length_max * 1e3) + " mm, joint angle ≤ " +
-                          formatNumber(design.limits.joint_angle_max * 180 / std::numbers::pi, 4) + " deg)"};
+                          quantity(design.limits.leg_length_min, Dimension::Length) + " to " +
+                          quantity(design.limits.leg_length_max, Dimension::Length) + ", joint angle ≤ " +
+                          quantity(design.limits.joint_angle_max, Dimension::Angle, 4) + ")"};
     for (int i = 0; i < 6; ++i)
-        legs.rows.push_back({textCell(std::to_string(i + 1)), numberCell(e.legs.lengths[i], 1e3, "mm"),
-                             numberCell(e.legs.base_joint_angles[i], 180 / std::numbers::pi, "deg", 5),
-                             numberCell(e.legs.platform_joint_angles[i], 180 / std::numbers::pi, "deg", 5)});
+        legs.rows.push_back({textCell(std::to_string(i + 1)),
+                             numberCell(e.legs.lengths[i], Dimension::Length),
+                             numberCell(e.legs.base_joint_angles[i], Dimension::Angle, 5),
+                             numberCell(e.legs.platform_joint_angles[i], Dimension::Angle, 5)});
     section.blocks.push_back(std::move(legs));
     return section;
 }

@@ -54,12 +54,12 @@ Figure planFigure(const Design& design) {
         f.shapes.push_back(Line{{px(0), py(0)}, {px(g.platform_radius), py(0)}, {kPlatformColour, 0.8}});
         f.shapes.push_back(
             Text{{px(0.7 * g.base_radius * std::cos(vb)) - 6, py(0.7 * g.base_radius * std::sin(vb))},
-                 "r_b = " + formatNumber(g.base_radius * 1e3, 5) + " mm",
+                 "r_b = " + quantity(g.base_radius, Dimension::Length, 5),
                  8.5,
                  TextAnchor::End,
                  kBaseColour});
         f.shapes.push_back(Text{{px(0.4 * g.platform_radius), py(0) + 11},
-                                "r_a = " + formatNumber(g.platform_radius * 1e3, 5) + " mm",
+                                "r_a = " + quantity(g.platform_radius, Dimension::Length, 5),
                                 8.5,
                                 TextAnchor::Middle,
                                 kPlatformColour});
@@ -115,21 +115,24 @@ Section planSection(const ReportInput& input) {
     Table dims{.header = {"dimension", "value"}, .caption = "Dimensions"};
     if (design.kind == GeometryKind::Symmetric) {
         const auto& g = design.symmetric;
-        dims.rows.push_back({textCell("base radius r_b"), numberCell(g.base_radius, 1e3, "mm")});
-        dims.rows.push_back({textCell("platform radius r_a"), numberCell(g.platform_radius, 1e3, "mm")});
-        dims.rows.push_back({textCell("base half-angle α_b"), numberCell(g.base_half_angle, kDegree, "deg")});
+        dims.rows.push_back({textCell("base radius r_b"), numberCell(g.base_radius, Dimension::Length)});
         dims.rows.push_back(
-            {textCell("platform half-angle α_a"), numberCell(g.platform_half_angle, kDegree, "deg")});
+            {textCell("platform radius r_a"), numberCell(g.platform_radius, Dimension::Length)});
+        dims.rows.push_back(
+            {textCell("base half-angle α_b"), numberCell(g.base_half_angle, Dimension::Angle)});
+        dims.rows.push_back(
+            {textCell("platform half-angle α_a"), numberCell(g.platform_half_angle, Dimension::Angle)});
         dims.rows.push_back({textCell("base pair spacing 2 r_b sin α_b"),
-                             numberCell(2 * g.base_radius * std::sin(g.base_half_angle), 1e3, "mm")});
-        dims.rows.push_back({textCell("platform pair spacing 2 r_a sin α_a"),
-                             numberCell(2 * g.platform_radius * std::sin(g.platform_half_angle), 1e3, "mm")});
+                             numberCell(2 * g.base_radius * std::sin(g.base_half_angle), Dimension::Length)});
+        dims.rows.push_back(
+            {textCell("platform pair spacing 2 r_a sin α_a"),
+             numberCell(2 * g.platform_radius * std::sin(g.platform_half_angle), Dimension::Length)});
     } else {
         section.blocks.push_back(
             Paragraph{"A general design: the joints are given one by one (Design section), so "
                       "there are no radii or half-angles to dimension."});
     }
-    dims.rows.push_back({textCell("home height h"), numberCell(design.home_height, 1e3, "mm")});
+    dims.rows.push_back({textCell("home height h"), numberCell(design.home_height, Dimension::Length)});
     section.blocks.push_back(std::move(dims));
     section.blocks.push_back(Heading{"3D view"});
     if (!input.options.view_image.png.empty())

@@ -2,6 +2,7 @@
 #include "stewart/kinematics/jacobian.h"
 #include "stewart/report/closed_loop.h"
 #include "stewart/report/format.h"
+#include "stewart/report/requirement_checks.h"
 #include "stewart/report/sections.h"
 #include "stewart/statics/sizing.h"
 #include "stewart/workspace/margin.h"
@@ -12,6 +13,11 @@
 
 namespace stewart::report {
 namespace {
+
+//! The label of `check` as its row's first cell.
+Cell checkCell(RequirementCheck check) {
+    return textCell(std::string(requirementCheckSpec(check).label));
+}
 
 //! The smallest normalised limit margin over the 64 corners of the travel box about home [unitless].
 double travelBoxMargin(const Design& design) {
@@ -39,28 +45,28 @@ Section requirementsSection(const ReportInput& input) {
     PoseEvaluation e;
     evaluatePose(design, design.homePose(), e, ConditionMetric::Both);
     const double home_margin = workspace::limitMargin(design, e.legs);
-    t.rows.push_back({textCell("home pose inside every limit (normalised margin)"),
-                      numberCell(home_margin, 1.0, ""), textCell("≥ 0"), numberCell(home_margin, 1.0, "", 4),
-                      verdictCell(home_margin >= 0)});
+    t.rows.push_back({checkCell(RequirementCheck::HomeInsideLimits),
+                      numberCell(home_margin, Dimension::Dimensionless), textCell("≥ 0"),
+                      numberCell(home_margin, Dimension::Dimensionless, 4), verdictCell(home_margin >= 0)});
     const double inverse_kappa = e.inverse_condition_number_frobenius;
-    t.rows.push_back({textCell("home pose not singular (1/κ_F of J')"), numberCell(inverse_kappa, 1.0, ""),
-                      textCell("> 1e-10"),
-                      numberCell(inverse_kappa - kSingularReciprocalCondition, 1.0, "", 4),
+    t.rows.push_back({checkCell(RequirementCheck::HomeNotSingular),
+                      numberCell(inverse_kappa, Dimension::Dimensionless), textCell("> 1e-10"),
+                      numberCell(inverse_kappa - kSingularReciprocalCondition, Dimension::Dimensionless, 4),
                       verdictCell(!e.singular)});
     const double box_margin = travelBoxMargin(design);
-    t.rows.push_back({textCell("travel box ±Δx_pp/2, ±Δφ_pp/2 reachable (normalised margin)"),
-                      numberCell(box_margin, 1.0, ""), textCell("≥ 0"), numberCell(box_margin, 1.0, "", 4),
-                      verdictCell(box_margin >= 0)});
+    t.rows.push_back({checkCell(RequirementCheck::TravelBoxReachable),
+                      numberCell(box_margin, Dimension::Dimensionless), textCell("≥ 0"),
+                      numberCell(box_margin, Dimension::Dimensionless, 4), verdictCell(box_margin >= 0)});
     const SizingReport sizing = sizeActuators(design, design.homePose());
     const double force_max = design.struts.force_max;
     if (sizing.actuator_force_peak) {
         const double need = sizing.actuator_force_peak->combined_box;
-        t.rows.push_back({textCell("peak actuator force, force and torque at once (box) ≤ struts.force_max"),
-                          numberCell(need, 1.0, "N"), numberCell(force_max, 1.0, "N"),
-                          numberCell(force_max - need, 1.0, "N"), verdictCell(need <= force_max)});
+        t.rows.push_back({checkCell(RequirementCheck::ActuatorForceWithinMax),
+                          numberCell(need, Dimension::Force), numberCell(force_max, Dimension::Force),
+                          numberCell(force_max - need, Dimension::Force), verdictCell(need <= force_max)});
     } else {
         t.rows.push_back({textCell("peak actuator force ≤ struts.force_max"),
-                          textCell("n/a (singular home pose)"), numberCell(force_max, 1.0, "N"),
+                          textCell("n/a (singular home pose)"), numberCell(force_max, Dimension::Force),
                           textCell("n/a"), verdictCell(false)});
     }
     const ClosedLoopAtHome loop = closedLoopAtHome(design, input.options.response_points);
@@ -69,22 +75,23 @@ Section requirementsSection(const ReportInput& input) {
         double damping = std::numeric_limits<double>::infinity();
         for (const auto& p : loop.poles)
             damping = std::min(damping, p.damping_ratio);
-        t.rows.push_back({textCell("closed loop stable (smallest pole damping ratio)"),
-                          numberCell(damping, 1.0, "", 4), textCell("> 0"), numberCell(damping, 1.0, "", 4),
-                          verdictCell(damping > 0)});
+        t.rows.push_back({checkCell(RequirementCheck::ClosedLoopStable),
+                          numberCell(damping, Dimension::Dimensionless, 4), textCell("> 0"),
+                          numberCell(damping, Dimension::Dimensionless, 4), verdictCell(damping > 0)});
     }
     if (loop.response) {
         const auto smallest = smallestBandwidth(*loop.response);
         const bool pass = loop.response->meets_bandwidth_requirement;
-        t.rows.push_back({textCell("−3 dB bandwidth, smallest axis ≥ requirements.bandwidth"),
-                          smallest ? numberCell(*smallest, 1.0, "Hz", 5)
+        t.rows.push_back({checkCell(RequirementCheck::BandwidthMet),
+                          smallest ? numberCell(*smallest, Dimension::Frequency, 5)
                                    : textCell("> " + formatNumber(kResponseTo) + " Hz"),
-                          numberCell(f, 1.0, "Hz"),
-                          smallest ? numberCell(*smallest - f, 1.0, "Hz", 5) : textCell("n/a"),
+                          numberCell(f, Dimension::Frequency),
+                          smallest ? numberCell(*smallest - f, Dimension::Frequency, 5) : textCell("n/a"),
                           verdictCell(pass)});
     } else {
         t.rows.push_back({textCell("−3 dB bandwidth ≥ requirements.bandwidth"), textCell("n/a"),
-                          numberCell(f, 1.0, "Hz"), textCell("n/a"), verdictCell(false, "not shown")});
+                          numberCell(f, Dimension::Frequency), textCell("n/a"),
+                          verdictCell(false, "not shown")});
         section.blocks.push_back(std::move(t));
         section.blocks.push_back(Paragraph{"The bandwidth cannot be checked: " + loop.why + "."});
         return section;

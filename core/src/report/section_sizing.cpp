@@ -4,6 +4,8 @@
 #include "stewart/statics/sizing.h"
 
 #include <numbers>
+#include <utility>
+#include <vector>
 
 namespace stewart::report {
 
@@ -12,13 +14,15 @@ Section sizingSection(const ReportInput& input) {
     Section section;
     const auto& q = design.requirements;
     const auto& p = design.payload;
+    // The study's Table 1 in its own units (cm, mrad), so the two read side by side.
     Table table1{.header = {"quantity", "value"}, .caption = "Design parameters (study's Table 1)"};
-    table1.rows.push_back({textCell("payload mass m"), numberCell(p.mass, 1.0, "kg")});
+    table1.rows.push_back({textCell("payload mass m"), numberCell(p.mass, Dimension::Mass)});
     table1.rows.push_back({textCell("moment of inertia I (largest principal)"),
-                           numberCell(p.inertia.maxCoeff(), 1.0, "kg m²")});
-    table1.rows.push_back({textCell("linear travel Δx_pp"), numberCell(q.linear_travel_pp, 1e6, "µm")});
+                           numberCell(p.inertia.maxCoeff(), Dimension::Inertia)});
+    table1.rows.push_back(
+        {textCell("linear travel Δx_pp"), numberCell(q.linear_travel_pp, Dimension::SmallLength)});
     table1.rows.push_back({textCell("angular travel Δφ_pp"), numberCell(q.angular_travel_pp, 1e3, "mrad")});
-    table1.rows.push_back({textCell("bandwidth f"), numberCell(q.bandwidth, 1.0, "Hz")});
+    table1.rows.push_back({textCell("bandwidth f"), numberCell(q.bandwidth, Dimension::Frequency)});
     if (design.kind == GeometryKind::Symmetric) {
         table1.rows.push_back({textCell("radius of top platform r_a"),
                                numberCell(design.symmetric.platform_radius, 1e2, "cm")});
@@ -29,43 +33,35 @@ Section sizingSection(const ReportInput& input) {
     section.blocks.push_back(std::move(table1));
 
     const SizingReport r = sizeActuators(design, design.homePose());
+    const auto figureRow = [&r](SizingFigure figure) {
+        const SizingFigureSpec& spec = sizingFigureSpec(figure);
+        return std::vector<Cell>{textCell(std::string(spec.phrase)),
+                                 numberCell(sizingFigureValue(figure, r), spec.dimension)};
+    };
     Table need{.header = {"requirement", "value"}, .caption = "Net wrench the payload requires"};
-    need.rows.push_back(
-        {textCell("net force (peak) ½ m Δx_pp (2πf)²"), numberCell(r.requirement.net_force_peak, 1.0, "N")});
-    need.rows.push_back({textCell("net torque (peak) ½ I Δφ_pp (2πf)²"),
-                         numberCell(r.requirement.net_torque_peak, 1.0, "N m")});
-    need.rows.push_back({textCell("torque / force (first guess for w)"),
-                         numberCell(r.requirement.torque_to_force_ratio, 1e3, "mm")});
+    for (SizingFigure f :
+         {SizingFigure::NetForcePeak, SizingFigure::NetTorquePeak, SizingFigure::TorqueToForceRatio})
+        need.rows.push_back(figureRow(f));
     section.blocks.push_back(std::move(need));
 
-    const auto& a = r.actuator_force_peak;
     Table force{.header = {"peak actuator force", "box model", "ball model"},
                 .caption = "Peak force of one actuator at home, u = J⁻ᵀ [F; N]"};
-    auto row = [&](const char* label, auto box, auto ball) {
-        force.rows.push_back({textCell(label),
-                              numberCell(a ? std::optional(box(*a)) : std::nullopt, 1.0, "N"),
-                              numberCell(a ? std::optional(ball(*a)) : std::nullopt, 1.0, "N")});
-    };
-    row(
-        "force requirement", [](const ActuatorForcePeak& x) { return x.force_box; },
-        [](const ActuatorForcePeak& x) { return x.force_ball; });
-    row(
-        "torque requirement", [](const ActuatorForcePeak& x) { return x.torque_box; },
-        [](const ActuatorForcePeak& x) { return x.torque_ball; });
-    row(
-        "both at once", [](const ActuatorForcePeak& x) { return x.combined_box; },
-        [](const ActuatorForcePeak& x) { return x.combined_ball; });
+    for (const auto& [box, ball] : {std::pair{SizingFigure::ForceBox, SizingFigure::ForceBall},
+                                    std::pair{SizingFigure::TorqueBox, SizingFigure::TorqueBall},
+                                    std::pair{SizingFigure::CombinedBox, SizingFigure::CombinedBall}}) {
+        std::vector<Cell> row = figureRow(box);
+        row.push_back(numberCell(sizingFigureValue(ball, r), sizingFigureSpec(ball).dimension));
+        force.rows.push_back(std::move(row));
+    }
     section.blocks.push_back(std::move(force));
-    if (!a)
+    if (!r.actuator_force_peak)
         section.blocks.push_back(
             Paragraph{"The home pose is singular: no finite leg forces produce every wrench, "
                       "so the actuator forces do not exist."});
     Table motion{.header = {"quantity", "value"}, .caption = "Stroke and speed"};
-    motion.rows.push_back({textCell("platform radius for the torque requirement (box)"),
-                           numberCell(r.platform_radius_for_torque, 1e3, "mm")});
-    motion.rows.push_back({textCell("leg stroke over the travel box"), numberCell(r.leg_stroke, 1e6, "µm")});
-    motion.rows.push_back(
-        {textCell("peak leg speed at the bandwidth"), numberCell(r.leg_speed_peak, 1e3, "mm/s")});
+    for (SizingFigure f :
+         {SizingFigure::PlatformRadiusForTorque, SizingFigure::LegStroke, SizingFigure::LegSpeedPeak})
+        motion.rows.push_back(figureRow(f));
     section.blocks.push_back(std::move(motion));
     section.blocks.push_back(Paragraph{"Box model: every wrench component at its peak at once (the study's); "
                                        "ball model: a force or torque of "

@@ -36,8 +36,12 @@ Section workspaceSection(const ReportInput& input) {
                                       .threads = o.threads};
         const auto result = workspace::reachableWorkspace(design, w);
         const bool position = kind == workspace::WorkspaceKind::Position;
-        const double scale = position ? 1e6 : 1.0;
-        const std::string unit = position ? "cm³" : "rad³";
+        // Volumes of positions in the unit table's cm³; of orientations in rad³ (no row: not a figure of
+        // any other face).
+        const auto volumeCell = [position](double volume, int digits) {
+            return position ? numberCell(volume, Dimension::Volume, digits)
+                            : numberCell(volume, 1.0, "rad³", digits);
+        };
         if (!result.ok()) {
             volumes.rows.push_back({textCell(std::string(workspace::workspaceKindName(kind))),
                                     textCell("n/a"), textCell("n/a"), textCell("n/a"), textCell("no")});
@@ -46,8 +50,8 @@ Section workspaceSection(const ReportInput& input) {
         }
         const auto& v = *result.value;
         volumes.rows.push_back(
-            {textCell(std::string(workspace::workspaceKindName(kind))), numberCell(v.volume, scale, unit),
-             numberCell(v.volume_error, scale, unit, 3),
+            {textCell(std::string(workspace::workspaceKindName(kind))), volumeCell(v.volume, 6),
+             volumeCell(v.volume_error, 3),
              textCell(std::to_string(v.samples) + " (" + std::to_string(v.reachable_samples) + ")"),
              textCell(v.converged ? "yes" : "no")});
     }
@@ -66,21 +70,22 @@ Section workspaceSection(const ReportInput& input) {
     const auto dex = workspace::dexterity(design, d);
     Table index{.header = {"index", "value", "standard error"},
                 .caption = "κ = κ_F of J'. V* = home ± half the travel of Table 1 (±" +
-                           formatNumber(q.linear_travel_pp / 2 * 1e6) + " µm, ±" +
+                           quantity(q.linear_travel_pp / 2, Dimension::SmallLength) + ", ±" +
                            formatNumber(q.angular_travel_pp / 2 * 1e3) +
                            " mrad); the GCI is the mean 1/κ over the whole 6D reachable workspace"};
     if (dex.ok()) {
         const auto& r = *dex.value;
         index.rows.push_back({textCell("dexterity index 1/mean κ over V*"),
-                              numberCell(r.dexterity_index, 1.0, ""),
-                              numberCell(r.dexterity_index_error, 1.0, "", 3)});
+                              numberCell(r.dexterity_index, Dimension::Dimensionless),
+                              numberCell(r.dexterity_index_error, Dimension::Dimensionless, 3)});
         index.rows.push_back(
-            {textCell("global conditioning index mean 1/κ"), numberCell(r.global_conditioning_index, 1.0, ""),
+            {textCell("global conditioning index mean 1/κ"),
+             numberCell(r.global_conditioning_index, Dimension::Dimensionless),
              numberCell(r.global_conditioning_index ? std::optional(r.global_conditioning_index_error)
                                                     : std::nullopt,
-                        1.0, "", 3)});
-        index.rows.push_back(
-            {textCell("reachable fraction of V*"), numberCell(r.reachable_fraction, 1.0, ""), textCell("")});
+                        Dimension::Dimensionless, 3)});
+        index.rows.push_back({textCell("reachable fraction of V*"),
+                              numberCell(r.reachable_fraction, Dimension::Dimensionless), textCell("")});
         index.rows.push_back({textCell("samples of V* / of the workspace box"),
                               textCell(std::to_string(r.samples) + " / " + std::to_string(r.gci_samples)),
                               textCell("")});
