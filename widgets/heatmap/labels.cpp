@@ -3,7 +3,6 @@
 #include "stewart/widgets/design_document.h"
 
 #include <QCoreApplication>
-#include <QStringList>
 
 #include <algorithm>
 #include <cmath>
@@ -79,10 +78,10 @@ std::optional<MapAxis> defaultHeatmapAxis(std::string_view name, const DesignDoc
     return axis;
 }
 
-DisplayUnit heatmapAxisUnit(const MapAxis& axis) {
+DisplayUnit heatmapAxisUnit(const MapAxis& axis, UnitSystem system) {
     if (axis.kind == MapAxis::Kind::DesignParameter && axis.parameter != nullptr)
-        return displayUnit(*axis.parameter);
-    return axis.pose_index < 3 ? millimetres(3) : degrees(3);
+        return displayUnit(*axis.parameter, system);
+    return axis.pose_index < 3 ? millimetres(system, 3) : degrees(system, 3);
 }
 
 QString heatmapAxisLabel(const MapAxis& axis) {
@@ -91,95 +90,42 @@ QString heatmapAxisLabel(const MapAxis& axis) {
     return toQString(axis.name());
 }
 
-QString heatmapAxisTitle(const MapAxis& axis) {
-    const DisplayUnit unit = heatmapAxisUnit(axis);
+QString heatmapAxisTitle(const MapAxis& axis, UnitSystem system) {
+    const DisplayUnit unit = heatmapAxisUnit(axis, system);
     QString label = heatmapAxisLabel(axis);
     if (axis.kind == MapAxis::Kind::PoseCoordinate && axis.pose_index == 2)
         label += tr(" (absolute)");
     return unit.symbol.isEmpty() ? label : QStringLiteral("%1 [%2]").arg(label, unit.symbol);
 }
 
+// The specs' texts are literals of the core (null-terminated), translated in the HeatmapPanel context.
 QString metricSymbol(MapMetric metric) {
-    switch (metric) {
-    case MapMetric::InverseConditionNumber2:
-        return QStringLiteral("1/κ₂");
-    case MapMetric::InverseConditionNumberFrobenius:
-        return QStringLiteral("1/κ_F");
-    case MapMetric::DetWeightedJacobian:
-        return QStringLiteral("|det J′|");
-    case MapMetric::ActuatorForceBox:
-        return tr("F_max (box)");
-    case MapMetric::ActuatorForceBall:
-        return tr("F_max (ball)");
-    case MapMetric::StrokeUsed:
-        return tr("stroke used");
-    case MapMetric::LegClearance:
-        return tr("leg clearance");
-    }
-    return {};
+    return tr(workspace::metricSpec(metric).symbol.data());
 }
 
 QString metricTitle(MapMetric metric) {
-    switch (metric) {
-    case MapMetric::InverseConditionNumber2:
-        return tr("Inverse condition number 1/κ₂ of J′ (2-norm)");
-    case MapMetric::InverseConditionNumberFrobenius:
-        return tr("Inverse condition number 1/κ_F of J′ (Frobenius)");
-    case MapMetric::DetWeightedJacobian:
-        return tr("Determinant |det J′| of the weighted Jacobian");
-    case MapMetric::ActuatorForceBox:
-        return tr("Peak actuator force, box of wrenches");
-    case MapMetric::ActuatorForceBall:
-        return tr("Peak actuator force, ball of wrenches");
-    case MapMetric::StrokeUsed:
-        return tr("Stroke used by the longest leg");
-    case MapMetric::LegClearance:
-        return tr("Smallest leg–leg clearance");
-    }
-    return {};
+    return tr(workspace::metricSpec(metric).label.data());
 }
 
 QString metricDescription(MapMetric metric) {
-    const QString key = toQString(workspace::metricName(metric));
-    switch (metric) {
-    case MapMetric::InverseConditionNumber2:
-        return tr("%1: σ_min/σ_max of the weighted Jacobian J′, from 0 (singular) to 1 (isotropic).")
-            .arg(key);
-    case MapMetric::InverseConditionNumberFrobenius:
-        return tr("%1: 1/(‖J′‖_F ‖J′⁻¹‖_F), the study's definition, from 0 (singular) to 1/6 (isotropic).")
-            .arg(key);
-    case MapMetric::DetWeightedJacobian:
-        return tr("%1: |det J′| = |det J| / w³, zero at a singularity.").arg(key);
-    case MapMetric::ActuatorForceBox:
-        return tr("%1: peak leg force when every force and torque component of the requirement peaks at "
-                  "once (sum of absolute values of a pseudoinverse row).")
-            .arg(key);
-    case MapMetric::ActuatorForceBall:
-        return tr("%1: peak leg force for a force and a torque of the required magnitudes in any direction "
-                  "(Euclidean norm of a pseudoinverse row).")
-            .arg(key);
-    case MapMetric::StrokeUsed:
-        return tr("%1: the largest stroke fraction (ℓ − ℓ_min)/(ℓ_max − ℓ_min) of the six legs.").arg(key);
-    case MapMetric::LegClearance:
-        return tr("%1: the smallest distance between two leg segments (joint centre to joint centre).")
-            .arg(key);
-    }
-    return key;
+    const workspace::MapMetricSpec& spec = workspace::metricSpec(metric);
+    return QStringLiteral("%1: %2").arg(toQString(spec.name), tr(spec.description.data()));
 }
 
-DisplayUnit metricDisplayUnit(MapMetric metric, double largest) {
-    switch (metric) {
-    case MapMetric::ActuatorForceBox:
-    case MapMetric::ActuatorForceBall:
+DisplayUnit metricDisplayUnit(MapMetric metric, double largest, UnitSystem system) {
+    const Dimension dimension = workspace::metricSpec(metric).dimension;
+    const ShownUnit unit = shownUnit(dimension, UnitSystem::Engineering);
+    switch (dimension) {
+    case Dimension::Force:
         if (std::isfinite(largest) && std::abs(largest) >= 1e3)
-            return {QStringLiteral("kN"), 1e-3, 3};
-        return {QStringLiteral("N"), 1.0, 3};
-    case MapMetric::StrokeUsed:
-        return {QStringLiteral("%"), 100.0, 1};
-    case MapMetric::LegClearance:
-        return millimetres(2);
+            return {QStringLiteral("k") + toQString(unit.symbol), 1e-3 * unit.scale, 3};
+        return {toQString(unit.symbol), unit.scale, 3};
+    case Dimension::Fraction:
+        return {toQString(unit.symbol), unit.scale, unitSpec(dimension).decimals};
+    case Dimension::Length:
+        return millimetres(system, 2);
     default:
-        return {QString(), 1.0, 4};
+        return {toQString(unit.symbol), unit.scale, unitSpec(dimension).decimals};
     }
 }
 
@@ -210,42 +156,36 @@ QString reasonLabel(Reason reason) {
     return toQString(workspace::reasonName(reason));
 }
 
-QString reasonDescription(Reason reason, const Design* design) {
-    // "leg_length_max = 400.0 mm" from the parameter table, or the limit's label without a design.
-    auto limit = [design](const char* name) {
-        const ParameterSpec* spec = findParameter(name);
-        if (spec == nullptr)
-            return QString::fromLatin1(name);
-        if (design == nullptr)
-            return tr("the %1 limit (%2)").arg(toQString(spec->label).toLower(), toQString(spec->name));
-        return QStringLiteral("%1 = %2").arg(toQString(spec->name),
-                                             formatQuantity(spec->get(*design), displayUnit(*spec)));
-    };
-    switch (reason) {
-    case workspace::kReachable:
+QString reasonDescription(Reason reason, const Design* design, UnitSystem system) {
+    if (reason == workspace::kReachable)
         return tr("every limit is met");
-    case workspace::kInvalidDesign:
+    if (reason == workspace::kInvalidDesign)
         return tr("these parameters make no valid design (coincident joints or limits out of order)");
-    case workspace::kLegTooShort:
-        return tr("a leg is shorter than %1").arg(limit("leg_length_min"));
-    case workspace::kLegTooLong:
-        return tr("a leg is longer than %1").arg(limit("leg_length_max"));
-    case workspace::kJointAngle:
-        return tr("a base or platform joint angle exceeds %1").arg(limit("joint_angle_max"));
-    case workspace::kLegInterference:
-        return tr("two legs come closer than %1").arg(limit("leg_diameter"));
-    case workspace::kSingular:
+    if (reason == workspace::kSingular)
         return tr("J′ is singular (1/κ_F < 1e−10): the platform loses stiffness in some direction");
+    const std::optional<LimitKind> kind = workspace::reasonLimit(reason);
+    if (!kind)
+        return {};
+    // "leg_length_max = 400.0 mm" from the parameter table, or the limit's label without a design.
+    const std::string name = std::string(limitName(*kind));
+    QString limit = QString::fromStdString(name);
+    if (const ParameterSpec* spec = findParameter(name)) {
+        limit =
+            design == nullptr
+                ? tr("the %1 limit (%2)").arg(toQString(spec->label).toLower(), toQString(spec->name))
+                : QStringLiteral("%1 = %2").arg(
+                      toQString(spec->name), formatQuantity(spec->get(*design), displayUnit(*spec, system)));
     }
-    return {};
-}
-
-QString reasonList(workspace::ReasonMask mask) {
-    QStringList parts;
-    for (Reason reason : workspace::kReasons)
-        if ((mask & reason) != 0)
-            parts << reasonLabel(reason);
-    return parts.join(QStringLiteral(", "));
+    switch (reason) {
+    case workspace::kLegTooShort:
+        return tr("a leg is shorter than %1").arg(limit);
+    case workspace::kLegTooLong:
+        return tr("a leg is longer than %1").arg(limit);
+    case workspace::kJointAngle:
+        return tr("a base or platform joint angle exceeds %1").arg(limit);
+    default:
+        return tr("two legs come closer than %1").arg(limit);
+    }
 }
 
 } // namespace stewart::widgets

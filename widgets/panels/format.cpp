@@ -13,12 +13,11 @@ namespace {
 
 UnitSystem g_unit_system = UnitSystem::Engineering;
 
-//! Under SI, `unit` in its SI unit with the decimals that keep its resolution (mm with 3 → m with 6).
-DisplayUnit inSystem(UnitSystem system, DisplayUnit unit, const QString& si_symbol) {
-    if (system != UnitSystem::SI || unit.symbol == si_symbol)
-        return unit;
-    const int extra = std::max(0, static_cast<int>(std::lround(std::log10(std::abs(unit.scale)))));
-    return {si_symbol, 1.0, unit.decimals + extra};
+//! `dimension`'s unit from the core's unit table under `system`, with the decimals that keep the resolution
+//! of `decimals` in its engineering unit (mm with 3 → m with 6).
+DisplayUnit fromTable(Dimension dimension, UnitSystem system, int decimals) {
+    const ShownUnit unit = shownUnit(dimension, system);
+    return {toQString(unit.symbol), unit.scale, shownDecimals(dimension, system, decimals)};
 }
 
 } // namespace
@@ -32,19 +31,20 @@ UnitSystem unitSystem() {
 }
 
 DisplayUnit millimetres(UnitSystem system, int decimals) {
-    return inSystem(system, {QStringLiteral("mm"), 1e3, decimals}, QStringLiteral("m"));
+    return fromTable(Dimension::Length, system, decimals);
 }
 DisplayUnit micrometres(UnitSystem system, int decimals) {
-    return inSystem(system, {QStringLiteral("µm"), 1e6, decimals}, QStringLiteral("m"));
+    return fromTable(Dimension::SmallLength, system, decimals);
 }
 DisplayUnit degrees(UnitSystem system, int decimals) {
-    // deg → rad: 57.3 per rad, two more decimals keep the resolution.
-    if (system == UnitSystem::SI)
-        return {QStringLiteral("rad"), 1.0, decimals + 2};
-    return {QStringLiteral("deg"), 180.0 / std::numbers::pi, decimals};
+    return fromTable(Dimension::Angle, system, decimals);
 }
 DisplayUnit milliradians(UnitSystem system, int decimals) {
-    return inSystem(system, {QStringLiteral("mrad"), 1e3, decimals}, QStringLiteral("rad"));
+    // mrad is no dimension's engineering unit (angles are shown in deg); under SI it is the angle's rad with
+    // three more decimals.
+    if (system == UnitSystem::SI)
+        return {toQString(unitSpec(Dimension::Angle).si_unit), 1.0, decimals + 3};
+    return {QStringLiteral("mrad"), 1e3, decimals};
 }
 
 DisplayUnit displayUnit(const ParameterSpec& spec, UnitSystem system) {

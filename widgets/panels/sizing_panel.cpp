@@ -1,6 +1,9 @@
 #include "stewart/widgets/sizing_panel.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
+
+#include "stewart/report/requirement_checks.h"
 
 #include <QFontDatabase>
 #include <QGridLayout>
@@ -22,111 +25,34 @@ namespace {
 
 using Figure = SizingPanel::Figure;
 
-//! How one figure is shown: its label, unit, scale from SI, the section it belongs to and how it is computed.
-struct FigureRow {
-    Figure figure;
-    const char* section;
-    const char* label;
-    const char* unit;
-    double scale;
-    const char* tooltip;
-};
-
-// clang-format off
-const std::array<FigureRow, 12> kRows{{
-    {Figure::NetForcePeak, "Requirements", "Peak net force F", "N", 1.0,
-     "½ m Δx_pp (2πf)²: the force that moves the payload mass m sinusoidally through the peak-to-peak "
-     "linear travel Δx_pp at the bandwidth f."},
-    {Figure::NetTorquePeak, "Requirements", "Peak net torque N", "N m", 1.0,
-     "½ I Δφ_pp (2πf)², with the largest principal moment of inertia I: the torque that turns the payload "
-     "through the peak-to-peak angular travel Δφ_pp at the bandwidth f."},
-    {Figure::TorqueToForceRatio, "Requirements", "Ratio N / F (suggested w)", "mm", 1e3,
-     "Peak net torque over peak net force: the study's first guess for the weighting length w."},
-    {Figure::ForceBox, "Peak actuator force", "Force requirement, box", "N", 1.0,
-     "max_i Σ_j |(J⁻ᵀ)_ij| F over the force columns: every force component at its peak at once (the "
-     "study's model)."},
-    {Figure::ForceBall, "Peak actuator force", "Force requirement, ball", "N", 1.0,
-     "max_i ‖row i of the force block of J⁻ᵀ‖ F: a force of magnitude F in any direction."},
-    {Figure::TorqueBox, "Peak actuator force", "Torque requirement, box", "N", 1.0,
-     "max_i Σ_j |(J⁻ᵀ)_ij| N over the torque columns: every torque component at its peak at once."},
-    {Figure::TorqueBall, "Peak actuator force", "Torque requirement, ball", "N", 1.0,
-     "max_i ‖row i of the torque block of J⁻ᵀ‖ N: a torque of magnitude N about any axis."},
-    {Figure::CombinedBox, "Peak actuator force", "Both at once, box", "N", 1.0,
-     "Force and torque requirements at their peaks at once, box model (the study's Table 1 figure)."},
-    {Figure::CombinedBall, "Peak actuator force", "Both at once, ball", "N", 1.0,
-     "‖row_F‖ F + ‖row_N‖ N: a force and a torque of bounded magnitude in any directions at once."},
-    {Figure::PlatformRadiusForTorque, "Geometry and motion", "Platform radius for the torque", "mm", 1e3,
-     "Platform radius r_a at which the torque requirement needs no more actuator force than the force "
-     "requirement (box model), scaling the whole design uniformly."},
-    {Figure::LegStroke, "Geometry and motion", "Leg stroke", "µm", 1e6,
-     "Largest change of any leg length over the 64 corners of the travel box (±Δx_pp/2, ±Δφ_pp/2 about "
-     "the current pose)."},
-    {Figure::LegSpeedPeak, "Geometry and motion", "Peak leg speed", "mm/s", 1e3,
-     "max_i Σ_j |J_ij| π f Δ_pp,j: the largest leg speed when every axis moves sinusoidally at the "
-     "bandwidth with its peak velocity."},
-}};
-// clang-format on
-
-std::optional<double> valueOf(Figure figure, const SizingReport& r) {
-    const auto& a = r.actuator_force_peak;
-    switch (figure) {
-    case Figure::NetForcePeak:
-        return r.requirement.net_force_peak;
-    case Figure::NetTorquePeak:
-        return r.requirement.net_torque_peak;
-    case Figure::TorqueToForceRatio:
-        return r.requirement.torque_to_force_ratio;
-    case Figure::ForceBox:
-        return a ? std::optional(a->force_box) : std::nullopt;
-    case Figure::ForceBall:
-        return a ? std::optional(a->force_ball) : std::nullopt;
-    case Figure::TorqueBox:
-        return a ? std::optional(a->torque_box) : std::nullopt;
-    case Figure::TorqueBall:
-        return a ? std::optional(a->torque_ball) : std::nullopt;
-    case Figure::CombinedBox:
-        return a ? std::optional(a->combined_box) : std::nullopt;
-    case Figure::CombinedBall:
-        return a ? std::optional(a->combined_ball) : std::nullopt;
-    case Figure::PlatformRadiusForTorque:
-        return r.platform_radius_for_torque;
-    case Figure::LegStroke:
-        return r.leg_stroke;
-    case Figure::LegSpeedPeak:
-        return r.leg_speed_peak;
-    }
-    return std::nullopt;
+//! `dimension`'s unit in `system` (the decimals are unused: figures show 4 significant digits).
+DisplayUnit unitOf(Dimension dimension, UnitSystem system) {
+    const ShownUnit unit = shownUnit(dimension, system);
+    return {toQString(unit.symbol), unit.scale};
 }
 
-const FigureRow& rowOf(Figure figure) {
-    return kRows[static_cast<std::size_t>(figure)];
-}
-
-//! The unit `row` is shown in, in the GUI's unit system (View > Units).
-DisplayUnit unitOf(const FigureRow& row) {
-    const QString unit = QString::fromUtf8(row.unit);
-    if (unit == QStringLiteral("mm"))
-        return millimetres();
-    if (unit == QStringLiteral("µm"))
-        return micrometres();
-    if (unit == QStringLiteral("mm/s"))
-        return unitSystem() == UnitSystem::SI ? DisplayUnit{QStringLiteral("m/s"), 1.0}
-                                              : DisplayUnit{unit, row.scale};
-    return {unit, row.scale};
+QString trSpec(std::string_view text) {
+    // The specs' texts are literals of the core (null-terminated).
+    return SizingPanel::tr(text.data());
 }
 
 } // namespace
 
-QString SizingPanel::format(Figure figure, const SizingReport& report) {
-    const DisplayUnit unit = unitOf(rowOf(figure));
-    const std::optional<double> value = valueOf(figure, report);
+QString SizingPanel::format(Figure figure, const SizingReport& report, UnitSystem system) {
+    const DisplayUnit unit = unitOf(sizingFigureSpec(figure).dimension, system);
+    const std::optional<double> value = sizingFigureValue(figure, report);
     const QString number =
         formatOptional(value ? std::optional(*value * unit.scale) : std::nullopt, tr("— (singular pose)"), 4);
     return value ? QStringLiteral("%1 %2").arg(number, unit.symbol) : number;
 }
 
+QString SizingPanel::format(Figure figure, const SizingReport& report) {
+    return format(figure, report, unitSystem());
+}
+
 std::vector<SizingPanel::Check> SizingPanel::requirementChecks(const Design& design, const Pose& pose,
-                                                               const SizingReport& report) {
+                                                               const SizingReport& report,
+                                                               UnitSystem system) {
     // Over the 64 corners of the travel box about the pose: the smallest margin to each limit.
     const double inf = std::numeric_limits<double>::infinity();
     double length = inf;
@@ -150,38 +76,46 @@ std::vector<SizingPanel::Check> SizingPanel::requirementChecks(const Design& des
         if (design.limits.leg_diameter > 0.0)
             clearance = std::min(clearance, legClearance(design, legs).distance - design.limits.leg_diameter);
     }
-    auto check = [](const QString& name, double margin, const DisplayUnit& unit, const QString& tip) {
-        Check c{name, margin >= 0.0, margin, {}, tip};
+    // Label, tooltip and the dimension of the margin from the core's kRequirementChecks.
+    auto check = [system](report::RequirementCheck which, double margin) {
+        const report::RequirementCheckSpec& spec = report::requirementCheckSpec(which);
+        const DisplayUnit unit{toQString(shownUnit(spec.dimension, system).symbol),
+                               shownUnit(spec.dimension, system).scale,
+                               shownDecimals(spec.dimension, system, 3)};
+        Check c{trSpec(spec.label), margin >= 0.0, margin, {}, trSpec(spec.description)};
         c.text = (c.pass ? tr("pass, margin %1") : tr("FAIL, short by %1"))
                      .arg(formatQuantity(std::abs(margin), unit));
         return c;
     };
     std::vector<Check> out;
-    out.push_back(
-        check(tr("Travel box within the leg lengths"), length, millimetres(3),
-              tr("Every leg length at the 64 corners of the travel box (±Δx_pp/2, ±Δφ_pp/2 about the "
-                 "current pose) lies in [leg_length_min, leg_length_max]; the margin is the "
-                 "smallest distance to either limit.")));
-    out.push_back(
-        check(tr("Travel box within the joint angles"), angle, degrees(3),
-              tr("Every joint angle at the 64 corners of the travel box is at most joint_angle_max; "
-                 "the margin is the smallest distance to it.")));
+    out.push_back(check(report::RequirementCheck::TravelBoxLegLengths, length));
+    out.push_back(check(report::RequirementCheck::TravelBoxJointAngles, angle));
     if (design.limits.leg_diameter > 0.0)
-        out.push_back(
-            check(tr("Travel box clear of leg interference"), clearance, millimetres(3),
-                  tr("The legs (cylinders of leg_diameter) do not touch at any corner of the travel "
-                     "box; the margin is the smallest gap.")));
-    Check forces{tr("Actuator forces exist"),
-                 report.actuator_force_peak.has_value(),
-                 0.0,
-                 {},
-                 tr("J is not singular at the pose, so finite leg forces produce every required wrench.")};
+        out.push_back(check(report::RequirementCheck::TravelBoxClearance, clearance));
+    const report::RequirementCheckSpec& exist =
+        report::requirementCheckSpec(report::RequirementCheck::ActuatorForcesExist);
+    Check forces{
+        trSpec(exist.label), report.actuator_force_peak.has_value(), 0.0, {}, trSpec(exist.description)};
     forces.text = forces.pass ? tr("pass") : tr("FAIL: singular pose");
     out.push_back(forces);
     return out;
 }
 
+SizingPanel::SizingPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
+    : QWidget(parent), m_document(document), m_units(&units) {
+    build();
+    connect(m_units, &DisplayUnits::changed, this, &SizingPanel::refresh);
+}
+
 SizingPanel::SizingPanel(DesignDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
+    build();
+}
+
+UnitSystem SizingPanel::system() const {
+    return m_units != nullptr ? m_units->system() : unitSystem();
+}
+
+void SizingPanel::build() {
     setObjectName(QStringLiteral("sizingPanel"));
     auto* layout = new QVBoxLayout(this);
     m_note = new QLabel(this);
@@ -190,17 +124,17 @@ SizingPanel::SizingPanel(DesignDocument* document, QWidget* parent) : QWidget(pa
     layout->addWidget(m_note);
     QGroupBox* group = nullptr;
     QGridLayout* grid = nullptr;
-    const char* section = nullptr;
-    for (const FigureRow& row : kRows) {
-        if (section == nullptr || QLatin1String(section) != QLatin1String(row.section)) {
-            section = row.section;
-            group = new QGroupBox(tr(row.section), this);
+    std::string_view section;
+    for (const SizingFigureSpec& row : kSizingFigures) {
+        if (group == nullptr || section != row.group) {
+            section = row.group;
+            group = new QGroupBox(trSpec(row.group), this);
             grid = new QGridLayout(group);
             grid->setColumnStretch(0, 1);
             layout->addWidget(group);
         }
-        const QString tip = tr(row.tooltip);
-        auto* label = new QLabel(tr(row.label), group);
+        const QString tip = trSpec(row.description);
+        auto* label = new QLabel(trSpec(row.label), group);
         label->setToolTip(tip);
         auto* value = new QLabel(group);
         value->setObjectName(QStringLiteral("sizing%1").arg(static_cast<int>(row.figure)));
@@ -232,9 +166,10 @@ QString SizingPanel::figureText(Figure figure) const {
 
 void SizingPanel::refresh() {
     m_report = sizeActuators(m_document->design(), m_document->pose());
-    for (const FigureRow& row : kRows)
-        m_values[static_cast<std::size_t>(row.figure)]->setText(format(row.figure, m_report));
-    m_checks = requirementChecks(m_document->design(), m_document->pose(), m_report);
+    const UnitSystem units = system();
+    for (const SizingFigureSpec& row : kSizingFigures)
+        m_values[static_cast<std::size_t>(row.figure)]->setText(format(row.figure, m_report, units));
+    m_checks = requirementChecks(m_document->design(), m_document->pose(), m_report, units);
     QStringList lines;
     QStringList tips;
     for (const Check& c : m_checks) {

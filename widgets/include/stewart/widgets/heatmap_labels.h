@@ -1,8 +1,12 @@
 #pragma once
 //! What people read on the workspace heat map: the axes they may choose (the six pose coordinates and the
-//! rows of the parameter table), each axis's engineering unit and default range, the metrics' names and
-//! units, and the reasons a cell is not reachable. Values stay SI everywhere else; only these functions
-//! turn them into mm, deg, kN, % and words. Nothing here prints "nan" or "inf".
+//! rows of the parameter table), each axis's unit and default range, the metrics' names and units, and the
+//! reasons a cell is not reachable. Values stay SI everywhere else; only these functions turn them into mm,
+//! deg, kN, % and words. Nothing here prints "nan" or "inf".
+//!
+//! The metrics' symbols, titles, descriptions and dimensions are the core's kMapMetricSpecs
+//! (workspace/cell.h), the units its unit table (support/units.h), in the `system` given (a DisplayUnits'
+//! system; the default, the transitional process-wide one, keeps old callers working).
 
 #include "stewart/widgets/format.h"
 #include "stewart/workspace/map.h"
@@ -30,12 +34,13 @@ std::optional<workspace::MapAxis> defaultHeatmapAxis(std::string_view name, cons
 //! [SI].
 double currentAxisValue(const workspace::MapAxis& axis, const DesignDocument& document);
 
-//! Engineering unit of an axis: mm for x y z, deg for rx ry rz, the parameter table's display unit.
-DisplayUnit heatmapAxisUnit(const workspace::MapAxis& axis);
+//! Unit of an axis under `system`: mm (m) for x y z, deg (rad) for rx ry rz, the parameter table's display
+//! unit.
+DisplayUnit heatmapAxisUnit(const workspace::MapAxis& axis, UnitSystem system = unitSystem());
 //! "x", "rz", "Base radius r_b".
 QString heatmapAxisLabel(const workspace::MapAxis& axis);
 //! "x [mm]", "Base radius r_b [mm]".
-QString heatmapAxisTitle(const workspace::MapAxis& axis);
+QString heatmapAxisTitle(const workspace::MapAxis& axis, UnitSystem system = unitSystem());
 
 //! Short symbol of a metric: "1/κ₂", "1/κ_F", "|det J′|", "F_max (box)", "stroke used", "clearance".
 QString metricSymbol(workspace::MapMetric metric);
@@ -43,9 +48,10 @@ QString metricSymbol(workspace::MapMetric metric);
 QString metricTitle(workspace::MapMetric metric);
 //! One sentence for a tooltip, naming the core's metric key.
 QString metricDescription(workspace::MapMetric metric);
-//! Engineering unit of a metric for values up to `largest` in magnitude [SI]: no symbol for unitless
-//! ratios, % for stroke_used, mm for leg_clearance, N below 1 kN else kN for actuator forces.
-DisplayUnit metricDisplayUnit(workspace::MapMetric metric, double largest);
+//! Unit of a metric for values up to `largest` in magnitude [SI], by its spec's dimension: no symbol for
+//! unitless ratios, % for fractions (stroke_used), the length unit of `system` (mm or m) for leg_clearance,
+//! N below 1 kN else kN for actuator forces (a force's size, not a unit system's choice).
+DisplayUnit metricDisplayUnit(workspace::MapMetric metric, double largest, UnitSystem system = unitSystem());
 //! `value` [SI] in `unit` with 4 significant digits and the unit ("0.4321", "0.880 kN"), or `missing`
 //! when it does not exist.
 QString formatMetricValue(double value, const DisplayUnit& unit,
@@ -53,10 +59,9 @@ QString formatMetricValue(double value, const DisplayUnit& unit,
 
 //! "leg too short", "leg too long", "joint angle", "leg interference", "singular", "invalid design".
 QString reasonLabel(workspace::Reason reason);
-//! What the reason means, naming the limit from the parameter table, with its value in `design` when given
-//! ("a leg is longer than leg_length_max = 400.0 mm").
-QString reasonDescription(workspace::Reason reason, const Design* design = nullptr);
-//! The reasons of `mask` as words, in kReasons order ("leg too long, joint angle"); empty when reachable.
-QString reasonList(workspace::ReasonMask mask);
+//! What the reason means, naming the limit (workspace::reasonLimit) from the parameter table, with its value
+//! in `design` when given ("a leg is longer than leg_length_max = 400.0 mm").
+QString reasonDescription(workspace::Reason reason, const Design* design = nullptr,
+                          UnitSystem system = unitSystem());
 
 } // namespace stewart::widgets

@@ -4,10 +4,13 @@
 //! torque requirement and both at once (box and ball wrench models), the platform radius the torque needs,
 //! the leg stroke over the travel box and the peak leg speed: the core's sizeActuators at the document's
 //! current pose, recomputed whenever the design or the pose changes. Every figure carries its unit and a
-//! tooltip saying how it is computed; a figure that does not exist (singular pose) says so.
+//! tooltip saying how it is computed; a figure that does not exist (singular pose) says so. The figures'
+//! labels, groups, tooltips and dimensions are the core's kSizingFigures (statics/sizing.h), their units the
+//! unit table's in the system of the DisplayUnits the panel is given (it reformats when they change).
 
 #include "stewart/statics/sizing.h"
 #include "stewart/widgets/design_document.h"
+#include "stewart/widgets/format.h"
 
 #include <QWidget>
 
@@ -17,24 +20,14 @@ class QLabel;
 
 namespace stewart::widgets {
 
+class DisplayUnits;
+
 class SizingPanel : public QWidget {
     Q_OBJECT
 public:
-    //! The figures, in display order; `figureText(Figure)` is what the panel shows for it.
-    enum class Figure {
-        NetForcePeak,
-        NetTorquePeak,
-        TorqueToForceRatio,
-        ForceBox,
-        ForceBall,
-        TorqueBox,
-        TorqueBall,
-        CombinedBox,
-        CombinedBall,
-        PlatformRadiusForTorque,
-        LegStroke,
-        LegSpeedPeak,
-    };
+    //! The figures, in display order (the core's SizingFigure); `figureText(Figure)` is what the panel
+    //! shows for it.
+    using Figure = SizingFigure;
 
     //! One requirement with pass/fail and its margin (the requirements summary).
     struct Check {
@@ -48,9 +41,13 @@ public:
     //! ±Δφ_pp/2 about the pose) within the leg-length limits, within the joint-angle limit, clear of leg
     //! interference (when legs have a diameter), and finite actuator forces (not singular).
     [[nodiscard]] static std::vector<Check> requirementChecks(const Design& design, const Pose& pose,
-                                                              const SizingReport& report);
+                                                              const SizingReport& report,
+                                                              UnitSystem system = unitSystem());
     [[nodiscard]] const std::vector<Check>& checks() const { return m_checks; }
 
+    //! Figures in the system of `units`, reformatted when it changes (`units` must outlive the panel).
+    SizingPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
+    //! TRANSITIONAL: figures in the process-wide unit system (format.h), read at each refresh.
     explicit SizingPanel(DesignDocument* document, QWidget* parent = nullptr);
 
     //! The text shown for `figure` ("880.3 N", "—" when it does not exist).
@@ -58,12 +55,17 @@ public:
     //! What the panel was last computed from (the core's sizeActuators at the document's pose).
     [[nodiscard]] const SizingReport& report() const { return m_report; }
     //! `figure` of `report` formatted as the panel shows it (tests compare against the core through it).
+    [[nodiscard]] static QString format(Figure figure, const SizingReport& report, UnitSystem system);
+    //! TRANSITIONAL: the same in the process-wide unit system.
     [[nodiscard]] static QString format(Figure figure, const SizingReport& report);
 
 private:
+    void build();
     void refresh();
+    [[nodiscard]] UnitSystem system() const;
 
     DesignDocument* m_document;
+    const DisplayUnits* m_units = nullptr; //!< nullptr: the process-wide unit system
     SizingReport m_report;
     std::vector<QLabel*> m_values; //!< one per Figure
     std::vector<Check> m_checks;
