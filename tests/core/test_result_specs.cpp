@@ -80,8 +80,8 @@ std::vector<std::string> expectedDocRows() {
     for (const workspace::MapMetricSpec& m : workspace::kMapMetricSpecs)
         rows.push_back("| `" + std::string(m.name) + "` | " + cell(m.label) + " | " + cell(m.symbol) + " | " +
                        unitOrDash(unitSpec(m.dimension).si_unit) + " | " +
-                       unitOrDash(unitSpec(m.dimension).engineering_unit) + " | " + std::string(enumName(m.sense)) +
-                       " |");
+                       unitOrDash(unitSpec(m.dimension).engineering_unit) + " | " +
+                       std::string(enumName(m.sense)) + " |");
     for (const SizingFigureSpec& f : kSizingFigures)
         rows.push_back("| `" + std::string(f.name) + "` | " + cell(f.label) + " | " + cell(f.phrase) + " | " +
                        unitOrDash(unitSpec(f.dimension).si_unit) + " | " +
@@ -94,8 +94,8 @@ std::vector<std::string> expectedDocRows() {
             shown += " or " + unitOrDash(unitSpec(angular).engineering_unit);
             si += " or " + unitOrDash(unitSpec(angular).si_unit);
         }
-        rows.push_back("| `" + std::string(f.name) + "` | " + cell(f.phrase) + " | " + si + " | " + shown + " | " +
-                       std::string(enumName(f.sense)) + " |");
+        rows.push_back("| `" + std::string(f.name) + "` | " + cell(f.phrase) + " | " + si + " | " + shown +
+                       " | " + std::string(enumName(f.sense)) + " |");
     }
     for (const report::RequirementCheckSpec& c : report::kRequirementChecks)
         rows.push_back("| `" + std::string(c.name) + "` | " + cell(c.label) + " | " +
@@ -143,7 +143,8 @@ void TestResultSpecs::formatterPrintsTheShownUnit() {
     QCOMPARE(formatQuantity(0.02, Dimension::Angle, UnitSystem::Engineering), std::string("1.14592 deg"));
     QCOMPARE(formatQuantity(0.000824357, Dimension::SmallLength, UnitSystem::Engineering),
              std::string("824.357 µm"));
-    QCOMPARE(formatQuantity(0.000824357, Dimension::SmallLength, UnitSystem::SI), std::string("0.000824357 m"));
+    QCOMPARE(formatQuantity(0.000824357, Dimension::SmallLength, UnitSystem::SI),
+             std::string("0.000824357 m"));
     QCOMPARE(formatQuantity(986.96044, Dimension::Force, UnitSystem::Engineering, 4), std::string("987 N"));
     QCOMPARE(formatQuantity(0.05, Dimension::Fraction, UnitSystem::Engineering), std::string("5 %"));
     QCOMPARE(formatQuantity(0.5, Dimension::Dimensionless, UnitSystem::Engineering), std::string("0.5"));
@@ -193,7 +194,8 @@ void TestResultSpecs::sizingFiguresMatchTheEnum() {
     r.leg_speed_peak = 12;
     for (const SizingFigureSpec& f : kSizingFigures) {
         QVERIFY(!f.label.empty() && !f.phrase.empty() && !f.group.empty() && !f.description.empty());
-        QCOMPARE(sizingFigureValue(f.figure, r), std::optional(static_cast<double>(static_cast<int>(f.figure) + 1)));
+        QCOMPARE(sizingFigureValue(f.figure, r),
+                 std::optional(static_cast<double>(static_cast<int>(f.figure) + 1)));
     }
     r.actuator_force_peak.reset();
     QCOMPARE(sizingFigureValue(SizingFigure::CombinedBox, r), std::optional<double>());
@@ -201,8 +203,8 @@ void TestResultSpecs::sizingFiguresMatchTheEnum() {
 
 void TestResultSpecs::simulationFiguresMatchTheEnum() {
     using control::SimulationFigureSpec;
-    checkTable(control::kSimulationFigures, enumNames(control::SimulationFigure{}), &SimulationFigureSpec::figure,
-               &SimulationFigureSpec::name);
+    checkTable(control::kSimulationFigures, enumNames(control::SimulationFigure{}),
+               &SimulationFigureSpec::figure, &SimulationFigureSpec::name);
     QCOMPARE(control::axisDimension(Dimension::SmallLength, 2), Dimension::SmallLength);
     QCOMPARE(control::axisDimension(Dimension::SmallLength, 3), Dimension::SmallAngle);
     QCOMPARE(control::axisDimension(Dimension::Length, 5), Dimension::Angle);
@@ -210,8 +212,8 @@ void TestResultSpecs::simulationFiguresMatchTheEnum() {
 
 void TestResultSpecs::requirementChecksMatchTheEnum() {
     using report::RequirementCheckSpec;
-    checkTable(report::kRequirementChecks, enumNames(report::RequirementCheck{}), &RequirementCheckSpec::check,
-               &RequirementCheckSpec::name);
+    checkTable(report::kRequirementChecks, enumNames(report::RequirementCheck{}),
+               &RequirementCheckSpec::check, &RequirementCheckSpec::name);
     for (const RequirementCheckSpec& c : report::kRequirementChecks)
         QVERIFY(!c.label.empty() && !c.description.empty());
 }
