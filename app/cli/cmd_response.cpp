@@ -37,7 +37,7 @@ int run(const Invocation& in) {
     const Design& design = in.file.design;
     OptionReader read(in.args, in.err);
     const auto pose = read.pose(design);
-    double from = 1.0, to = 10000.0;
+    double from = control::kDefaultResponseRange.from, to = control::kDefaultResponseRange.to;
     int points = 500;
     control::ResponseKind kind = control::ResponseKind::Reference;
     read.number("from", 0.0, from);
@@ -163,8 +163,10 @@ Command responseCommand() {
         .summary = "Frequency response of the linearised closed loop, the -3 dB bandwidth per axis and the "
                    "bandwidth requirement.",
         .details = kDetails,
-        .options = {{"from", "HZ", "lowest frequency [Hz] (default 1)"},
-                    {"to", "HZ", "highest frequency [Hz] (default 10000)"},
+        .options = {{"from", "HZ",
+                     "lowest frequency [Hz] (default " + formatValue(control::kDefaultResponseRange.from) + ")"},
+                    {"to", "HZ",
+                     "highest frequency [Hz] (default " + formatValue(control::kDefaultResponseRange.to) + ")"},
                     {"points", "N", "number of frequencies (default 500)"},
                     {"kind", "KIND", "reference, transmissibility or compliance (default reference)"},
                     poseOption(),

@@ -2,6 +2,7 @@
 //! integral action, linear vs nonlinear at small amplitude, digital → analog, saturation and anti-windup,
 //! the tuned bandwidth, and the refusals (reference outside the workspace, unstable gains, bad CSV).
 
+#include "stewart/control/closed_loop.h"
 #include "stewart/control/request_limits.h"
 #include "stewart/control/response.h"
 #include "stewart/control/tuning.h"
@@ -68,6 +69,9 @@ private slots:
     void tunedGainsGiveTheClaimedBandwidth();
     void referenceOutsideTheWorkspaceIsRefused();
     void unstableGainsAreRefused();
+    void closedLoopAnalysisOfAStableLoop();
+    void closedLoopAnalysisRefusesAnUnstableLoop();
+    void closedLoopAnalysisWithoutController();
     void malformedCsvNamesTheLine();
     void cancelStopsTheRun();
     void requestLimitsAreNamed();
@@ -230,6 +234,62 @@ void TestDynamicsControl::unstableGainsAreRefused() {
     QCOMPARE(result.problems.front().path, std::string("control"));
     QVERIFY(result.problems.front().message.find("unstable") != std::string::npos);
     QVERIFY(result.problems.front().message.find("control.ki") != std::string::npos);
+}
+
+// The closed-loop analysis the report and the Dynamics dock share: for a stable loop, the poles and the
+// response are those of closedLoopPoles and frequencyResponse called directly, over the default range.
+void TestDynamicsControl::closedLoopAnalysisOfAStableLoop() {
+    const Design d = tabletopDesign();
+    const ClosedLoop loop = closedLoopAtHome(d, 50);
+    QVERIFY2(loop.why.empty(), loop.why.c_str());
+    QVERIFY(loop.model && loop.response);
+    const dynamics::LinearModel model = dynamics::linearise(d, d.homePose());
+    const std::vector<Pole> poles = closedLoopPoles(d, model);
+    QCOMPARE(loop.poles.size(), poles.size());
+    for (std::size_t i = 0; i < poles.size(); ++i) {
+        QCOMPARE(loop.poles[i].frequency, poles[i].frequency);
+        QVERIFY(loop.poles[i].damping_ratio > 0.0);
+    }
+    const FrequencyResponse direct = frequencyResponse(d, model, ResponseKind::Reference,
+                                                       kDefaultResponseRange.from, kDefaultResponseRange.to, 50);
+    QCOMPARE(loop.response->frequency.size(), std::size_t{50});
+    QCOMPARE(loop.response->frequency.front(), 1.0);
+    QCOMPARE(loop.response->frequency.back(), 1e4);
+    for (std::size_t i = 0; i < direct.frequency.size(); ++i)
+        for (int k = 0; k < 6; ++k)
+            QCOMPARE(loop.response->magnitude[i][k], direct.magnitude[i][k]);
+    // At another pose, the model is linearised there.
+    Pose off = d.homePose();
+    off.x += 0.01;
+    const ClosedLoop moved = closedLoopAt(d, off, 10, FrequencyRange{.from = 10.0, .to = 100.0});
+    QVERIFY(moved.response);
+    QCOMPARE(moved.response->frequency.front(), 10.0);
+    QCOMPARE(moved.response->frequency.back(), 100.0);
+    QVERIFY(moved.model->pose == off);
+}
+
+// The stability check must be able to fail: gains that put a pole in the right half-plane give poles (one
+// with negative damping) but no response, and a reason naming the gains.
+void TestDynamicsControl::closedLoopAnalysisRefusesAnUnstableLoop() {
+    Design d = tabletopDesign();
+    d.control.ki = 1e12;
+    const ClosedLoop loop = closedLoopAtHome(d, 50);
+    QVERIFY(loop.model);
+    QVERIFY(!loop.response);
+    QVERIFY(!loop.poles.empty());
+    QVERIFY(std::any_of(loop.poles.begin(), loop.poles.end(),
+                        [](const Pole& p) { return p.damping_ratio < 0.0; }));
+    QVERIFY2(loop.why.find("unstable") != std::string::npos, loop.why.c_str());
+    QVERIFY2(loop.why.find("control.ki") != std::string::npos, loop.why.c_str());
+}
+
+void TestDynamicsControl::closedLoopAnalysisWithoutController() {
+    Design d = tabletopDesign();
+    d.control.kind = ControllerKind::None;
+    const ClosedLoop loop = closedLoopAtHome(d, 50);
+    QVERIFY(loop.model);
+    QVERIFY(loop.poles.empty() && !loop.response);
+    QVERIFY2(loop.why.find("no controller") != std::string::npos, loop.why.c_str());
 }
 
 void TestDynamicsControl::malformedCsvNamesTheLine() {

@@ -4,6 +4,7 @@ find_package(Boost 1.74 REQUIRED)
 target_link_libraries(stewart_core PRIVATE $<BUILD_INTERFACE:Boost::headers>)
 target_sources(stewart_core
   PRIVATE
+  closed_loop.cpp
   pid.cpp
   reference.cpp
   request_limits.cpp
@@ -12,6 +13,7 @@ target_sources(stewart_core
   tuning.cpp
   trajectory_csv.cpp
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/control/closed_loop.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/pid.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/reference.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/response.h

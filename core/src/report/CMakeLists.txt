@@ -3,7 +3,6 @@
 # draws the same model with Qt (widgets/report_pdf), outside the core.
 target_sources(stewart_core
   PRIVATE
-  closed_loop.cpp
   content_hash.cpp
   format.cpp
   html.cpp
@@ -19,7 +18,6 @@ target_sources(stewart_core
   section_sizing.cpp
   section_workspace.cpp
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
-    ${PROJECT_SOURCE_DIR}/core/include/stewart/report/closed_loop.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/report/content_hash.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/report/document.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/report/format.h

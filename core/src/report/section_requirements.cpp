@@ -1,6 +1,6 @@
 // Every requirement in one pass/fail table, with its margin (positive: met with room to spare).
 #include "stewart/kinematics/jacobian.h"
-#include "stewart/report/closed_loop.h"
+#include "stewart/control/closed_loop.h"
 #include "stewart/report/format.h"
 #include "stewart/report/sections.h"
 #include "stewart/statics/sizing.h"
@@ -63,7 +63,7 @@ Section requirementsSection(const ReportInput& input) {
                           textCell("n/a (singular home pose)"), numberCell(force_max, 1.0, "N"),
                           textCell("n/a"), verdictCell(false)});
     }
-    const ClosedLoopAtHome loop = closedLoopAtHome(design, input.options.response_points);
+    const control::ClosedLoop loop = control::closedLoopAtHome(design, input.options.response_points);
     const double f = design.requirements.bandwidth;
     if (!loop.poles.empty()) {
         double damping = std::numeric_limits<double>::infinity();
@@ -74,11 +74,11 @@ Section requirementsSection(const ReportInput& input) {
                           verdictCell(damping > 0)});
     }
     if (loop.response) {
-        const auto smallest = smallestBandwidth(*loop.response);
+        const auto smallest = control::smallestBandwidth(*loop.response);
         const bool pass = loop.response->meets_bandwidth_requirement;
         t.rows.push_back({textCell("−3 dB bandwidth, smallest axis ≥ requirements.bandwidth"),
                           smallest ? numberCell(*smallest, 1.0, "Hz", 5)
-                                   : textCell("> " + formatNumber(kResponseTo) + " Hz"),
+                                   : textCell("> " + formatNumber(control::kDefaultResponseRange.to) + " Hz"),
                           numberCell(f, 1.0, "Hz"),
                           smallest ? numberCell(*smallest - f, 1.0, "Hz", 5) : textCell("n/a"),
                           verdictCell(pass)});

@@ -51,6 +51,16 @@ struct FrequencyResponse {
     bool meets_bandwidth_requirement = false;         //!< every axis's bandwidth ≥ requirements.bandwidth
 };
 
+//! A band of frequencies [Hz].
+struct FrequencyRange {
+    double from = 0; //!< lowest frequency [Hz]
+    double to = 0;   //!< highest frequency [Hz]
+};
+
+//! The frequencies of a response unless asked otherwise (the GUI's Bode plot, the report's Bode plots,
+//! `stewart-cli response`): 1 Hz to 10 kHz.
+inline constexpr FrequencyRange kDefaultResponseRange{.from = 1.0, .to = 1e4};
+
 //! `points` frequencies from `from` to `to` [Hz] (log-spaced).
 FrequencyResponse frequencyResponse(const Design& design, const dynamics::LinearModel& model,
                                     ResponseKind kind, double from, double to, int points);
