@@ -5,6 +5,7 @@
 // measurement, not a test:
 //   build/release/tests/benchmarks/stewart-gui-latency-dynamics
 #include "stewart/widgets/design_document.h"
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/dynamics_panel.h"
 
 #include <QApplication>
@@ -63,7 +64,8 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     DesignDocument document;
-    DynamicsPanel panel(&document);
+    DisplayUnits units;
+    DynamicsPanel panel(&document, units);
     panel.durationBox()->setValue(1000.0); // [ms]: 1 s
     // Measured until 300 ms after the run finished, so the GUI thread's handling of the results (the plots of
     // 10 001 samples) counts too.

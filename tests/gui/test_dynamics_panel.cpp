@@ -4,6 +4,8 @@
 // one undo step. A PNG export has the chosen scale's pixel size and DPI (pHYs); the trajectory CSV is the
 // byte-for-byte file of `stewart-cli simulate --csv` for the same run, its leg lengths those of its poses.
 
+#include "stewart/control/closed_loop.h"
+#include "stewart/control/request_limits.h"
 #include "stewart/control/response.h"
 #include "stewart/control/simulation.h"
 #include "stewart/control/tuning.h"
@@ -11,6 +13,7 @@
 #include "stewart/kinematics/inverse.h"
 #include "stewart/model/parameters.h"
 #include "stewart/widgets/design_document.h"
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/dynamics_panel.h"
 #include "stewart/widgets/main_window.h"
 #include "stewart/widgets/plot_decimation.h"
@@ -65,6 +68,14 @@ QList<QPointF> seriesPoints(QChartView* view, const QString& name) {
     return {};
 }
 
+//! The title of `view`'s axis at `alignment` (Qt::AlignBottom or Qt::AlignLeft), or empty.
+QString axisTitle(QChartView* view, Qt::Alignment alignment) {
+    for (QAbstractAxis* axis : view->chart()->axes())
+        if (axis->alignment() == alignment)
+            return axis->titleText();
+    return {};
+}
+
 bool hasNonFiniteText(const QString& text) {
     static const QRegularExpression bad(QStringLiteral("\\b(nan|inf)\\b"),
                                         QRegularExpression::CaseInsensitiveOption);
@@ -78,10 +89,12 @@ class TestDynamicsPanel : public QObject {
 private slots:
     void init() {
         m_doc = new DesignDocument;
-        m_panel = new DynamicsPanel(m_doc);
+        m_units = new DisplayUnits;
+        m_panel = new DynamicsPanel(m_doc, *m_units);
     }
     void cleanup() {
         delete m_panel;
+        delete m_units;
         delete m_doc;
     }
 
@@ -578,8 +591,124 @@ private slots:
         QVERIFY(!text.contains("nan") && !text.contains("inf"));
     }
 
+    // A unit switch relabels the plots, the amplitude and the summary in place: the same run (not computed
+    // again, not stale), the same SI values, the document untouched.
+    void aUnitSwitchRelabelsAndKeepsTheRunFresh() {
+        m_panel->durationBox()->setValue(2.0);
+        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
+        m_panel->run();
+        QVERIFY(finished.wait(300000));
+        const DynamicsRun* run = m_panel->lastRun();
+        QVERIFY(run != nullptr && run->simulation.has_value());
+        const double amplitude = m_panel->reference().amplitude;
+        const QList<QPointF> before = seriesPoints(m_panel->chartView(0), QStringLiteral("reference"));
+        QVERIFY(!before.isEmpty());
+        QVERIFY(axisTitle(m_panel->chartView(0), Qt::AlignLeft).contains(QStringLiteral("[µm]")));
+        QVERIFY(axisTitle(m_panel->chartView(1), Qt::AlignLeft).contains(QStringLiteral("[µm]")));
+        QCOMPARE(m_panel->amplitudeBox()->suffix(), QStringLiteral(" µm"));
+        QVERIFY(m_panel->summaryLabel()->text().contains(QStringLiteral(" µm")));
+        const int undoSteps = m_doc->undoStack()->count();
+
+        m_units->setSystem(UnitSystem::SI);
+        QVERIFY(!m_panel->isBusy()); // nothing computed again
+        QCOMPARE(m_panel->lastRun(), run);
+        QVERIFY(!m_panel->isStale());
+        QVERIFY(!m_panel->summaryLabel()->text().contains(QStringLiteral("Stale")));
+        QVERIFY(!m_panel->chartView(0)->chart()->title().contains(QStringLiteral("stale")));
+        QCOMPARE(m_panel->amplitudeBox()->suffix(), QStringLiteral(" m"));
+        QCOMPARE(m_panel->reference().amplitude, amplitude);
+        QVERIFY(!m_panel->summaryLabel()->text().contains(QStringLiteral("µm")));
+        QTRY_VERIFY(!seriesPoints(m_panel->chartView(0), QStringLiteral("reference")).isEmpty());
+        QVERIFY(axisTitle(m_panel->chartView(0), Qt::AlignLeft).contains(QStringLiteral("[m]")));
+        QVERIFY(axisTitle(m_panel->chartView(1), Qt::AlignLeft).contains(QStringLiteral("[m]")));
+        const QList<QPointF> after = seriesPoints(m_panel->chartView(0), QStringLiteral("reference"));
+        QCOMPARE(after.size(), before.size());
+        QCOMPARE(after.back().x(), before.back().x()); // ms in both systems
+        QVERIFY(std::abs(after.back().y() * 1e6 - before.back().y()) <= 1e-9 * std::abs(before.back().y()));
+        QCOMPARE(m_doc->undoStack()->count(), undoSteps);
+        QVERIFY(!m_doc->isModified());
+        QCOMPARE(finished.count(), 1);
+    }
+
+    // The dock's closed loop is the core's (control::closedLoopAt) with its stability check: gains that make
+    // the loop unstable give no Bode plot and say why.
+    void anUnstableLoopHasNoResponse() {
+        const ParameterSpec* ki = findParameter("control.ki");
+        QVERIFY(ki != nullptr);
+        QVERIFY(!m_doc->setParameter(*ki, 1e12).has_value());
+        m_panel->durationBox()->setValue(2.0);
+        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
+        m_panel->run();
+        QVERIFY(finished.wait(300000));
+        const DynamicsRun* run = m_panel->lastRun();
+        QVERIFY(run != nullptr);
+        QVERIFY(!run->response.has_value());
+        QVERIFY(!run->poles.empty());
+        const QString summary = m_panel->summaryLabel()->text();
+        QVERIFY2(summary.contains(QStringLiteral("unstable")), qPrintable(summary));
+        QVERIFY(m_panel->chartView(3)->chart()->series().isEmpty());
+    }
+
+    // The dock's limits are the core's (control/request_limits.h).
+    void theBoxesStopAtTheCoresLimits() {
+        QCOMPARE(m_panel->durationBox()->maximum(), control::kMaxSimulationDuration * 1e3);
+        QCOMPARE(m_panel->frequencyBox()->maximum(), control::kMaxResponseFrequency);
+    }
+
+    // The controller without the widgets: results delivered with the core's closed loop over the default
+    // range; stale after a design change (once); a request beyond the core's limit refused, naming it.
+    void theControllerDeliversAndGoesStale() {
+        DesignDocument doc;
+        DynamicsController controller(&doc);
+        QSignalSpy delivered(&controller, &DynamicsController::runDelivered);
+        QSignalSpy stale(&controller, &DynamicsController::becameStale);
+        control::Reference reference;
+        reference.start = doc.pose();
+        reference.axis = 2;
+        reference.amplitude = 1e-6;
+        QVERIFY(controller.run(DynamicsRequest{.reference = reference, .duration = 2e-3}).empty());
+        QVERIFY(controller.isBusy());
+        QVERIFY(delivered.wait(300000));
+        const DynamicsRun* run = controller.lastRun();
+        QVERIFY(run != nullptr && run->simulation && run->response);
+        QCOMPARE(run->response->frequency.size(), std::size_t{DynamicsController::kResponsePoints});
+        QCOMPARE(run->response->frequency.front(), control::kDefaultResponseRange.from);
+        QCOMPARE(run->response->frequency.back(), control::kDefaultResponseRange.to);
+        const control::ClosedLoop loop =
+            control::closedLoopAt(doc.design(), doc.pose(), DynamicsController::kResponsePoints);
+        QCOMPARE(run->poles.size(), loop.poles.size());
+        QCOMPARE(run->response->bandwidth, loop.response->bandwidth);
+        QVERIFY(!controller.isStale());
+        const ParameterSpec* kp = findParameter("control.kp");
+        QVERIFY(!doc.setParameter(*kp, 0.9 * kp->get(doc.design())).has_value());
+        QVERIFY(controller.isStale());
+        QVERIFY(!doc.setParameter(*kp, 0.8 * kp->get(doc.design())).has_value());
+        QCOMPARE(stale.count(), 1);
+        QCOMPARE(controller.lastRun(), run); // kept
+    }
+
+    void theControllerRefusesARequestBeyondTheCoresLimit() {
+        DesignDocument doc;
+        DynamicsController controller(&doc);
+        QSignalSpy delivered(&controller, &DynamicsController::runDelivered);
+        control::Reference reference;
+        reference.start = doc.pose();
+        const double tooLong = 2.0 * control::kMaxSimulationDuration;
+        const Problems refused = controller.run(DynamicsRequest{.reference = reference, .duration = tooLong});
+        QCOMPARE(refused.size(), std::size_t{1});
+        QCOMPARE(refused.front().path, std::string("duration"));
+        QVERIFY2(refused.front().message.find("at most " + formatValue(control::kMaxSimulationDuration) +
+                                              " s") != std::string::npos,
+                 refused.front().message.c_str());
+        QVERIFY(!controller.isBusy()); // nothing started
+        QCOMPARE(delivered.count(), 1);
+        QVERIFY(controller.lastRun() != nullptr && !controller.lastRun()->simulation);
+        QCOMPARE(controller.lastRun()->problems.front().message, refused.front().message);
+    }
+
 private:
     DesignDocument* m_doc = nullptr;
+    DisplayUnits* m_units = nullptr;
     DynamicsPanel* m_panel = nullptr;
 };
 

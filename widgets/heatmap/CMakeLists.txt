@@ -5,6 +5,7 @@ target_sources(stewart_widgets PRIVATE
   controller.cpp
   labels.cpp
   panel.cpp
+  panel_export.cpp
   view.cpp
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_colormap.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_controller.h

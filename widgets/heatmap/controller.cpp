@@ -171,18 +171,6 @@ void HeatmapController::setMetric(workspace::MapMetric metric) {
     setSettings(s);
 }
 
-void HeatmapController::setXAxis(const MapAxis& axis) {
-    HeatmapSettings s = m_settings;
-    s.x = axis;
-    setSettings(s);
-}
-
-void HeatmapController::setYAxis(const MapAxis& axis) {
-    HeatmapSettings s = m_settings;
-    s.y = axis;
-    setSettings(s);
-}
-
 void HeatmapController::setResolution(int columns, int rows) {
     HeatmapSettings s = m_settings;
     s.x.count = columns;

@@ -1,5 +1,6 @@
 #include "stewart/widgets/heatmap_panel.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/heatmap_labels.h"
 #include "stewart/widgets/heatmap_view.h"
 #include "stewart/widgets/png_export.h"
@@ -56,17 +57,44 @@ QString joinProblems(const Problems& problems) {
 
 } // namespace
 
-HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
-    : QWidget(parent), m_document(document), m_controller(new HeatmapController(document, this)) {
+HeatmapPanel::HeatmapPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
+    : QWidget(parent), m_document(document), m_units(&units),
+      m_controller(new HeatmapController(document, this)) {
     setObjectName(QStringLiteral("heatmapPanel"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->setSpacing(4);
+    buildChoices();
+    buildAxisRow(m_x, QStringLiteral("heatmapX"));
+    buildAxisRow(m_y, QStringLiteral("heatmapY"));
+    buildActions();
+    buildExportMenu();
+    layout->addLayout(layoutControls());
+    m_view = new HeatmapView(m_controller, this);
+    m_view->setUnitSystem(units.system());
+    layout->addWidget(m_view, 1);
+    layout->addLayout(buildStatusRow());
+    m_progressTimer = new QTimer(this);
+    m_progressTimer->setInterval(100);
 
-    auto* grid = new QGridLayout;
-    grid->setHorizontalSpacing(6);
-    grid->setVerticalSpacing(4);
+    fillAxisBoxes();
+    syncControls();
+    connectControls();
+    connectController();
+    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
+        fillAxisBoxes();
+        syncControls();
+    });
+    // A unit switch relabels the ranges and the map; the map itself is not computed again.
+    connect(m_units, &DisplayUnits::changed, this, [this](UnitSystem system) {
+        syncControls();
+        m_view->setUnitSystem(system);
+        updateMessage();
+    });
+    updateProgress();
+}
 
+void HeatmapPanel::buildChoices() {
     m_metric = new QComboBox(this);
     m_metric->setObjectName(QStringLiteral("heatmapMetric"));
     for (MapMetric metric : workspace::kMapMetrics) {
@@ -88,10 +116,9 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     m_pose->addItem(tr("the current pose"), false);
     m_pose->setToolTip(tr("For design-parameter axes: evaluate each cell's design at its own home pose, or "
                           "at the current absolute pose."));
+}
 
-    buildAxisRow(m_x, QStringLiteral("heatmapX"));
-    buildAxisRow(m_y, QStringLiteral("heatmapY"));
-
+void HeatmapPanel::buildActions() {
     m_centre = new QToolButton(this);
     m_centre->setText(tr("Centre"));
     m_centre->setObjectName(QStringLiteral("heatmapCentre"));
@@ -104,6 +131,9 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     m_compute->setText(tr("Compute"));
     m_compute->setObjectName(QStringLiteral("heatmapCompute"));
     m_compute->setToolTip(tr("Compute the map now (after Cancel, or with Live off)."));
+}
+
+void HeatmapPanel::buildExportMenu() {
     m_export = new QToolButton(this);
     m_export->setText(tr("Export"));
     m_export->setPopupMode(QToolButton::InstantPopup);
@@ -122,12 +152,20 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     exportMenu->setToolTipsVisible(true);
     m_export->setMenu(exportMenu);
     m_export->setToolTip(tr("Export the map as a PNG image, a CSV table or an SVG drawing."));
+    connect(m_exportPng, &QAction::triggered, this, &HeatmapPanel::exportPngInteractively);
+    connect(m_exportCsv, &QAction::triggered, this, &HeatmapPanel::exportCsvInteractively);
+    connect(m_exportSvg, &QAction::triggered, this, &HeatmapPanel::exportSvgInteractively);
+}
+
+QLayout* HeatmapPanel::layoutControls() {
     // Long item texts must not make the panel wide: it often sits in a narrow dock.
     for (QComboBox* box : {m_metric, m_x.box, m_y.box, m_pose}) {
         box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
         box->setMinimumContentsLength(box == m_metric ? 10 : 6);
     }
-
+    auto* grid = new QGridLayout;
+    grid->setHorizontalSpacing(6);
+    grid->setVerticalSpacing(4);
     auto label = [this](const QString& text) { return new QLabel(text, this); };
     // Metric [metric ..........................] [128 × 128]
     // X      [axis ..........] [minimum] – [maximum]
@@ -147,7 +185,7 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
         grid->addWidget(row->maximum, r, 4);
     }
     // "At" gets a row of its own (shown for design-parameter axes only), so the buttons never widen the
-    // panel beyond a narrow dock (issue 9, defect 1).
+    // panel beyond a narrow dock.
     m_poseLabel = label(tr("At"));
     grid->addWidget(m_poseLabel, 3, 0);
     grid->addWidget(m_pose, 3, 1, 1, 4);
@@ -160,11 +198,10 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     actions->addWidget(m_export);
     grid->addLayout(actions, 4, 0, 1, 5);
     grid->setColumnStretch(1, 1);
-    layout->addLayout(grid);
+    return grid;
+}
 
-    m_view = new HeatmapView(m_controller, this);
-    layout->addWidget(m_view, 1);
-
+QLayout* HeatmapPanel::buildStatusRow() {
     auto* bottom = new QHBoxLayout;
     m_message = new QLabel(this);
     m_message->setObjectName(QStringLiteral("heatmapMessage"));
@@ -186,14 +223,10 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
     bottom->addWidget(m_message, 1);
     bottom->addWidget(m_progress);
     bottom->addWidget(m_cancel);
-    layout->addLayout(bottom);
+    return bottom;
+}
 
-    m_progressTimer = new QTimer(this);
-    m_progressTimer->setInterval(100);
-
-    fillAxisBoxes();
-    syncControls();
-
+void HeatmapPanel::connectControls() {
     connect(m_metric, &QComboBox::currentIndexChanged, this,
             [this] { m_controller->setMetric(static_cast<MapMetric>(m_metric->currentData().toInt())); });
     connect(m_resolution, &QComboBox::currentIndexChanged, this, [this] {
@@ -213,10 +246,18 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
             [this](bool live) { m_controller->setLive(live && isVisible()); });
     connect(m_compute, &QToolButton::clicked, m_controller, &HeatmapController::recompute);
     connect(m_cancel, &QPushButton::clicked, m_controller, &HeatmapController::cancel);
-    connect(m_exportPng, &QAction::triggered, this, &HeatmapPanel::exportPngInteractively);
-    connect(m_exportCsv, &QAction::triggered, this, &HeatmapPanel::exportCsvInteractively);
-    connect(m_exportSvg, &QAction::triggered, this, &HeatmapPanel::exportSvgInteractively);
+    connect(m_view, &HeatmapView::cellClicked, this, [this](int c, int r) {
+        const Problems problems = m_controller->moveToCell(c, r);
+        if (!problems.empty())
+            report(problems, tr("Cannot move there"));
+    });
+    connect(m_view, &HeatmapView::cellHovered, this, [this](int c, int r) {
+        m_hoverText = c < 0 ? QString() : m_view->cellText(c, r, false);
+        updateMessage();
+    });
+}
 
+void HeatmapPanel::connectController() {
     connect(m_controller, &HeatmapController::settingsChanged, this, &HeatmapPanel::syncControls);
     connect(m_controller, &HeatmapController::started, this, [this] {
         m_cancel->setEnabled(true);
@@ -233,20 +274,6 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
         updateProgress();
     });
     connect(m_progressTimer, &QTimer::timeout, this, &HeatmapPanel::updateProgress);
-    connect(m_view, &HeatmapView::cellClicked, this, [this](int c, int r) {
-        const Problems problems = m_controller->moveToCell(c, r);
-        if (!problems.empty())
-            report(problems, tr("Cannot move there"));
-    });
-    connect(m_view, &HeatmapView::cellHovered, this, [this](int c, int r) {
-        m_hoverText = c < 0 ? QString() : m_view->cellText(c, r, false);
-        updateMessage();
-    });
-    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
-        fillAxisBoxes();
-        syncControls();
-    });
-    updateProgress();
 }
 
 void HeatmapPanel::buildAxisRow(AxisRow& row, const QString& objectPrefix) {
@@ -518,138 +545,15 @@ void HeatmapPanel::restoreSettings(const QSettings& settings) {
     m_controller->setSettings(s);
 }
 
-namespace {
-
-//! A view of its own at the export size `size` [logical px] over `shown`'s controller, font and palette:
-//! the layout (and so the titles, which elide only when the view is too narrow) follows the size, not the
-//! dock's width.
-void prepareExportView(HeatmapView& view, const HeatmapView& shown, QSize size) {
-    view.setAttribute(Qt::WA_DontShowOnScreen);
-    view.setFont(shown.font());
-    view.setPalette(shown.palette());
-    view.resize(size);
-}
-
-} // namespace
-
-QImage HeatmapPanel::renderImage(QSize size, double scale) const {
-    if (size.isEmpty() && scale == 1.0) {
-        QImage grabbed = m_view->grab().toImage();
-        setPngScaleResolution(grabbed, grabbed.devicePixelRatio());
-        return grabbed;
-    }
-    if (size.isEmpty())
-        size = m_view->size();
-    HeatmapView view(m_controller);
-    prepareExportView(view, *m_view, size);
-    QImage image = pngExportImage(PngExportChoice{.size = size, .scale = scale}, Qt::transparent);
-    view.render(&image);
-    return image;
-}
-
-Problems HeatmapPanel::exportSvg(const QString& path, bool overwrite, QSize size) const {
-    if (size.isEmpty())
-        size = kExportSize;
-    if (size.width() > 16384 || size.height() > 16384)
-        return {Problem{"", path.toStdString(),
-                        "size must be at most 16384 px a side, got " + std::to_string(size.width()) + " x " +
-                            std::to_string(size.height())}};
-    HeatmapView view(m_controller);
-    prepareExportView(view, *m_view, size);
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    QSvgGenerator svg;
-    svg.setOutputDevice(&buffer);
-    svg.setSize(size);
-    svg.setViewBox(QRect(QPoint(0, 0), size));
-    svg.setResolution(96);
-    svg.setTitle(view.titleText());
-    svg.setDescription(tr("Stewart Designer workspace map"));
-    QPainter painter;
-    if (!painter.begin(&svg))
-        return {Problem{"", path.toStdString(), "could not draw the map as SVG"}};
-    view.render(&painter);
-    painter.end();
-    return writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
-                               std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())),
-                               overwrite);
-}
-
-Problems HeatmapPanel::exportPng(const QString& path, bool overwrite, QSize size, double scale) const {
-    if (!(scale > 0.0 && scale <= 8.0))
-        return {Problem{"", path.toStdString(), "scale must be in (0, 8], got " + std::to_string(scale)}};
-    if (!size.isEmpty() && (size.width() > 16384 || size.height() > 16384))
-        return {Problem{"", path.toStdString(),
-                        "size must be at most 16384 px a side, got " + std::to_string(size.width()) + " x " +
-                            std::to_string(size.height())}};
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (!renderImage(size, scale).save(&buffer, "PNG"))
-        return {Problem{"", path.toStdString(), "could not encode the map as PNG"}};
-    return writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
-                               std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())),
-                               overwrite);
-}
-
-Problems HeatmapPanel::exportCsv(const QString& path, bool overwrite) const {
-    return m_controller->exportCsv(path, overwrite);
-}
-
-QString HeatmapPanel::suggestedFileName(const QString& suffix) const {
-    const HeatmapSettings& s = m_controller->settings();
-    QString base = m_document->filePath().isEmpty() ? QDir::homePath() + QStringLiteral("/map")
-                                                    : m_document->filePath().section(QLatin1Char('.'), 0, 0);
-    if (base.endsWith(QStringLiteral(".stewart")))
-        base.chop(8);
-    return QStringLiteral("%1-%2-%3-%4.%5")
-        .arg(base, toQString(workspace::metricName(s.metric)), axisName(s.x), axisName(s.y), suffix);
-}
-
-void HeatmapPanel::exportPngInteractively() {
-    // Size and resolution first, then where.
-    const auto choice =
-        askPngExport(this, tr("Export the map as PNG"), PngExportChoice{.size = kExportSize, .scale = 1.0});
-    if (!choice)
-        return;
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export the map as PNG"),
-                                     suggestedFileName(QStringLiteral("png")), tr("PNG images (*.png)"));
-    if (path.isEmpty())
-        return;
-    if (const Problems p = exportPng(path, true, choice->size, choice->scale); !p.empty())
-        report(p, tr("PNG export failed"));
-}
-
-void HeatmapPanel::exportCsvInteractively() {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export the map as CSV"), suggestedFileName(QStringLiteral("csv")), tr("CSV files (*.csv)"));
-    if (path.isEmpty())
-        return;
-    if (const Problems p = exportCsv(path); !p.empty())
-        report(p, tr("CSV export failed"));
-}
-
-void HeatmapPanel::exportSvgInteractively() {
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export the map as SVG"),
-                                     suggestedFileName(QStringLiteral("svg")), tr("SVG drawings (*.svg)"));
-    if (path.isEmpty())
-        return;
-    if (const Problems p = exportSvg(path); !p.empty())
-        report(p, tr("SVG export failed"));
-}
-
-QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, QMenu* viewMenu,
-                            Qt::DockWidgetArea area) {
+QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, const DisplayUnits& units,
+                            QMenu* viewMenu, Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(QMainWindow::tr("Workspace map"), window);
     dock->setObjectName(QStringLiteral("heatmapDock"));
     // In a scroll area, so that the panel's minimum size never widens the window: a dock narrower or lower
     // than the panel scrolls.
     auto* scroll = new QScrollArea(dock);
     scroll->setObjectName(QStringLiteral("heatmapScrollArea"));
-    scroll->setWidget(new HeatmapPanel(document));
+    scroll->setWidget(new HeatmapPanel(document, units));
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     dock->setWidget(scroll);

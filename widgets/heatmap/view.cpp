@@ -318,6 +318,11 @@ QString HeatmapView::titleText() const {
     return metricTitle(metric);
 }
 
+void HeatmapView::setUnitSystem(UnitSystem system) {
+    m_system = system;
+    update();
+}
+
 QString HeatmapView::subtitleText() const {
     if (!m_result)
         return {};
@@ -331,7 +336,7 @@ QString HeatmapView::subtitleText() const {
         for (int k = 0; k < 6; ++k) {
             if ((poseX && spec.x.pose_index == k) || (poseY && spec.y.pose_index == k))
                 continue;
-            const DisplayUnit unit = k < 3 ? millimetres(k == 2 ? 1 : 1) : degrees(2);
+            const DisplayUnit unit = k < 3 ? millimetres(m_system, 1) : degrees(m_system, 2);
             fixed << QStringLiteral("%1 = %2").arg(toQString(kPoseCoordinateNames[static_cast<size_t>(k)]),
                                                    minusSign(formatQuantity((*spec.pose)[k], unit)));
         }

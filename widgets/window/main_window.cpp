@@ -6,6 +6,7 @@
 #include "stewart/widgets/autosave.h"
 #include "stewart/widgets/components_panel.h"
 #include "stewart/widgets/design_panel.h"
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/dynamics_panel.h"
 #include "stewart/widgets/export_files.h"
 #include "stewart/widgets/heatmap_panel.h"
@@ -264,12 +265,14 @@ void MainWindow::createDocks() {
     addDockWidget(Qt::RightDockWidgetArea, readoutsDock);
     addDockWidget(Qt::BottomDockWidgetArea, poseDock);
     // The workspace heat map: a tab beside the readouts (View > Panels shows or hides it like every dock).
-    QDockWidget* heatmapDock = addHeatmapDock(this, m_document);
+    auto* units = new DisplayUnits(unitSystem(), this); // the panels that subscribe to the unit choice
+    units->setObjectName(QStringLiteral("displayUnits"));
+    QDockWidget* heatmapDock = addHeatmapDock(this, m_document, *units);
     tabifyDockWidget(readoutsDock, heatmapDock);
     tabifyDockWidget(heatmapDock, sizingDock);
     tabifyDockWidget(sizingDock, analysisDock);
     // The dynamics (simulated run, modes, Bode plot): a tab beside the heat map.
-    auto* dynamicsPanel = new DynamicsPanel(m_document);
+    auto* dynamicsPanel = new DynamicsPanel(m_document, *units);
     auto* dynamicsDock =
         makeDock(tr("Dynamics"), QStringLiteral("dynamicsDock"), dynamicsPanel, this, Scroll::Vertical);
     // The replay draws the simulated (magnified) pose in the 3D view without touching the document.
@@ -538,6 +541,8 @@ void MainWindow::setUnits(UnitSystem system) {
     if (system == unitSystem())
         return;
     stewart::widgets::setUnitSystem(system);
+    if (auto* units = findChild<DisplayUnits*>(QStringLiteral("displayUnits")))
+        units->setSystem(system);
     if (m_options.use_settings)
         QSettings().setValue(QStringLiteral("view/units"), toQString(enumName(system)));
     // The design and analysis panels carry their units in their controls: built again. The others format

@@ -10,6 +10,7 @@
 #include "stewart/test/gui_support.h"
 #include "stewart/test/map_oracle.h"
 #include "stewart/widgets/design_document.h"
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/heatmap_colormap.h"
 #include "stewart/widgets/heatmap_controller.h"
 #include "stewart/widgets/heatmap_labels.h"
@@ -276,7 +277,8 @@ void TestHeatmap::documentChangeRecomputesAndMovesMarker() {
 void TestHeatmap::clickMovesPose() {
     DesignDocument doc;
     loadTabletop(doc);
-    HeatmapPanel panel(&doc);
+    DisplayUnits units;
+    HeatmapPanel panel(&doc, units);
     QVERIFY(showExposed(panel, QSize(900, 720)));
     HeatmapController& c = *panel.controller();
     HeatmapSettings s = c.settings();
@@ -305,7 +307,8 @@ void TestHeatmap::clickMovesPose() {
 void TestHeatmap::clickSetsDesignParametersInOneUndoStep() {
     DesignDocument doc;
     loadTabletop(doc);
-    HeatmapPanel panel(&doc);
+    DisplayUnits units;
+    HeatmapPanel panel(&doc, units);
     QVERIFY(showExposed(panel, QSize(900, 720)));
     HeatmapController& c = *panel.controller();
     HeatmapSettings s = c.settings();
@@ -375,7 +378,8 @@ void TestHeatmap::cancelStopsLargeMap() {
 void TestHeatmap::burstOfChangesNeverBlocks() {
     DesignDocument doc;
     loadTabletop(doc);
-    HeatmapPanel panel(&doc);
+    DisplayUnits units;
+    HeatmapPanel panel(&doc, units);
     QVERIFY(showExposed(panel, QSize(900, 720)));
     HeatmapController& c = *panel.controller();
     QVERIFY(waitIdle(c));
@@ -488,7 +492,8 @@ void TestHeatmap::csvExportRefusals() {
 void TestHeatmap::pngExportWritesTheView() {
     DesignDocument doc;
     loadTabletop(doc);
-    HeatmapPanel panel(&doc);
+    DisplayUnits units;
+    HeatmapPanel panel(&doc, units);
     QVERIFY(showExposed(panel, QSize(800, 640)));
     QVERIFY(waitIdle(*panel.controller()));
     QTemporaryDir dir;
@@ -524,7 +529,8 @@ void TestHeatmap::pngExportWritesTheView() {
 void TestHeatmap::noNanText() {
     DesignDocument doc;
     loadTabletop(doc);
-    HeatmapPanel panel(&doc);
+    DisplayUnits units;
+    HeatmapPanel panel(&doc, units);
     QVERIFY(showExposed(panel, QSize(820, 660)));
     HeatmapController& c = *panel.controller();
     HeatmapView* view = panel.view();
@@ -570,7 +576,8 @@ void TestHeatmap::noNanText() {
 void TestHeatmap::screenshot() {
     DesignDocument doc;
     loadTabletop(doc);
-    HeatmapPanel panel(&doc);
+    DisplayUnits units;
+    HeatmapPanel panel(&doc, units);
     QVERIFY(showExposed(panel, QSize(940, 760)));
     HeatmapController& c = *panel.controller();
     HeatmapSettings s = c.settings();
@@ -625,7 +632,8 @@ void TestHeatmap::dockInAMainWindow() {
         QMainWindow window;
         DesignDocument doc;
         QMenu menu;
-        QDockWidget* dock = addHeatmapDock(&window, &doc, &menu);
+        DisplayUnits units;
+        QDockWidget* dock = addHeatmapDock(&window, &doc, units, &menu);
         QCOMPARE(dock->objectName(), QStringLiteral("heatmapDock"));
         QCOMPARE(dock->windowTitle(), QStringLiteral("Workspace map"));
         QVERIFY(dock->findChild<HeatmapPanel*>() != nullptr);
@@ -724,7 +732,8 @@ void TestHeatmap::designAxisDefaultsAreCentred() {
 void TestHeatmap::pngExportAtAChosenSize() {
     DesignDocument doc;
     loadTabletop(doc);
-    HeatmapPanel panel(&doc);
+    DisplayUnits units;
+    HeatmapPanel panel(&doc, units);
     QVERIFY(showExposed(panel, QSize(420, 640)));
     QVERIFY(waitIdle(*panel.controller()));
     QTemporaryDir dir;
@@ -752,7 +761,8 @@ void TestHeatmap::pngExportAtAChosenSize() {
 void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
     DesignDocument doc;
     loadTabletop(doc);
-    HeatmapPanel panel(&doc);
+    DisplayUnits units;
+    HeatmapPanel panel(&doc, units);
     QVERIFY(showExposed(panel, QSize(420, 640)));
     QVERIFY(waitIdle(*panel.controller()));
     QTemporaryDir dir;

@@ -107,8 +107,6 @@ public:
 public slots:
     void setSettings(const HeatmapSettings& settings);
     void setMetric(workspace::MapMetric metric);
-    void setXAxis(const workspace::MapAxis& axis);
-    void setYAxis(const workspace::MapAxis& axis);
     //! Both counts (1..kMaxMapAxisCount).
     void setResolution(int columns, int rows);
     void setAtHomePose(bool at_home_pose);

@@ -7,11 +7,13 @@
 //! (the CLI's format).
 //!
 //! MainWindow shows it as the dock "Workspace map" beside the readouts. Elsewhere, one line:
-//!     QDockWidget* dock = addHeatmapDock(window, document, viewMenu);
+//!     QDockWidget* dock = addHeatmapDock(window, document, units, viewMenu);
 //! or by hand (a scroll area keeps the panel's minimum size from widening the window):
 //!     auto* dock = new QDockWidget(tr("Workspace map"), this);
 //!     auto* scroll = new QScrollArea(dock); scroll->setWidgetResizable(true);
-//!     scroll->setWidget(new HeatmapPanel(document)); dock->setWidget(scroll); addDockWidget(area, dock);
+//!     scroll->setWidget(new HeatmapPanel(document, units)); dock->setWidget(scroll); addDockWidget(area,
+//!     dock);
+//! A unit switch (DisplayUnits::changed) relabels the ranges and the map without computing it again.
 
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/heatmap_controller.h"
@@ -24,6 +26,7 @@
 class QAction;
 class QCheckBox;
 class QComboBox;
+class QLayout;
 class QDockWidget;
 class QDoubleSpinBox;
 class QLabel;
@@ -36,6 +39,7 @@ class QToolButton;
 
 namespace stewart::widgets {
 
+class DisplayUnits;
 class HeatmapView;
 
 class HeatmapPanel : public QWidget {
@@ -46,7 +50,8 @@ public:
     //! A computation running longer than this shows the progress bar [ms].
     static constexpr int kProgressDelayMs = 150;
 
-    explicit HeatmapPanel(DesignDocument* document, QWidget* parent = nullptr);
+    //! `units` (which must outlive the panel) says the unit system; its `changed` relabels the panel.
+    HeatmapPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
 
     [[nodiscard]] HeatmapController* controller() const { return m_controller; }
 
@@ -116,7 +121,14 @@ private:
         QDoubleSpinBox* minimum = nullptr;
         QDoubleSpinBox* maximum = nullptr;
     };
+    void buildChoices();
     void buildAxisRow(AxisRow& row, const QString& objectPrefix);
+    void buildActions();
+    void buildExportMenu();
+    QLayout* layoutControls();
+    QLayout* buildStatusRow();
+    void connectControls();
+    void connectController();
     void fillAxisBoxes();
     void syncControls();
     void axisChosen(Qt::Orientation which);
@@ -127,6 +139,7 @@ private:
     [[nodiscard]] QString suggestedFileName(const QString& suffix) const;
 
     DesignDocument* m_document;
+    const DisplayUnits* m_units;
     HeatmapController* m_controller;
     HeatmapView* m_view = nullptr;
     QComboBox* m_metric = nullptr;
@@ -154,7 +167,7 @@ private:
 //! Put a HeatmapPanel for `document` in a dock "Workspace map" (object name "heatmapDock", the panel in a
 //! scroll area so that it never widens the window) in `area` of `window`, and its show/hide action in
 //! `viewMenu` (when given). Returns the dock; `dock->findChild<HeatmapPanel*>()` is the panel.
-QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, QMenu* viewMenu = nullptr,
-                            Qt::DockWidgetArea area = Qt::RightDockWidgetArea);
+QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, const DisplayUnits& units,
+                            QMenu* viewMenu = nullptr, Qt::DockWidgetArea area = Qt::RightDockWidgetArea);
 
 } // namespace stewart::widgets

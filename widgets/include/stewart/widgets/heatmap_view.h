@@ -49,6 +49,10 @@ public:
     [[nodiscard]] QString titleText() const;
     [[nodiscard]] QString subtitleText() const;
 
+    //! The unit system of the texts this view formats itself (the fixed pose in the subtitle); repaints.
+    void setUnitSystem(UnitSystem system);
+    [[nodiscard]] UnitSystem unitSystem() const { return m_system; }
+
 signals:
     void cellClicked(int column, int row);
     //! The cell under the mouse, (-1, -1) when it leaves the plot.
@@ -98,6 +102,7 @@ private:
     void drawCrosshair(QPainter& painter, const QRectF& plot) const;
 
     HeatmapController* m_controller;
+    UnitSystem m_system = UnitSystem::Engineering;
     std::shared_ptr<const workspace::MapResult> m_result; // what the image shows
     int m_stride = 0;                                     // its finished lattice when the image was made
     std::optional<std::pair<double, double>> m_range;
