@@ -163,16 +163,17 @@ Command responseCommand() {
         .summary = "Frequency response of the linearised closed loop, the -3 dB bandwidth per axis and the "
                    "bandwidth requirement.",
         .details = kDetails,
-        .options = {{"from", "HZ",
-                     "lowest frequency [Hz] (default " + formatValue(control::kDefaultResponseRange.from) + ")"},
-                    {"to", "HZ",
-                     "highest frequency [Hz] (default " + formatValue(control::kDefaultResponseRange.to) + ")"},
-                    {"points", "N", "number of frequencies (default 500)"},
-                    {"kind", "KIND", "reference, transmissibility or compliance (default reference)"},
-                    poseOption(),
-                    {"csv", "FILE", "write the response as CSV to FILE"},
-                    {"force", "", "replace an existing --csv FILE"},
-                    jsonOption()},
+        .options =
+            {{"from", "HZ",
+              "lowest frequency [Hz] (default " + formatValue(control::kDefaultResponseRange.from) + ")"},
+             {"to", "HZ",
+              "highest frequency [Hz] (default " + formatValue(control::kDefaultResponseRange.to) + ")"},
+             {"points", "N", "number of frequencies (default 500)"},
+             {"kind", "KIND", "reference, transmissibility or compliance (default reference)"},
+             poseOption(),
+             {"csv", "FILE", "write the response as CSV to FILE"},
+             {"force", "", "replace an existing --csv FILE"},
+             jsonOption()},
         .run = run,
     };
 }

@@ -250,8 +250,8 @@ void TestDynamicsControl::closedLoopAnalysisOfAStableLoop() {
         QCOMPARE(loop.poles[i].frequency, poles[i].frequency);
         QVERIFY(loop.poles[i].damping_ratio > 0.0);
     }
-    const FrequencyResponse direct = frequencyResponse(d, model, ResponseKind::Reference,
-                                                       kDefaultResponseRange.from, kDefaultResponseRange.to, 50);
+    const FrequencyResponse direct = frequencyResponse(
+        d, model, ResponseKind::Reference, kDefaultResponseRange.from, kDefaultResponseRange.to, 50);
     QCOMPARE(loop.response->frequency.size(), std::size_t{50});
     QCOMPARE(loop.response->frequency.front(), 1.0);
     QCOMPARE(loop.response->frequency.back(), 1e4);

@@ -1,8 +1,8 @@
 // Dynamics: the open-loop modes, the closed-loop poles, the step response and the Bode plots, and the
 // bandwidth against requirements.bandwidth (dynamics/modes.h, control/).
+#include "stewart/control/closed_loop.h"
 #include "stewart/control/simulation.h"
 #include "stewart/model/pose.h"
-#include "stewart/control/closed_loop.h"
 #include "stewart/report/format.h"
 #include "stewart/report/plot.h"
 #include "stewart/report/sections.h"
@@ -114,7 +114,8 @@ Section dynamicsSection(const ReportInput& input) {
         phase.series.push_back(std::move(ph));
     }
     const std::string points = std::to_string(r.frequency.size()) + " frequencies from " +
-                               formatNumber(control::kDefaultResponseRange.from) + " Hz to " + formatNumber(control::kDefaultResponseRange.to) + " Hz";
+                               formatNumber(control::kDefaultResponseRange.from) + " Hz to " +
+                               formatNumber(control::kDefaultResponseRange.to) + " Hz";
     section.blocks.push_back(linePlotFigure(magnitude, 440, 260,
                                             "Bode magnitude of reference → pose, each axis (" + points +
                                                 "); dashed: −3 dB and the required bandwidth."));
@@ -123,11 +124,12 @@ Section dynamicsSection(const ReportInput& input) {
              .caption = "Bandwidth of the linearised closed loop against requirements.bandwidth"};
     for (int a = 0; a < 6; ++a) {
         const auto& b = r.bandwidth[static_cast<size_t>(a)];
-        const bool pass = !b || *b >= design.requirements.bandwidth; // none in range: above kDefaultResponseRange.to
-        bw.rows.push_back(
-            {textCell(std::string(kPoseCoordinates[static_cast<size_t>(a)].name)),
-             b ? numberCell(*b, 1.0, "Hz", 5) : textCell("> " + formatNumber(control::kDefaultResponseRange.to) + " Hz"),
-             numberCell(design.requirements.bandwidth, 1.0, "Hz"), verdictCell(pass)});
+        const bool pass =
+            !b || *b >= design.requirements.bandwidth; // none in range: above kDefaultResponseRange.to
+        bw.rows.push_back({textCell(std::string(kPoseCoordinates[static_cast<size_t>(a)].name)),
+                           b ? numberCell(*b, 1.0, "Hz", 5)
+                             : textCell("> " + formatNumber(control::kDefaultResponseRange.to) + " Hz"),
+                           numberCell(design.requirements.bandwidth, 1.0, "Hz"), verdictCell(pass)});
     }
     section.blocks.push_back(std::move(bw));
     return section;

@@ -1,6 +1,6 @@
 // Every requirement in one pass/fail table, with its margin (positive: met with room to spare).
-#include "stewart/kinematics/jacobian.h"
 #include "stewart/control/closed_loop.h"
+#include "stewart/kinematics/jacobian.h"
 #include "stewart/report/format.h"
 #include "stewart/report/sections.h"
 #include "stewart/statics/sizing.h"
