@@ -7,6 +7,8 @@ target_sources(stewart_widgets PRIVATE
   panel.cpp
   panel_export.cpp
   view.cpp
+  view_paint.cpp
+  view_support.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_colormap.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_controller.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_labels.h
