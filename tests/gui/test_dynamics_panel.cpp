@@ -15,6 +15,7 @@
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/display_units.h"
 #include "stewart/widgets/dynamics_panel.h"
+#include "stewart/widgets/format.h"
 #include "stewart/widgets/main_window.h"
 #include "stewart/widgets/plot_decimation.h"
 #include "stewart/widgets/png_export.h"
@@ -25,6 +26,8 @@
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QImage>
@@ -34,6 +37,8 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTableWidget>
@@ -647,6 +652,45 @@ private slots:
         const QString summary = m_panel->summaryLabel()->text();
         QVERIFY2(summary.contains(QStringLiteral("unstable")), qPrintable(summary));
         QVERIFY(m_panel->chartView(3)->chart()->series().isEmpty());
+    }
+
+    // The dock in the main window at 1280 × 720, after a run, in both unit systems: it fits its dock (no
+    // horizontal scrolling), and the pictures are written for people to look at.
+    void theDockAt1280x720() {
+        MainWindow::Options options;
+        options.use_settings = false;
+        options.render_mode =
+            qEnvironmentVariableIsEmpty("DISPLAY") ? RenderMode::Unavailable : RenderMode::Offscreen;
+        MainWindow window(options);
+        window.resize(1280, 720);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* dock = window.findChild<QDockWidget*>(QStringLiteral("dynamicsDock"));
+        QVERIFY(dock != nullptr);
+        dock->raise();
+        auto* panel = window.findChild<DynamicsPanel*>();
+        QTRY_VERIFY(panel->isVisible());
+        panel->durationBox()->setValue(5.0);
+        QSignalSpy finished(panel, &DynamicsPanel::runFinished);
+        panel->run();
+        QVERIFY(finished.wait(300000));
+        auto* units = window.findChild<DisplayUnits*>();
+        QVERIFY(units != nullptr);
+        for (const UnitSystem system : {UnitSystem::Engineering, UnitSystem::SI}) {
+            setUnitSystem(system); // the transitional global the design rows still read
+            units->setSystem(system);
+            QTRY_VERIFY(!seriesPoints(panel->chartView(0), QStringLiteral("pose")).isEmpty());
+            QCoreApplication::processEvents();
+            auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
+            if (scroll != nullptr)
+                QVERIFY2(!scroll->horizontalScrollBar()->isVisible(), "the dock scrolls sideways");
+            QVERIFY(!panel->isStale());
+            const QString path = QDir::temp().filePath(
+                QStringLiteral("stewart-dynamics-dock-%1.png").arg(toQString(enumName(system))));
+            QVERIFY(window.grab().save(path));
+            qInfo("dock picture: %s", qPrintable(path));
+        }
+        setUnitSystem(UnitSystem::Engineering);
     }
 
     // The dock's limits are the core's (control/request_limits.h).
