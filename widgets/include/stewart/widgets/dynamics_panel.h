@@ -18,6 +18,7 @@
 
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/dynamics_controller.h"
+#include "stewart/widgets/dynamics_replay.h"
 
 #include <QSize>
 #include <QString>
@@ -39,7 +40,6 @@ class DesignPanel;
 class DisplayUnits;
 class DynamicsPlots;
 class DynamicsReferenceForm;
-class DynamicsReplay;
 
 class DynamicsPanel : public QWidget {
     Q_OBJECT
@@ -47,7 +47,7 @@ public:
     //! Frequencies of the Bode plot (over control::kDefaultResponseRange).
     static constexpr int kResponsePoints = DynamicsController::kResponsePoints;
     //! Wall time of a replay of the whole run [s].
-    static constexpr double kReplaySeconds = 4.0;
+    static constexpr double kReplaySeconds = DynamicsReplay::kReplaySeconds;
 
     //! `units` (which must outlive the panel) says the unit system; its `changed` relabels the panel.
     DynamicsPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
