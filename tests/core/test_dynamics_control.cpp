@@ -242,6 +242,7 @@ void TestDynamicsControl::closedLoopAnalysisOfAStableLoop() {
     const Design d = tabletopDesign();
     const ClosedLoop loop = closedLoopAtHome(d, 50);
     QVERIFY2(loop.why.empty(), loop.why.c_str());
+    QVERIFY(!loop.instability);
     QVERIFY(loop.model && loop.response);
     const dynamics::LinearModel model = dynamics::linearise(d, d.homePose());
     const std::vector<Pole> poles = closedLoopPoles(d, model);
@@ -281,6 +282,8 @@ void TestDynamicsControl::closedLoopAnalysisRefusesAnUnstableLoop() {
                         [](const Pole& p) { return p.damping_ratio < 0.0; }));
     QVERIFY2(loop.why.find("unstable") != std::string::npos, loop.why.c_str());
     QVERIFY2(loop.why.find("control.ki") != std::string::npos, loop.why.c_str());
+    QVERIFY(loop.instability.has_value());
+    QCOMPARE(loop.instability->path, std::string("control"));
 }
 
 void TestDynamicsControl::closedLoopAnalysisWithoutController() {

@@ -20,7 +20,9 @@ DynamicsRun computeDynamicsRun(const Design& design, const control::Reference& r
         out.modes = dynamics::naturalModes(*loop.model);
     out.poles = loop.poles;
     out.response = loop.response;
-    if (!loop.why.empty())
+    if (loop.instability)
+        out.problems.push_back(*loop.instability); // names the gains
+    else if (!loop.why.empty())
         out.problems.push_back(Problem{"", "dynamics", loop.why});
     Result<control::SimulationResult> simulation = control::simulate(design, reference, options);
     if (simulation.ok())

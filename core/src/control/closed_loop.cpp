@@ -21,6 +21,7 @@ ClosedLoop closedLoopAt(const Design& design, const Pose& pose, int points, Freq
     out.poles = closedLoopPoles(design, *out.model);
     if (const auto p = checkClosedLoopStable(design, *out.model)) {
         out.why = "the closed loop is unstable: " + p->message;
+        out.instability = p;
         return out;
     }
     out.response =

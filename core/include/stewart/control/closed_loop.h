@@ -17,6 +17,7 @@ struct ClosedLoop {
     std::optional<dynamics::LinearModel> model{}; //!< nullopt: J singular at the pose
     std::vector<Pole> poles{};                    //!< closed-loop poles (empty without a controller)
     std::optional<FrequencyResponse> response{};  //!< reference → pose, when the loop is stable
+    std::optional<Problem> instability{};         //!< the stability check's problem (path `control`)
     std::string why{};                            //!< why `response` (or `model`) is absent; else empty
 };
 
