@@ -651,6 +651,8 @@ private slots:
         QVERIFY(!run->poles.empty());
         const QString summary = m_panel->summaryLabel()->text();
         QVERIFY2(summary.contains(QStringLiteral("unstable")), qPrintable(summary));
+        QCOMPARE(summary.count(QStringLiteral("unstable")), 1); // the run and the response refused, said once
+        QVERIFY(summary.contains(QStringLiteral("control.ki")));
         QVERIFY(m_panel->chartView(3)->chart()->series().isEmpty());
     }
 

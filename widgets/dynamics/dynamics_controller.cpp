@@ -28,7 +28,10 @@ DynamicsRun computeDynamicsRun(const Design& design, const control::Reference& r
     if (simulation.ok())
         out.simulation = std::move(*simulation.value);
     else
-        out.problems.insert(out.problems.end(), simulation.problems.begin(), simulation.problems.end());
+        for (const Problem& p : simulation.problems) // the unstable loop refuses both: said once
+            if (std::none_of(out.problems.begin(), out.problems.end(),
+                             [&p](const Problem& q) { return q.path == p.path && q.message == p.message; }))
+                out.problems.push_back(p);
     return out;
 }
 
