@@ -1,6 +1,6 @@
 // Every requirement in one pass/fail table, with its margin (positive: met with room to spare).
+#include "stewart/control/closed_loop.h"
 #include "stewart/kinematics/jacobian.h"
-#include "stewart/report/closed_loop.h"
 #include "stewart/report/format.h"
 #include "stewart/report/requirement_checks.h"
 #include "stewart/report/sections.h"
@@ -69,7 +69,7 @@ Section requirementsSection(const ReportInput& input) {
                           textCell("n/a (singular home pose)"), numberCell(force_max, Dimension::Force),
                           textCell("n/a"), verdictCell(false)});
     }
-    const ClosedLoopAtHome loop = closedLoopAtHome(design, input.options.response_points);
+    const control::ClosedLoop loop = control::closedLoopAtHome(design, input.options.response_points);
     const double f = design.requirements.bandwidth;
     if (!loop.poles.empty()) {
         double damping = std::numeric_limits<double>::infinity();
@@ -80,11 +80,11 @@ Section requirementsSection(const ReportInput& input) {
                           numberCell(damping, Dimension::Dimensionless, 4), verdictCell(damping > 0)});
     }
     if (loop.response) {
-        const auto smallest = smallestBandwidth(*loop.response);
+        const auto smallest = control::smallestBandwidth(*loop.response);
         const bool pass = loop.response->meets_bandwidth_requirement;
         t.rows.push_back({checkCell(RequirementCheck::BandwidthMet),
                           smallest ? numberCell(*smallest, Dimension::Frequency, 5)
-                                   : textCell("> " + formatNumber(kResponseTo) + " Hz"),
+                                   : textCell("> " + formatNumber(control::kDefaultResponseRange.to) + " Hz"),
                           numberCell(f, Dimension::Frequency),
                           smallest ? numberCell(*smallest - f, Dimension::Frequency, 5) : textCell("n/a"),
                           verdictCell(pass)});
