@@ -10,6 +10,7 @@
 #   dynamics/ — the Dynamics dock: simulated run, modes, frequency response, tuning (Qt Charts)
 #   optimise/ — the Optimise geometry dialog over the core's general optimiser (Qt Charts)
 #   components/ — the Components dock: catalogue entries, their verdicts, choosing one (catalogue layer)
+#   actions/  — the main window's menu actions, one small reaction class each (window only assembles them)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingUI InteractionStyle
   FiltersSources FiltersCore FiltersGeneral RenderingAnnotation RenderingFreeType IOImage)
@@ -24,7 +25,7 @@ target_link_libraries(stewart_widgets
   PUBLIC Stewart::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
   PRIVATE ${VTK_LIBRARIES} X11::X11 OpenGL::GLX)
 stewart_set_warnings(stewart_widgets)
-foreach(part jobs render document panels window heatmap workspace dynamics optimise components)
+foreach(part jobs render document panels window heatmap workspace dynamics optimise components actions)
   add_subdirectory(${part})
 endforeach()
 vtk_module_autoinit(TARGETS stewart_widgets MODULES ${VTK_LIBRARIES})

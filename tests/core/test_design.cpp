@@ -77,6 +77,7 @@ private slots:
     void tabletopDesign();
     void zeroHalfAngleSumMakesPairedLegsIntersect();
     void homePose();
+    void setJointCoordinateChecksAndSets();
 };
 
 void TestDesign::jointAnglesFollowTheStudy_data() {
@@ -438,6 +439,39 @@ void TestDesign::homePose() {
     Design d = validSymmetric();
     d.home_height = 0.321;
     QCOMPARE(d.homePose(), (Pose{0, 0, 0.321, 0, 0, 0}));
+}
+
+void TestDesign::setJointCoordinateChecksAndSets() {
+    Design symmetric = stewart::tabletopDesign();
+    const Design before = symmetric;
+    Problems p = setJointCoordinate(symmetric, JointSide::Base, 0, 0, 0.1);
+    QVERIFY(hasProblemAt(p, "geometry.base_joints[0][0]"));
+    QCOMPARE(symmetric.base_joints, before.base_joints);
+
+    Design general = stewart::tabletopDesign();
+    general.kind = GeometryKind::General;
+    QVERIFY(setJointCoordinate(general, JointSide::Platform, 2, 1, 0.0123).empty());
+    QCOMPARE(general.platform_joints(1, 2), 0.0123);
+    const Design valid = general;
+    p = setJointCoordinate(general, JointSide::Base, 6, 0, 0.0);
+    QVERIFY(hasProblemAt(p, "geometry.base_joints[6][0]"));
+    p = setJointCoordinate(general, JointSide::Base, 1, 3, 0.0);
+    QVERIFY(hasProblemAt(p, "geometry.base_joints[1][3]"));
+    p = setJointCoordinate(general, JointSide::Platform, 4, 2, std::numeric_limits<double>::infinity());
+    QCOMPARE(p.size(), std::size_t(1));
+    QCOMPARE(p.front().path, std::string("geometry.platform_joints[4][2]"));
+    QVERIFY2(p.front().message.find("finite") != std::string::npos &&
+                 p.front().message.find("inf") != std::string::npos,
+             p.front().message.c_str());
+    // Base joint 2 moved onto joint 1 (all base joints are at z = 0): x is taken, then y makes the two
+    // coincide, which validate refuses and the design keeps its y.
+    QCOMPARE(general.base_joints(2, 1), general.base_joints(2, 0));
+    QVERIFY(setJointCoordinate(general, JointSide::Base, 1, 0, general.base_joints(0, 0)).empty());
+    p = setJointCoordinate(general, JointSide::Base, 1, 1, general.base_joints(1, 0));
+    QVERIFY(!p.empty());
+    QVERIFY(hasProblemAt(p, "geometry.base_joints"));
+    QVERIFY((general.base_joints.col(1) - general.base_joints.col(0)).norm() > 0.0);
+    QCOMPARE(general.platform_joints, valid.platform_joints);
 }
 
 QTEST_APPLESS_MAIN(TestDesign)

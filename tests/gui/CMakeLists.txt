@@ -17,6 +17,12 @@ stewart_add_test(NAME test_gui_dynamics SOURCES test_dynamics_panel.cpp
 target_include_directories(test_gui_dynamics PRIVATE ${PROJECT_SOURCE_DIR}/widgets/render)
 stewart_add_test(NAME test_gui_main_window SOURCES test_main_window.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
+# The document's file life (open, save, revert, recent files, the file on disk) without a main window.
+stewart_add_test(NAME test_gui_file_controller SOURCES test_file_controller.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
+# The main window's reactions (widgets/actions), each alone.
+stewart_add_test(NAME test_gui_reactions SOURCES test_reactions.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
 # Autosave and recovery, the file watched on disk, saves that cannot be made (widgets/document/autosave.cpp).
 stewart_add_test(NAME test_gui_autosave SOURCES test_autosave.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})

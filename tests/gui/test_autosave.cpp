@@ -9,6 +9,7 @@
 #include "stewart/io/design_file.h"
 #include "stewart/model/parameters.h"
 #include "stewart/widgets/autosave.h"
+#include "stewart/widgets/document_file_controller.h"
 #include "stewart/widgets/main_window.h"
 
 #include <QDir>
@@ -117,7 +118,7 @@ private slots:
         QVERIFY(window.autosave() != nullptr);
 
         answers->recovery_choice = Prompter::RecoveryChoice::Later;
-        QVERIFY(!window.offerRecovery());
+        QVERIFY(!window.files()->offerRecovery());
         QCOMPARE(answers->recovery_questions.size(), 1);
         QVERIFY(QFile::exists(orphan));
         const QString question = answers->recovery_questions.front();
@@ -128,7 +129,7 @@ private slots:
 
         answers->recovery_choice = Prompter::RecoveryChoice::Recover;
         QSignalSpy written(window.autosave(), &Autosave::written);
-        QVERIFY(window.offerRecovery());
+        QVERIFY(window.files()->offerRecovery());
         QCOMPARE(baseRadius().get(window.document()->design()), 0.2);
         QCOMPARE(window.document()->filePath(), QFileInfo(m_design).absoluteFilePath());
         QVERIFY(window.document()->isModified());
@@ -149,7 +150,7 @@ private slots:
         auto prompter = std::make_unique<ScriptedPrompter>();
         prompter->recovery_choice = Prompter::RecoveryChoice::Discard;
         window.setPrompter(std::move(prompter));
-        QVERIFY(!window.offerRecovery());
+        QVERIFY(!window.files()->offerRecovery());
         QVERIFY(!QFile::exists(orphan));
         QVERIFY(!window.document()->isModified());
     }
@@ -181,12 +182,12 @@ private slots:
         auto prompter = std::make_unique<ScriptedPrompter>();
         ScriptedPrompter* answers = prompter.get();
         window.setPrompter(std::move(prompter));
-        QVERIFY(window.openFile(m_design, false));
+        QVERIFY(window.files()->openFile(m_design, false));
 
         // Our own save is not a change by another program.
         QVERIFY(!window.document()->setParameter(baseRadius(), 0.19));
-        QVERIFY(window.save());
-        window.checkFileOnDisk();
+        QVERIFY(window.files()->save());
+        window.files()->checkFileOnDisk();
         QCOMPARE(answers->reload_questions, 0);
 
         // Another program writes the file: keep ours — nothing reloaded, the window's version now unsaved.
@@ -214,7 +215,7 @@ private slots:
         auto prompter = std::make_unique<ScriptedPrompter>();
         ScriptedPrompter* answers = prompter.get();
         window.setPrompter(std::move(prompter));
-        QVERIFY(window.openFile(m_design, false));
+        QVERIFY(window.files()->openFile(m_design, false));
         const QByteArray before = readText(m_design);
         QVERIFY(!window.document()->setParameter(baseRadius(), 0.18));
 
@@ -225,7 +226,7 @@ private slots:
         struct rlimit small = saved;
         small.rlim_cur = 64;
         QVERIFY(setrlimit(RLIMIT_FSIZE, &small) == 0);
-        const bool saved_full = window.save();
+        const bool saved_full = window.files()->save();
         setrlimit(RLIMIT_FSIZE, &saved);
         std::signal(SIGXFSZ, previous);
         QVERIFY(!saved_full);
@@ -237,7 +238,7 @@ private slots:
 
         // A folder no one can write, not even root (/proc), through Save As.
         answers->save_answer = QStringLiteral("/proc/stewart-no-such/design.stewart.json");
-        QVERIFY(!window.saveAs());
+        QVERIFY(!window.files()->saveAs());
         QCOMPARE(answers->problems.size(), 2);
         QVERIFY2(answers->problems.last().contains(answers->save_answer),
                  qPrintable(answers->problems.last()));
@@ -249,10 +250,10 @@ private slots:
         QVERIFY(QDir().mkpath(sub.path()));
         const QString inSub = sub.filePath(QStringLiteral("moved.stewart.json"));
         QVERIFY(QFile::copy(m_design, inSub));
-        QVERIFY(window.openFile(inSub, false));
+        QVERIFY(window.files()->openFile(inSub, false));
         QVERIFY(!window.document()->setParameter(baseRadius(), 0.17));
         QVERIFY(sub.removeRecursively());
-        QVERIFY(!window.save());
+        QVERIFY(!window.files()->save());
         QVERIFY(window.document()->isModified());
         QVERIFY2(answers->problems.last().contains(inSub), qPrintable(answers->problems.last()));
     }

@@ -6,6 +6,7 @@
 #include "stewart/kinematics/forward.h"
 #include "stewart/kinematics/inverse.h"
 #include "stewart/widgets/design_document.h"
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/leg_length_panel.h"
 #include "stewart/widgets/pose_panel.h"
 
@@ -85,7 +86,7 @@ class TestLegLengths : public QObject {
 private slots:
     void init() {
         m_doc = new DesignDocument;
-        m_pose = new PosePanel(m_doc);
+        m_pose = new PosePanel(m_doc, m_units);
         m_pose->setDrive(PosePanel::Drive::LegLengths);
         m_legs = m_pose->legLengthPanel();
     }
@@ -235,6 +236,7 @@ private slots:
     }
 
 private:
+    DisplayUnits m_units;
     DesignDocument* m_doc = nullptr;
     PosePanel* m_pose = nullptr;
     LegLengthPanel* m_legs = nullptr;

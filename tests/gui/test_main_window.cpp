@@ -6,6 +6,8 @@
 
 #include "stewart/io/design_file.h"
 #include "stewart/widgets/design_panel.h"
+#include "stewart/widgets/display_units.h"
+#include "stewart/widgets/document_file_controller.h"
 #include "stewart/widgets/format.h"
 #include "stewart/widgets/heatmap_controller.h"
 #include "stewart/widgets/heatmap_panel.h"
@@ -27,6 +29,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTextBrowser>
+#include <QUndoStack>
 #include <QtTest>
 
 using namespace stewart;
@@ -72,7 +75,7 @@ private slots:
     void titleShowsFileAndModifiedMark() {
         QVERIFY(m_window->windowTitle().startsWith(QStringLiteral("Untitled[*]")));
         QVERIFY(!m_window->isWindowModified());
-        QVERIFY(m_window->openFile(m_design));
+        QVERIFY(m_window->files()->openFile(m_design));
         QVERIFY(m_window->windowTitle().startsWith(QStringLiteral("tabletop.stewart.json[*]")));
         QVERIFY(m_window->windowTitle().contains(QString::fromStdString(tabletopDesign().name)));
         m_window->designPanel()
@@ -135,7 +138,7 @@ private slots:
     }
 
     void badFileIsReportedAndNothingChanges() {
-        QVERIFY(m_window->openFile(m_design));
+        QVERIFY(m_window->files()->openFile(m_design));
         m_window->designPanel()->slider("platform_radius")->setValue(100);
         const std::string before = serializeDesign(m_window->document()->designFile());
         const QString readout = m_window->readoutsPanel()->legLengthText(0);
@@ -143,7 +146,7 @@ private slots:
         const QString bad = m_files.filePath(QStringLiteral("broken.stewart.json"));
         QVERIFY(writeText(bad, "{ \"format\": \"stewart-designer/design\", \"version\": 1,\n"
                                "  \"geometry\": { \"kind\": \"symmetric\", \"home_height\": \"tall\" } }\n"));
-        QVERIFY(!m_window->openFile(bad, false));
+        QVERIFY(!m_window->files()->openFile(bad, false));
         QCOMPARE(m_prompter->problems.size(), 1);
         const QString report = m_prompter->problems.front();
         QVERIFY2(report.contains(QStringLiteral("broken.stewart.json")), qPrintable(report));
@@ -152,11 +155,11 @@ private slots:
         QCOMPARE(m_window->document()->filePath(), QFileInfo(m_design).absoluteFilePath());
         QVERIFY(m_window->document()->isModified());
         QCOMPARE(m_window->readoutsPanel()->legLengthText(0), readout);
-        QVERIFY(!m_window->recentFiles().contains(QFileInfo(bad).absoluteFilePath()));
+        QVERIFY(!m_window->files()->recentFiles().contains(QFileInfo(bad).absoluteFilePath()));
     }
 
     void saveAsSaveRevertAndReopen() {
-        QVERIFY(m_window->openFile(m_design));
+        QVERIFY(m_window->files()->openFile(m_design));
         const QString copy = m_files.filePath(QStringLiteral("copy.stewart.json"));
         m_window->designPanel()->slider("weighting_length")->setValue(200);
         const double w = m_window->document()->design().weighting_length;
@@ -183,19 +186,19 @@ private slots:
         const double w2 = m_window->document()->design().weighting_length;
         m_window->findChild<QAction*>(QStringLiteral("actionSave"))->trigger();
         QVERIFY(!m_window->isWindowModified());
-        QVERIFY(m_window->openFile(m_design));
-        QVERIFY(m_window->openFile(copy));
+        QVERIFY(m_window->files()->openFile(m_design));
+        QVERIFY(m_window->files()->openFile(copy));
         QCOMPARE(m_window->document()->design().weighting_length, w2);
     }
 
     void recentFilesAreRemembered() {
-        QVERIFY(m_window->openFile(m_design));
+        QVERIFY(m_window->files()->openFile(m_design));
         const QString copy = m_files.filePath(QStringLiteral("recent.stewart.json"));
         m_prompter->save_answer = copy;
-        QVERIFY(m_window->saveAs());
+        QVERIFY(m_window->files()->saveAs());
         const QStringList expected{QFileInfo(copy).absoluteFilePath(),
                                    QFileInfo(m_design).absoluteFilePath()};
-        QCOMPARE(m_window->recentFiles().mid(0, 2), expected);
+        QCOMPARE(m_window->files()->recentFiles().mid(0, 2), expected);
         QMenu* menu = m_window->findChild<QMenu*>(QStringLiteral("recentMenu"));
         QVERIFY(menu->actions().size() >= 3); // two files, a separator, "clear"
         // The second entry opens the design.
@@ -207,14 +210,14 @@ private slots:
         m_window->posePanel()->setDrive(PosePanel::Drive::LegLengths);
         QVERIFY(m_window->close());
         MainWindow next;
-        QCOMPARE(next.recentFiles().mid(0, 2),
+        QCOMPARE(next.files()->recentFiles().mid(0, 2),
                  (QStringList{QFileInfo(m_design).absoluteFilePath(), QFileInfo(copy).absoluteFilePath()}));
         QCOMPARE(next.posePanel()->rangePreset(), 0);
         QCOMPARE(next.posePanel()->drive(), PosePanel::Drive::LegLengths);
-        next.clearRecentFiles();
-        QVERIFY(next.recentFiles().isEmpty());
+        next.files()->clearRecentFiles();
+        QVERIFY(next.files()->recentFiles().isEmpty());
         MainWindow third;
-        QVERIFY(third.recentFiles().isEmpty());
+        QVERIFY(third.files()->recentFiles().isEmpty());
     }
 
     void windowLayoutIsRemembered() {
@@ -232,15 +235,15 @@ private slots:
     // Issue 9, defect 10: New is a blank symmetric design; templates and shipped examples open without a
     // path, so Save asks where to write and never overwrites the example.
     void examplesOpenAsTemplates() {
-        QVERIFY(m_window->newFromTemplate(QStringLiteral("tabletop-sos.stewart.json")));
+        QVERIFY(m_window->files()->newFromTemplate(QStringLiteral("tabletop-sos.stewart.json")));
         QCOMPARE(m_window->document()->filePath(), QString());
         QCOMPARE(m_window->document()->design().name, tabletopDesign().name);
         const QString shipped = findShippedDesign(QStringLiteral("tabletop-sos.stewart.json"));
-        QVERIFY(m_window->openFile(shipped, false));
+        QVERIFY(m_window->files()->openFile(shipped, false));
         QCOMPARE(m_window->document()->filePath(), QString()); // an example is a template
         QVERIFY(m_window->statusBar()->currentMessage().contains(QStringLiteral("template")));
         m_prompter->save_answer.clear();
-        QVERIFY(!m_window->save()); // Save asked where (cancelled), nothing written
+        QVERIFY(!m_window->files()->save()); // Save asked where (cancelled), nothing written
         QCOMPARE(m_prompter->save_as_questions, 1);
         for (const char* name : {"actionTemplateTabletop", "actionTemplateGeneral", "actionTemplateCubic"}) {
             m_prompter->save_choice = Prompter::SaveChoice::Discard;
@@ -272,14 +275,14 @@ private slots:
         nlohmann::ordered_json doc = designToJson(file);
         doc["payload"]["mas"] = 7.0;
         QVERIFY(writeFileAtomically(QFile::encodeName(path).toStdString(), doc.dump(2)).empty());
-        QVERIFY(m_window->openFile(path, false));
-        QVERIFY2(m_window->lastWarnings().contains(QStringLiteral("payload.mas")),
-                 qPrintable(m_window->lastWarnings()));
-        QVERIFY2(m_window->lastWarnings().contains(QStringLiteral("\"payload.mass\"")),
-                 qPrintable(m_window->lastWarnings()));
+        QVERIFY(m_window->files()->openFile(path, false));
+        QVERIFY2(m_window->files()->lastWarnings().contains(QStringLiteral("payload.mas")),
+                 qPrintable(m_window->files()->lastWarnings()));
+        QVERIFY2(m_window->files()->lastWarnings().contains(QStringLiteral("\"payload.mass\"")),
+                 qPrintable(m_window->files()->lastWarnings()));
         QVERIFY(m_window->statusBar()->currentMessage().contains(QStringLiteral("payload.mas")));
-        QVERIFY(m_window->openFile(m_design, false));
-        QVERIFY(m_window->lastWarnings().isEmpty());
+        QVERIFY(m_window->files()->openFile(m_design, false));
+        QVERIFY(m_window->files()->lastWarnings().isEmpty());
     }
 
     // Issue 9, defect 9: Save As has a shortcut, Recent shows the folder, the 3D status says what it means,
@@ -287,16 +290,16 @@ private slots:
     void shortcutsRecentPathsAndFolders() {
         auto* saveAs = m_window->findChild<QAction*>(QStringLiteral("actionSaveAs"));
         QVERIFY(!saveAs->shortcut().isEmpty());
-        QVERIFY(m_window->openFile(m_design));
+        QVERIFY(m_window->files()->openFile(m_design));
         QMenu* menu = m_window->findChild<QMenu*>(QStringLiteral("recentMenu"));
         QVERIFY2(menu->actions().at(0)->text().contains(QDir::toNativeSeparators(m_files.path())),
                  qPrintable(menu->actions().at(0)->text()));
         auto* status = m_window->findChild<QLabel*>(QStringLiteral("renderModeLabel"));
         QVERIFY(!status->text().contains(QStringLiteral("off-screen")));
         m_prompter->save_choice = Prompter::SaveChoice::Discard;
-        QVERIFY(m_window->newFromTemplate(QStringLiteral("cubic.stewart.json")));
+        QVERIFY(m_window->files()->newFromTemplate(QStringLiteral("cubic.stewart.json")));
         m_prompter->open_answer.clear();
-        m_window->open();
+        m_window->files()->open();
         QCOMPARE(m_prompter->asked_folder, QFileInfo(m_design).absolutePath());
     }
 
@@ -398,14 +401,63 @@ private slots:
         }
     }
 
+    // A unit switch is not an edit: nothing is marked modified, no undo step, no designChanged or
+    // evaluationChanged (so no result goes stale), and every panel relabels itself.
+    void unitSwitchIsNotAnEdit() {
+        QVERIFY(m_window->files()->openFile(m_design));
+        DesignDocument* doc = m_window->document();
+        const QString title = m_window->windowTitle();
+        const int undoSteps = doc->undoStack()->count();
+        const int undoIndex = doc->undoStack()->index();
+        const Vector6 region = m_window->analysisPanel()->halfRanges();
+        QSignalSpy designChanged(doc, &DesignDocument::designChanged);
+        QSignalSpy evaluationChanged(doc, &DesignDocument::evaluationChanged);
+        QSignalSpy modifiedChanged(doc, &DesignDocument::modifiedChanged);
+        QSignalSpy unitsChanged(m_window->displayUnits(), &DisplayUnits::changed);
+        m_window->findChild<QAction*>(QStringLiteral("actionUnits_si"))->trigger();
+        QCOMPARE(unitsChanged.size(), 1);
+        QCOMPARE(designChanged.size(), 0);
+        QCOMPARE(evaluationChanged.size(), 0);
+        QCOMPARE(modifiedChanged.size(), 0);
+        QVERIFY(!doc->isModified());
+        QVERIFY(!m_window->isWindowModified());
+        QCOMPARE(m_window->windowTitle(), title);
+        QCOMPARE(doc->undoStack()->count(), undoSteps);
+        QCOMPARE(doc->undoStack()->index(), undoIndex);
+        // Relabelled in place: the same widgets, in metres, showing the same SI values.
+        QDoubleSpinBox* radius = m_window->designPanel()->spinBox("base_radius");
+        QCOMPARE(radius->suffix(), QStringLiteral(" m"));
+        QCOMPARE(radius->value(), doc->design().symmetric.base_radius);
+        QCOMPARE(m_window->posePanel()->spinBox(0)->suffix(), QStringLiteral(" m"));
+        QVERIFY(m_window->readoutsPanel()->legLengthText(0).endsWith(QStringLiteral(" m")));
+        QVERIFY(m_window->jointsPanel()
+                    ->model()
+                    ->headerData(0, Qt::Horizontal)
+                    .toString()
+                    .contains(QStringLiteral("[m]")));
+        QCOMPARE(m_window->analysisPanel()->halfRanges(), region);
+        auto* regionX = m_window->analysisPanel()->findChild<QDoubleSpinBox*>(QStringLiteral("region_x"));
+        QVERIFY(regionX != nullptr);
+        QCOMPARE(regionX->suffix(), QStringLiteral(" m"));
+        QCOMPARE(designChanged.size(), 0); // relabelling set no value back into the document
+        QVERIFY(!doc->isModified());
+        // Back: the same figures as at the start.
+        m_window->findChild<QAction*>(QStringLiteral("actionUnits_engineering"))->trigger();
+        QCOMPARE(radius->suffix(), QStringLiteral(" mm"));
+        QCOMPARE(radius->value(), doc->design().symmetric.base_radius * 1e3);
+        QCOMPARE(unitsChanged.size(), 2);
+        QCOMPARE(designChanged.size(), 0);
+        QVERIFY(!doc->isModified());
+    }
+
     // Issue 9, defect 12 (GUI): View > Units switches every panel between engineering and SI units, and the
     // choice comes back after a restart.
     void unitsPreference() {
-        QCOMPARE(unitSystem(), UnitSystem::Engineering);
+        QCOMPARE(m_window->displayUnits()->system(), UnitSystem::Engineering);
         QVERIFY(m_window->readoutsPanel()->legLengthText(0).endsWith(QStringLiteral(" mm")));
         QVERIFY(m_window->designPanel()->spinBox("strut_stiffness") == nullptr); // the Dynamics dock's row
         m_window->findChild<QAction*>(QStringLiteral("actionUnits_si"))->trigger();
-        QCOMPARE(unitSystem(), UnitSystem::SI);
+        QCOMPARE(m_window->displayUnits()->system(), UnitSystem::SI);
         // Built again in the new units, with the same rows: the dynamics groups stay in the Dynamics dock.
         QVERIFY(m_window->designPanel()->spinBox("strut_stiffness") == nullptr);
         QVERIFY(m_window->designPanel()->spinBox("payload_inertia_xy") != nullptr);
@@ -433,9 +485,9 @@ private slots:
         QVERIFY(m_window->close());
         setUnitSystem(UnitSystem::Engineering);
         MainWindow next; // reads the preference
-        QCOMPARE(unitSystem(), UnitSystem::SI);
+        QCOMPARE(next.displayUnits()->system(), UnitSystem::SI);
         QVERIFY(next.findChild<QAction*>(QStringLiteral("actionUnits_si"))->isChecked());
-        next.setUnits(UnitSystem::Engineering);
+        next.findChild<QAction*>(QStringLiteral("actionUnits_engineering"))->trigger();
         QCOMPARE(next.designPanel()->spinBox("base_radius")->suffix(), QStringLiteral(" mm"));
         QVERIFY(next.readoutsPanel()->legLengthText(0).endsWith(QStringLiteral(" mm")));
     }

@@ -7,6 +7,7 @@
 #include "stewart/widgets/analysis_panel.h"
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/design_panel.h"
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
 #include "stewart/widgets/joints_panel.h"
 #include "stewart/widgets/pose_panel.h"
@@ -40,7 +41,8 @@ void verifyReadoutsMatchCore(const DesignDocument& doc, const ReadoutsPanel& rea
     PoseEvaluation e;
     evaluatePose(doc.design(), doc.pose(), e, ConditionMetric::Both);
     for (int i = 0; i < kLegCount; ++i)
-        QCOMPARE(readouts.legLengthText(i), ReadoutsPanel::formatLegLength(e.legs.lengths[i]));
+        QCOMPARE(readouts.legLengthText(i),
+                 ReadoutsPanel::formatLegLength(e.legs.lengths[i], UnitSystem::Engineering));
     QCOMPARE(readouts.detText(), ReadoutsPanel::formatDet(e.det_weighted_jacobian));
     QCOMPARE(readouts.conditionNumber2Text(), ReadoutsPanel::formatConditionNumber(e.conditionNumber2()));
     QCOMPARE(readouts.conditionNumberFrobeniusText(),
@@ -79,9 +81,9 @@ private slots:
     void init() {
         m_doc = new DesignDocument;
         m_design = new DesignPanel(m_doc);
-        m_pose = new PosePanel(m_doc);
-        m_readouts = new ReadoutsPanel(m_doc);
-        m_joints = new JointsPanel(m_doc);
+        m_pose = new PosePanel(m_doc, m_units);
+        m_readouts = new ReadoutsPanel(m_doc, m_units);
+        m_joints = new JointsPanel(m_doc, m_units);
     }
     void cleanup() {
         delete m_joints;
@@ -308,7 +310,8 @@ private slots:
         const Violation& v = m_doc->violations().front();
         QVERIFY2(text.contains(QStringLiteral("Leg %1").arg(v.leg)), qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("leg_length_max")), qPrintable(text));
-        QVERIFY2(text.contains(formatQuantity(v.value - v.bound, millimetres(3))), qPrintable(text));
+        QVERIFY2(text.contains(formatQuantity(v.value - v.bound, millimetres(UnitSystem::Engineering, 3))),
+                 qPrintable(text));
         QVERIFY(m_readouts->strokeShown(v.leg - 1) > 1.0);
         verifyReadoutsMatchCore(*m_doc, *m_readouts);
     }
@@ -326,7 +329,8 @@ private slots:
         QVERIFY2(text.contains(QStringLiteral("Legs %1 and %2").arg(v.leg).arg(v.other_leg)),
                  qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("leg_diameter")), qPrintable(text));
-        QVERIFY2(text.contains(formatQuantity(0.0005, millimetres(3))), qPrintable(text)); // 10.5 − 10 mm
+        QVERIFY2(text.contains(formatQuantity(0.0005, millimetres(UnitSystem::Engineering, 3))),
+                 qPrintable(text)); // 10.5 − 10 mm
         for (bool red : m_doc->violatedLegs())
             QVERIFY(red);
         verifyNoNonFiniteText(m_readouts);
@@ -561,7 +565,7 @@ private slots:
     // Issue 9: workspace volumes, DI and GCI in the GUI, in the background, the same numbers as the core's
     // (same options and seed), coarse first; a change marks them out of date.
     void analysisPanelComputesInTheBackground() {
-        AnalysisPanel analysis(m_doc);
+        AnalysisPanel analysis(m_doc, m_units);
         QSignalSpy computed(&analysis, &AnalysisPanel::computed);
         analysis.findChild<QComboBox*>(QStringLiteral("analysisTolerance"))->setCurrentIndex(0); // 2 %
         analysis.compute();
@@ -644,6 +648,7 @@ private slots:
     }
 
 private:
+    DisplayUnits m_units; //!< engineering units, as the panels' tests expect
     DesignDocument* m_doc = nullptr;
     DesignPanel* m_design = nullptr;
     PosePanel* m_pose = nullptr;

@@ -5,6 +5,8 @@
 #include "stewart/test/gui_support.h"
 
 #include "stewart/io/design_file.h"
+#include "stewart/widgets/actions/export_reactions.h"
+#include "stewart/widgets/document_file_controller.h"
 #include "stewart/widgets/main_window.h"
 
 #include <QAction>
@@ -37,10 +39,10 @@ private slots:
         ScriptedPrompter* answers = prompter.get();
         window.setPrompter(std::move(prompter));
         QVERIFY(showExposed(window));
-        QVERIFY(window.openFile(m_design));
+        QVERIFY(window.files()->openFile(m_design));
         auto* action = window.findChild<QAction*>(QStringLiteral("actionExportReport"));
         QVERIFY(action != nullptr);
-        QSignalSpy exported(&window, &MainWindow::reportExported);
+        QSignalSpy exported(window.reportReaction(), &ExportReportReaction::reportExported);
 
         answers->report_answer.clear(); // cancelled
         action->trigger();

@@ -19,6 +19,7 @@
 #include "stewart/io/design_file.h"
 #include "stewart/kinematics/jacobian.h"
 #include "stewart/model/parameters.h"
+#include "stewart/widgets/document_file_controller.h"
 #include "stewart/widgets/main_window.h"
 #include "stewart/widgets/readouts_panel.h"
 
@@ -181,17 +182,17 @@ void TestStress::randomActionsKeepTheInvariants() {
         }
         case 7:
             answers->save_answer = dir.filePath(QStringLiteral("saved-%1.stewart.json").arg(pick(3)));
-            window.saveAs();
+            window.files()->saveAs();
             break;
         case 8:
-            QVERIFY(window.openFile(good, pick(2) == 0));
+            QVERIFY(window.files()->openFile(good, pick(2) == 0));
             break;
         case 9: { // a bad file: refused, the document unchanged
             const Design before = document->design();
             const QString path = QStringLiteral(STEWART_SOURCE_DIR "/tests/data/designs/bad/") +
                                  bad[pick(static_cast<int>(bad.size()))];
             answers->problems.clear(); // the test's own record: kept, it would be the run's only growth
-            QVERIFY(!window.openFile(path, false));
+            QVERIFY(!window.files()->openFile(path, false));
             QCOMPARE(document->design().name, before.name);
             // One message, naming the file and at least one problem.
             QCOMPARE(answers->problems.size(), 1);
@@ -201,11 +202,11 @@ void TestStress::randomActionsKeepTheInvariants() {
             break;
         }
         case 10:
-            window.revert();
+            window.files()->revert();
             break;
         case 11:
             if (pick(4) == 0)
-                window.newDocument();
+                window.files()->newDocument();
             else
                 document->goHome();
             break;

@@ -80,25 +80,12 @@ void DesignDocument::clearParameter(const ParameterSpec& spec) {
 }
 
 Problems DesignDocument::setJointCoordinate(JointSide side, int leg, int axis, double value) {
-    const QString which = side == JointSide::Base ? QStringLiteral("b%1") : QStringLiteral("a%1");
-    const std::string path =
-        (side == JointSide::Base ? "geometry.base_joints[" : "geometry.platform_joints[") +
-        std::to_string(leg) + "][" + std::to_string(axis) + "]";
-    if (leg < 0 || leg >= kLegCount || axis < 0 || axis > 2)
-        return {Problem{"", path, "no such joint coordinate"}};
-    if (m_design.kind != GeometryKind::General)
-        return {Problem{"", path,
-                        "joints of a symmetric geometry follow from its parameters; make it general first"}};
-    if (!std::isfinite(value))
-        return {Problem{"", path, "must be a finite number"}};
     Design after = m_design;
-    Joints& joints = side == JointSide::Base ? after.base_joints : after.platform_joints;
-    if (joints(axis, leg) == value)
-        return {}; // nothing changes: no undo step
-    joints(axis, leg) = value;
-    Problems problems = validate(after);
-    if (!problems.empty())
+    if (Problems problems = stewart::setJointCoordinate(after, side, leg, axis, value); !problems.empty())
         return problems;
+    if (after.base_joints == m_design.base_joints && after.platform_joints == m_design.platform_joints)
+        return {}; // nothing changes: no undo step
+    const QString which = side == JointSide::Base ? QStringLiteral("b%1") : QStringLiteral("a%1");
     const QString target = which.arg(leg + 1) + QLatin1Char('.') + QLatin1Char("xyz"[axis]);
     m_undo.push(new DesignEditCommand(this, m_design, after, target, 0, tr("Move joint %1").arg(target)));
     return {};

@@ -1,5 +1,6 @@
 #include "stewart/widgets/analysis_panel.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
 
 #include "stewart/support/worker_pool.h"
@@ -12,6 +13,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 #include <numbers>
@@ -69,8 +71,25 @@ QString plusMinus(double value, double error, double scale, const QString& unit,
 
 } // namespace
 
-AnalysisPanel::AnalysisPanel(DesignDocument* document, QWidget* parent)
-    : QWidget(parent), m_document(document), m_pool(std::make_unique<WorkerPool>()),
+namespace {
+
+//! Show region box `k` (x y z, rx ry rz) in `system`, holding `si_value` [m or rad].
+void setRegionUnit(QDoubleSpinBox* box, int k, UnitSystem system, double si_value) {
+    const bool linear = k < 3;
+    const DisplayUnit unit = linear ? millimetres(system, 2) : degrees(system, 2);
+    box->setDecimals(unit.decimals);
+    // Up to 0.5 m and 90 deg; steps of 1 mm and 0.5 deg, in the unit shown.
+    box->setRange(0.0, linear ? 0.5 * unit.scale : 0.5 * std::numbers::pi * unit.scale);
+    box->setSingleStep(linear ? 1e-3 * unit.scale : 0.5 / 180.0 * std::numbers::pi * unit.scale);
+    box->setSuffix(QStringLiteral(" ") + unit.symbol);
+    box->setValue(si_value * unit.scale);
+    box->setProperty("siScale", unit.scale); // the unit shown
+}
+
+} // namespace
+
+AnalysisPanel::AnalysisPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
+    : QWidget(parent), m_document(document), m_units(units), m_pool(std::make_unique<WorkerPool>()),
       m_runner(JobRunner::WhenSuperseded::Stop) {
     setObjectName(QStringLiteral("analysisPanel"));
     auto* layout = new QVBoxLayout(this);
@@ -83,18 +102,10 @@ AnalysisPanel::AnalysisPanel(DesignDocument* document, QWidget* parent)
     // The CLI's example region: ±10 mm and ±50 mrad.
     const double defaults[6] = {0.01, 0.01, 0.01, 0.05, 0.05, 0.05};
     for (int k = 0; k < 6; ++k) {
-        const bool linear = k < 3;
-        const DisplayUnit unit = linear ? millimetres(2) : degrees(2);
         auto* box = new QDoubleSpinBox(regionBox);
         box->setObjectName(
             QStringLiteral("region_%1").arg(toQString(kPoseCoordinates[static_cast<size_t>(k)].name)));
-        box->setDecimals(unit.decimals);
-        // Up to 0.5 m and 90 deg; steps of 1 mm and 0.5 deg, in the unit shown.
-        box->setRange(0.0, linear ? 0.5 * unit.scale : 0.5 * std::numbers::pi * unit.scale);
-        box->setSingleStep(linear ? 1e-3 * unit.scale : 0.5 / 180.0 * std::numbers::pi * unit.scale);
-        box->setSuffix(QStringLiteral(" ") + unit.symbol);
-        box->setValue(defaults[k] * unit.scale);
-        box->setProperty("siScale", unit.scale); // the unit it was built with
+        setRegionUnit(box, k, m_units.system(), defaults[k]);
         box->setToolTip(tr("Half-range of V* along %1 (0 keeps it at the current pose)")
                             .arg(toQString(kPoseCoordinates[static_cast<size_t>(k)].name)));
         region->addRow(toQString(kPoseCoordinates[static_cast<size_t>(k)].name), box);
@@ -145,6 +156,7 @@ AnalysisPanel::AnalysisPanel(DesignDocument* document, QWidget* parent)
     connect(m_compute, &QPushButton::clicked, this, &AnalysisPanel::compute);
     connect(m_cancel, &QPushButton::clicked, this, &AnalysisPanel::cancel);
     connect(m_document, &DesignDocument::evaluationChanged, this, &AnalysisPanel::markStale);
+    connect(&m_units, &DisplayUnits::changed, this, &AnalysisPanel::applyUnits);
 }
 
 AnalysisPanel::~AnalysisPanel() = default;
@@ -158,10 +170,17 @@ Vector6 AnalysisPanel::halfRanges() const {
     return h;
 }
 
-void AnalysisPanel::setHalfRanges(const Vector6& half_ranges) {
+void AnalysisPanel::applyUnits() {
+    const Vector6 half = halfRanges();
     for (int k = 0; k < 6; ++k) {
         QDoubleSpinBox* box = m_region[static_cast<size_t>(k)];
-        box->setValue(half_ranges[k] * box->property("siScale").toDouble());
+        const QSignalBlocker block(box); // the same region: the figures stay valid
+        setRegionUnit(box, k, m_units.system(), half[k]);
+    }
+    if (m_figures) {
+        const QString state = m_state->text();
+        show(*m_figures, true);
+        m_state->setText(state);
     }
 }
 
@@ -221,14 +240,15 @@ void AnalysisPanel::show(const Figures& f, bool final) {
             lines << tr("%1: —").arg(tr(title));
             return;
         }
-        const bool si = unitSystem() == UnitSystem::SI;
+        const bool si = m_units.system() == UnitSystem::SI;
         lines << tr("%1: %2").arg(
             tr(title), position
                            ? plusMinus(v->volume, v->volume_error, si ? 1.0 : 1e6, si ? tr("m³") : tr("cm³"))
                            : plusMinus(v->volume, v->volume_error, 1.0, tr("rad³")));
         const auto coords = workspace::workspaceCoordinates(v->kind);
         for (size_t k = 0; k < coords.size(); ++k) {
-            const DisplayUnit unit = coords[k] < 3 ? millimetres(2) : degrees(2);
+            const DisplayUnit unit =
+                coords[k] < 3 ? millimetres(m_units.system(), 2) : degrees(m_units.system(), 2);
             lines << tr("  %1 from %2 to %3")
                          .arg(toQString(kPoseCoordinates[static_cast<size_t>(coords[k])].name),
                               formatQuantity(v->extent.minimum[k], unit),

@@ -1,5 +1,6 @@
 #include "stewart/widgets/design_panel.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
 
 #include <QCheckBox>
@@ -57,6 +58,11 @@ public:
         }
         return locale().toString(value, 'f', m_shown);
     }
+    //! Show `decimals` (the row's unit changed).
+    void setShownDecimals(int decimals) {
+        m_shown = decimals;
+        setValue(value()); // the text again
+    }
     //! The user typed since the last call (typing, not arrows or setValue); resets the record.
     [[nodiscard]] bool takeTyped() { return std::exchange(m_typed, false); }
 
@@ -82,9 +88,10 @@ struct DesignPanel::Row {
     QCheckBox* check = nullptr;   //!< boolean rows
     QComboBox* combo = nullptr;   //!< choice rows
     QCheckBox* present = nullptr; //!< optional rows: the value is set (unchecked: absent, ideal)
-    DisplayUnit unit;         //!< the row's display unit when the panel was built (View > Units rebuilds it)
-    double slider_step = 0.0; //!< SI value per slider position
-    quint64 gesture = 0;      //!< the drag in progress, 0 when none
+    DisplayUnit unit;             //!< the row's display unit (DesignPanel::applyUnit)
+    QString tip;                  //!< the row's tool tip without its unit
+    double slider_step = 0.0;     //!< SI value per slider position
+    quint64 gesture = 0;          //!< the drag in progress, 0 when none
 
     [[nodiscard]] double valueAt(int position) const { return spec->slider_minimum + position * slider_step; }
     [[nodiscard]] int positionOf(double value) const {
@@ -119,9 +126,11 @@ DesignPanel::DesignPanel(DesignDocument* document, QWidget* parent)
     : DesignPanel(document, Options{}, parent) {}
 
 DesignPanel::DesignPanel(DesignDocument* document, Options options, QWidget* parent)
-    : QWidget(parent), m_document(document) {
+    : QWidget(parent), m_document(document), m_units(options.units) {
     build(options);
     connect(m_document, &DesignDocument::designChanged, this, &DesignPanel::refresh);
+    if (m_units != nullptr)
+        connect(m_units, &DisplayUnits::changed, this, &DesignPanel::unitsChanged);
     refresh();
 }
 
@@ -170,11 +179,11 @@ void DesignPanel::build(const Options& options) {
         auto* grid = static_cast<QGridLayout*>(group->layout());
         auto row = std::make_unique<Row>();
         row->spec = &spec;
-        const DisplayUnit unit = displayUnit(spec);
-        row->unit = unit;
+        row->unit = displayUnit(spec, unitSystem());
+        row->tip = toQString(spec.tooltip);
         const QString tip =
             QStringLiteral("%1\n%2 [%3]; design file: %4")
-                .arg(toQString(spec.tooltip), toQString(spec.name), unit.symbol, toQString(spec.json_path));
+                .arg(row->tip, toQString(spec.name), row->unit.symbol, toQString(spec.json_path));
         row->label = new QLabel(toQString(spec.label), group);
         row->label->setToolTip(tip);
 
@@ -227,19 +236,12 @@ void DesignPanel::build(const Options& options) {
         row->slider->setToolTip(tip);
         row->slider->setMinimumWidth(60);
 
-        row->spin = new ExactSpinBox(spec.type == ParameterType::Integer ? 0 : unit.decimals, group);
+        row->spin = new ExactSpinBox(spec.type == ParameterType::Integer ? 0 : row->unit.decimals, group);
         row->spin->setObjectName(QStringLiteral("spin_%1").arg(toQString(spec.name)));
-        const double resolution = std::pow(10.0, -unit.decimals);
-        const double lowest = spec.minimum * unit.scale + (spec.minimum_exclusive ? resolution : 0.0);
-        const double highest =
-            std::isfinite(spec.maximum) ? spec.maximum * unit.scale : 10.0 * spec.slider_maximum * unit.scale;
-        row->spin->setRange(std::min(lowest, highest), highest);
-        row->spin->setSingleStep(spec.step * unit.scale);
-        row->spin->setSuffix(QStringLiteral(" ") + unit.symbol);
         row->spin->setKeyboardTracking(false);
         row->spin->setAccelerated(true);
-        row->spin->setToolTip(tip);
         row->spin->setAlignment(Qt::AlignRight);
+        applyUnit(*row);
 
         grid->addWidget(row->slider, r, 1);
         grid->addWidget(row->spin, r, 2);
@@ -255,6 +257,24 @@ void DesignPanel::build(const Options& options) {
                 [this, raw](double v) { onSpinBoxChanged(*raw, v); });
         m_rows.push_back(std::move(row));
     }
+    // Every row has the column of the "set" boxes of optional rows (empty for the others), so the sliders
+    // end at the same x in every group.
+    const int presentWidth = QCheckBox(this).sizeHint().width();
+    for (const auto& r : m_rows) {
+        if (r->present != nullptr) {
+            r->present->setFixedWidth(presentWidth);
+            continue;
+        }
+        auto* grid = static_cast<QGridLayout*>(r->label->parentWidget()->layout());
+        auto* placeholder = new QWidget(r->label->parentWidget());
+        placeholder->setFixedWidth(presentWidth);
+        grid->addWidget(placeholder, grid->indexOf(r->label) >= 0 ? rowOf(grid, r->label) : 0, 3);
+    }
+    alignColumns();
+    layout->addStretch(1);
+}
+
+void DesignPanel::alignColumns() {
     // The same label and spin-box widths in every group box, so the slider columns line up. A spin box is
     // as wide as values up to ten times its slider range need, not its whole valid range: the products of
     // inertia accept ±1000 kg·m² (what a file may hold), whose text widened every row and the Design dock
@@ -273,25 +293,47 @@ void DesignPanel::build(const Options& options) {
         probe.setSuffix(r->spin->suffix());
         spinWidth = std::max(spinWidth, probe.sizeHint().width());
     }
-    // Every row has the column of the "set" boxes of optional rows (empty for the others), so the sliders
-    // end at the same x in every group.
-    const int presentWidth = QCheckBox(this).sizeHint().width();
-    for (const auto& r : m_rows) {
-        if (r->present != nullptr) {
-            r->present->setFixedWidth(presentWidth);
-            continue;
-        }
-        auto* grid = static_cast<QGridLayout*>(r->label->parentWidget()->layout());
-        auto* placeholder = new QWidget(r->label->parentWidget());
-        placeholder->setFixedWidth(presentWidth);
-        grid->addWidget(placeholder, grid->indexOf(r->label) >= 0 ? rowOf(grid, r->label) : 0, 3);
-    }
     for (const auto& r : m_rows) {
         r->label->setFixedWidth(labelWidth);
         if (r->spin != nullptr)
             r->spin->setFixedWidth(spinWidth);
     }
-    layout->addStretch(1);
+}
+
+UnitSystem DesignPanel::unitSystem() const {
+    return m_units != nullptr ? m_units->system() : UnitSystem::Engineering;
+}
+
+void DesignPanel::applyUnit(Row& row) {
+    const ParameterSpec& spec = *row.spec;
+    row.unit = displayUnit(spec, unitSystem());
+    const DisplayUnit& unit = row.unit;
+    const QString tip = QStringLiteral("%1\n%2 [%3]; design file: %4")
+                            .arg(row.tip, toQString(spec.name), unit.symbol, toQString(spec.json_path));
+    row.label->setToolTip(tip);
+    for (QWidget* control : {static_cast<QWidget*>(row.slider), static_cast<QWidget*>(row.check),
+                             static_cast<QWidget*>(row.combo)})
+        if (control != nullptr)
+            control->setToolTip(tip);
+    if (row.spin == nullptr)
+        return;
+    const QSignalBlocker block(row.spin);
+    row.spin->setShownDecimals(spec.type == ParameterType::Integer ? 0 : unit.decimals);
+    const double resolution = std::pow(10.0, -unit.decimals);
+    const double lowest = spec.minimum * unit.scale + (spec.minimum_exclusive ? resolution : 0.0);
+    const double highest =
+        std::isfinite(spec.maximum) ? spec.maximum * unit.scale : 10.0 * spec.slider_maximum * unit.scale;
+    row.spin->setRange(std::min(lowest, highest), highest);
+    row.spin->setSingleStep(spec.step * unit.scale);
+    row.spin->setSuffix(QStringLiteral(" ") + unit.symbol);
+    row.spin->setToolTip(tip);
+}
+
+void DesignPanel::unitsChanged() {
+    for (const auto& r : m_rows)
+        applyUnit(*r);
+    alignColumns();
+    refresh(); // the values in the new units
 }
 
 DesignPanel::Row* DesignPanel::row(std::string_view name) const {

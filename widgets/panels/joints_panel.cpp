@@ -1,5 +1,6 @@
 #include "stewart/widgets/joints_panel.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
 
 #include <QComboBox>
@@ -18,35 +19,43 @@ namespace stewart::widgets {
 namespace {
 
 //! Shown: µm resolution (mm with 3 decimals, or m with 6 under SI units).
-DisplayUnit shownUnit() {
-    return millimetres(3);
+DisplayUnit shownUnit(const DisplayUnits& units) {
+    return millimetres(units.system(), 3);
 }
 //! The editor's: finer than shown, so a typed value is kept as typed (down to 1 nm).
-DisplayUnit editUnit() {
-    return millimetres(6);
+DisplayUnit editUnit(const DisplayUnits& units) {
+    return millimetres(units.system(), 6);
 }
 
-//! Edits a coordinate in mm with a spin box of the table's resolution.
-class MillimetreDelegate : public QStyledItemDelegate {
+//! Edits a coordinate in the shown unit with a spin box of the table's resolution.
+class LengthDelegate : public QStyledItemDelegate {
 public:
-    using QStyledItemDelegate::QStyledItemDelegate;
+    LengthDelegate(const DisplayUnits& units, QObject* parent)
+        : QStyledItemDelegate(parent), m_units(units) {}
     QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem&, const QModelIndex&) const override {
         auto* spin = new QDoubleSpinBox(parent);
         spin->setFrame(false);
-        spin->setDecimals(editUnit().decimals);
+        spin->setDecimals(editUnit(m_units).decimals);
         spin->setRange(-100000.0, 100000.0);
-        spin->setSuffix(QStringLiteral(" ") + editUnit().symbol);
+        spin->setSuffix(QStringLiteral(" ") + editUnit(m_units).symbol);
         spin->setAlignment(Qt::AlignRight);
         return spin;
     }
+
+private:
+    const DisplayUnits& m_units;
 };
 
 } // namespace
 
-JointTableModel::JointTableModel(DesignDocument* document, QObject* parent)
-    : QAbstractTableModel(parent), m_document(document) {
+JointTableModel::JointTableModel(DesignDocument* document, const DisplayUnits& units, QObject* parent)
+    : QAbstractTableModel(parent), m_document(document), m_units(units) {
     connect(m_document, &DesignDocument::designChanged, this,
             [this] { emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1)); });
+    connect(&m_units, &DisplayUnits::changed, this, [this] {
+        emit headerDataChanged(Qt::Horizontal, 0, columnCount() - 1);
+        emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
+    });
 }
 
 int JointTableModel::rowCount(const QModelIndex& parent) const {
@@ -63,10 +72,10 @@ QVariant JointTableModel::data(const QModelIndex& index, int role) const {
     const int leg = index.row() % kLegCount;
     const Design& design = m_document->design();
     const double value = (base ? design.base_joints : design.platform_joints)(index.column(), leg);
-    const double mm = value * shownUnit().scale; // in the shown unit (mm, or m under SI)
+    const double mm = value * shownUnit(m_units).scale; // in the shown unit (mm, or m under SI)
     switch (role) {
     case Qt::DisplayRole:
-        return QString::number(mm, 'f', shownUnit().decimals);
+        return QString::number(mm, 'f', shownUnit(m_units).decimals);
     case Qt::EditRole:
         return mm;
     case Qt::TextAlignmentRole:
@@ -75,11 +84,11 @@ QVariant JointTableModel::data(const QModelIndex& index, int role) const {
         return base ? tr("%1 of base joint b%2, in the base frame B [%3]")
                           .arg(QChar(u"xyz"[index.column()]))
                           .arg(leg + 1)
-                          .arg(shownUnit().symbol)
+                          .arg(shownUnit(m_units).symbol)
                     : tr("%1 of platform joint a%2, in the platform frame P [%3]")
                           .arg(QChar(u"xyz"[index.column()]))
                           .arg(leg + 1)
-                          .arg(shownUnit().symbol);
+                          .arg(shownUnit(m_units).symbol);
     default:
         return {};
     }
@@ -91,7 +100,7 @@ QVariant JointTableModel::headerData(int section, Qt::Orientation orientation, i
     if (orientation == Qt::Horizontal) {
         if (section < 0 || section > 2)
             return {};
-        return QStringLiteral("%1 [%2]").arg(QChar(u"xyz"[section])).arg(shownUnit().symbol);
+        return QStringLiteral("%1 [%2]").arg(QChar(u"xyz"[section])).arg(shownUnit(m_units).symbol);
     }
     if (section < 0 || section >= 2 * kLegCount)
         return {};
@@ -123,12 +132,12 @@ bool JointTableModel::setData(const QModelIndex& index, const QVariant& value, i
     // Committing an editor that shows the stored value (rounded to its decimals) changes nothing: the
     // displayed precision must never change the stored coordinate, nor add an undo step.
     const double stored = this->data(index, Qt::EditRole).toDouble();
-    const double scale = std::pow(10.0, editUnit().decimals);
+    const double scale = std::pow(10.0, editUnit(m_units).decimals);
     if (mm == stored || std::round(stored * scale) == std::round(mm * scale))
         return true;
     const JointSide side = index.row() < kLegCount ? JointSide::Base : JointSide::Platform;
-    const Problems problems =
-        m_document->setJointCoordinate(side, index.row() % kLegCount, index.column(), mm / shownUnit().scale);
+    const Problems problems = m_document->setJointCoordinate(side, index.row() % kLegCount, index.column(),
+                                                             mm / shownUnit(m_units).scale);
     if (!problems.empty()) {
         emit problemReported(formatProblems(problems));
         return false;
@@ -136,7 +145,8 @@ bool JointTableModel::setData(const QModelIndex& index, const QVariant& value, i
     return true;
 }
 
-JointsPanel::JointsPanel(DesignDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
+JointsPanel::JointsPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
+    : QWidget(parent), m_document(document) {
     auto* layout = new QVBoxLayout(this);
     auto* top = new QHBoxLayout;
     top->addWidget(new QLabel(tr("Geometry"), this));
@@ -153,11 +163,11 @@ JointsPanel::JointsPanel(DesignDocument* document, QWidget* parent) : QWidget(pa
     m_hint->setWordWrap(true);
     layout->addWidget(m_hint);
 
-    m_model = new JointTableModel(document, this);
+    m_model = new JointTableModel(document, units, this);
     m_view = new QTableView(this);
     m_view->setObjectName(QStringLiteral("jointTable"));
     m_view->setModel(m_model);
-    m_view->setItemDelegate(new MillimetreDelegate(m_view));
+    m_view->setItemDelegate(new LengthDelegate(units, m_view));
     m_view->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_view->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |

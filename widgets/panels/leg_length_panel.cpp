@@ -1,5 +1,6 @@
 #include "stewart/widgets/leg_length_panel.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
 
 #include <QDoubleSpinBox>
@@ -49,8 +50,8 @@ enum Column { Mode, X, Y, Z, Rx, Ry, Rz, DetSign, Kappa, Reachable, ColumnCount 
 
 } // namespace
 
-LegLengthPanel::LegLengthPanel(DesignDocument* document, QWidget* parent)
-    : QWidget(parent), m_document(document), m_runner(JobRunner::WhenSuperseded::Finish) {
+LegLengthPanel::LegLengthPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
+    : QWidget(parent), m_document(document), m_units(units), m_runner(JobRunner::WhenSuperseded::Finish) {
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
 
@@ -78,8 +79,6 @@ LegLengthPanel::LegLengthPanel(DesignDocument* document, QWidget* parent)
         row.spin->setAccelerated(true);
         row.spin->setToolTip(tip);
         row.spin->setAlignment(Qt::AlignRight);
-        row.spin->setSuffix(QStringLiteral(" mm"));
-        row.spin->setRange(0.0, kLengthLimit * millimetres().scale);
         grid->addWidget(row.label, leg, 0);
         grid->addWidget(row.slider, leg, 1);
         grid->addWidget(row.spin, leg, 2);
@@ -95,7 +94,7 @@ LegLengthPanel::LegLengthPanel(DesignDocument* document, QWidget* parent)
             drive(leg, sliderValue(leg, position), r->slider->isSliderDown() ? r->gesture : 0);
         });
         connect(row.spin, &QDoubleSpinBox::valueChanged, this,
-                [this, leg](double shown) { drive(leg, shown / millimetres().scale, 0); });
+                [this, leg](double shown) { drive(leg, shown / millimetres(m_units.system()).scale, 0); });
     }
     left->addLayout(grid);
     m_warning = new QLabel(this);
@@ -148,16 +147,20 @@ LegLengthPanel::LegLengthPanel(DesignDocument* document, QWidget* parent)
         m_modesLengths = Vector6::Constant(-1.0); // the same lengths have other modes now
         m_table->setEnabled(false);
     });
+    connect(&m_units, &DisplayUnits::changed, this, [this] { setRange(m_halfSpan, m_fine); });
     setRange(m_halfSpan, false);
     centreOnHome();
 }
 
 void LegLengthPanel::setRange(double half_span, bool fine) {
     m_halfSpan = half_span;
-    const DisplayUnit unit = millimetres(fine ? 4 : 3);
+    m_fine = fine;
+    const DisplayUnit unit = millimetres(m_units.system(), fine ? 4 : 3);
     for (Row& row : m_rows) {
         const QSignalBlocker block(row.spin);
         row.spin->setDecimals(unit.decimals);
+        row.spin->setSuffix(QStringLiteral(" ") + unit.symbol);
+        row.spin->setRange(0.0, kLengthLimit * unit.scale);
         row.spin->setSingleStep(half_span * unit.scale / 100.0);
     }
     refresh();
@@ -200,7 +203,7 @@ void LegLengthPanel::drive(int leg, double length, quint64 gesture) {
 
 void LegLengthPanel::refresh() {
     const Vector6& lengths = m_document->evaluation().legs.lengths;
-    const double scale = millimetres().scale;
+    const double scale = millimetres(m_units.system()).scale;
     for (int leg = 0; leg < kLegCount; ++leg) {
         Row& row = m_rows[static_cast<std::size_t>(leg)];
         const QSignalBlocker blockSlider(row.slider);
@@ -310,7 +313,7 @@ void LegLengthPanel::refreshModes() {
 void LegLengthPanel::showModes() {
     const QSignalBlocker block(m_table);
     m_table->setRowCount(static_cast<int>(m_modes.size()));
-    const DisplayUnit mm = millimetres(2), deg = degrees(2);
+    const DisplayUnit mm = millimetres(m_units.system(), 2), deg = degrees(m_units.system(), 2);
     for (int row = 0; row < static_cast<int>(m_modes.size()); ++row) {
         const AssemblyMode& mode = m_modes[static_cast<std::size_t>(row)];
         auto set = [&](int column, const QString& text) {

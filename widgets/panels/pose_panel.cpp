@@ -1,5 +1,6 @@
 #include "stewart/widgets/pose_panel.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
 #include "stewart/widgets/leg_length_panel.h"
 
@@ -45,7 +46,8 @@ const std::array<PosePanel::RangePreset, 5>& PosePanel::rangePresets() {
     return presets;
 }
 
-PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
+PosePanel::PosePanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
+    : QWidget(parent), m_document(document), m_units(units) {
     auto* layout = new QVBoxLayout(this);
 
     auto* top = new QHBoxLayout;
@@ -129,7 +131,7 @@ PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent
                 [this, k](double shown) { m_document->setPoseCoordinate(k, shown / scale(k)); });
     }
     m_pages->addWidget(posePage);
-    m_legs = new LegLengthPanel(document, m_pages);
+    m_legs = new LegLengthPanel(document, units, m_pages);
     m_pages->addWidget(m_legs);
     layout->addWidget(m_pages, 1);
 
@@ -145,6 +147,10 @@ PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent
         emit rangePresetChanged(index);
     });
     connect(m_document, &DesignDocument::poseChanged, this, &PosePanel::refresh);
+    connect(&m_units, &DisplayUnits::changed, this, [this] {
+        applyUnits();
+        refresh();
+    });
     connect(m_document, &DesignDocument::documentReplaced, this, [this] {
         for (Row& row : m_rows)
             row.centre = 0.0;
@@ -179,10 +185,11 @@ double PosePanel::range(int coordinate) const {
 }
 
 double PosePanel::scale(int coordinate) const {
+    const UnitSystem system = m_units.system();
     const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, rangePreset()))];
     if (isLinear(coordinate))
-        return preset.micrometres ? micrometres().scale : millimetres().scale;
-    return preset.milliradians ? milliradians().scale : degrees().scale;
+        return preset.micrometres ? micrometres(system).scale : millimetres(system).scale;
+    return preset.milliradians ? milliradians(system).scale : degrees(system).scale;
 }
 
 double PosePanel::sliderValue(int coordinate, int position) const {
@@ -191,12 +198,14 @@ double PosePanel::sliderValue(int coordinate, int position) const {
 }
 
 void PosePanel::applyUnits() {
+    const UnitSystem system = m_units.system();
     const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, rangePreset()))];
     for (int k = 0; k < 6; ++k) {
         Row& row = m_rows[static_cast<std::size_t>(k)];
         const bool linear = isLinear(k);
-        const DisplayUnit unit = linear ? (preset.micrometres ? micrometres(2) : millimetres(3))
-                                        : (preset.milliradians ? milliradians(4) : degrees(3));
+        const DisplayUnit unit = linear
+                                     ? (preset.micrometres ? micrometres(system, 2) : millimetres(system, 3))
+                                     : (preset.milliradians ? milliradians(system, 4) : degrees(system, 3));
         const double limit = (linear ? kLinearLimit : kAngularLimit) * unit.scale;
         const QSignalBlocker block(row.spin);
         row.spin->setDecimals(unit.decimals);

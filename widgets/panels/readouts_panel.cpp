@@ -1,5 +1,6 @@
 #include "stewart/widgets/readouts_panel.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
 
 #include "stroke_bar.h"
@@ -42,8 +43,8 @@ void setStyleSheetIfChanged(QWidget* widget, const QString& style) {
 
 } // namespace
 
-ReadoutsPanel::ReadoutsPanel(DesignDocument* document, QWidget* parent)
-    : QWidget(parent), m_document(document) {
+ReadoutsPanel::ReadoutsPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
+    : QWidget(parent), m_document(document), m_units(units) {
     auto* layout = new QVBoxLayout(this);
 
     auto* poseGroup = new QGroupBox(tr("Pose q (absolute, in the base frame)"), this);
@@ -127,14 +128,15 @@ ReadoutsPanel::ReadoutsPanel(DesignDocument* document, QWidget* parent)
     layout->addStretch(1);
 
     connect(m_document, &DesignDocument::evaluationChanged, this, &ReadoutsPanel::refresh);
+    connect(&m_units, &DisplayUnits::changed, this, &ReadoutsPanel::refresh);
     refresh();
 }
 
-QString ReadoutsPanel::formatLegLength(double metres) {
-    return formatQuantity(metres, millimetres(4));
+QString ReadoutsPanel::formatLegLength(double metres, UnitSystem system) {
+    return formatQuantity(metres, millimetres(system, 4));
 }
-QString ReadoutsPanel::formatJointAngle(double radians) {
-    return formatQuantity(radians, degrees(2));
+QString ReadoutsPanel::formatJointAngle(double radians, UnitSystem system) {
+    return formatQuantity(radians, degrees(system, 2));
 }
 QString ReadoutsPanel::formatDet(double det) {
     return formatNumber(std::abs(det), 5);
@@ -152,22 +154,24 @@ QString ReadoutsPanel::formatSingularValues(const Vector6& sigma) {
 }
 
 void ReadoutsPanel::refresh() {
+    const UnitSystem system = m_units.system();
     const PoseEvaluation& e = m_document->evaluation();
     const Pose q = m_document->pose();
     m_pose->setText(QStringLiteral("x %1   y %2   z %3\nrx %4   ry %5   rz %6")
-                        .arg(formatQuantity(q.x, millimetres()), formatQuantity(q.y, millimetres()),
-                             formatQuantity(q.z, millimetres()), formatQuantity(q.rx, degrees()),
-                             formatQuantity(q.ry, degrees()), formatQuantity(q.rz, degrees())));
+                        .arg(formatQuantity(q.x, millimetres(system)),
+                             formatQuantity(q.y, millimetres(system)),
+                             formatQuantity(q.z, millimetres(system)), formatQuantity(q.rx, degrees(system)),
+                             formatQuantity(q.ry, degrees(system)), formatQuantity(q.rz, degrees(system))));
 
     const Vector6& stroke = m_document->strokeFractions();
     const std::array<bool, 6> violated = m_document->violatedLegs();
     for (int i = 0; i < kLegCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        m_lengths[k]->setText(formatLegLength(e.legs.lengths[i]));
+        m_lengths[k]->setText(formatLegLength(e.legs.lengths[i], system));
         setStyleSheetIfChanged(m_lengths[k], violated[k] ? QStringLiteral("color: #c02020;") : QString());
         m_strokes[k]->setFraction(stroke[i]);
-        m_baseAngles[k]->setText(formatJointAngle(e.legs.base_joint_angles[i]));
-        m_platformAngles[k]->setText(formatJointAngle(e.legs.platform_joint_angles[i]));
+        m_baseAngles[k]->setText(formatJointAngle(e.legs.base_joint_angles[i], system));
+        m_platformAngles[k]->setText(formatJointAngle(e.legs.platform_joint_angles[i], system));
     }
 
     m_det->setText(formatDet(e.det_weighted_jacobian));
@@ -189,7 +193,7 @@ void ReadoutsPanel::refresh() {
         setStyleSheetIfChanged(m_reachable, QStringLiteral("color: #c02020; font-weight: bold;"));
         QStringList lines;
         for (const Violation& v : violations)
-            lines << describeViolation(v);
+            lines << describeViolation(v, system);
         m_violations->setText(lines.join(QLatin1Char('\n')));
         m_violations->show();
     }

@@ -2,6 +2,8 @@
 # and its measurement mode.
 target_sources(stewart_widgets PRIVATE
   application.cpp
+  docks.cpp
+  docks.h
   export_files.cpp
   help.cpp
   help.qrc

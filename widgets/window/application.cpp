@@ -5,6 +5,7 @@
 #include "stewart/catalogue/catalogue.h"
 #include "stewart/support/version.h"
 #include "stewart/widgets/autosave.h"
+#include "stewart/widgets/document_file_controller.h"
 #include "stewart/widgets/leg_length_panel.h"
 #include "stewart/widgets/main_window.h"
 #include "stewart/widgets/platform_view.h"
@@ -21,6 +22,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 static void initStewartResources() {
     Q_INIT_RESOURCE(stewart_icons);
@@ -57,6 +59,194 @@ void printProblems(const QString& summary, const Problems& problems) {
         std::fprintf(stderr, "%s\n", formatProblem(p).c_str());
 }
 
+//! What the command line asks for (checked: every value is valid).
+struct CommandLine {
+    QStringList files;    //!< at most one
+    QSize size;           //!< --size
+    QString screenshot;   //!< --screenshot PNG, or empty
+    bool measure = false; //!< --measure
+    int workspace = -1;   //!< --workspace: 0 none, 1 surface, 2 points; -1 not given
+    std::optional<PosePanel::Drive> drive;
+    QStringList catalogues; //!< --catalogue lists
+    [[nodiscard]] bool scripted() const { return !screenshot.isEmpty() || measure; }
+};
+
+//! The program's options, in the order --help lists them.
+struct Options {
+    QCommandLineOption screenshot{QStringLiteral("screenshot"),
+                                  QStringLiteral("Render the main window off screen to PNG and exit."),
+                                  QStringLiteral("PNG")};
+    QCommandLineOption drive{
+        QStringLiteral("drive"),
+        QStringLiteral("What the pose panel's sliders drive: pose or leg-lengths (forward "
+                       "kinematics, with every assembly mode listed)."),
+        QStringLiteral("MODE")};
+    QCommandLineOption size{QStringLiteral("size"),
+                            QStringLiteral("Window size for --screenshot and --measure (default 1500x950)."),
+                            QStringLiteral("WxH"), QStringLiteral("1500x950")};
+    QCommandLineOption workspace{
+        QStringLiteral("workspace"),
+        QStringLiteral("Draw the workspace at the current orientation in the 3D view: "
+                       "none, surface or points (View > Workspace)."),
+        QStringLiteral("MODE")};
+    QCommandLineOption measure{
+        QStringLiteral("measure"),
+        QStringLiteral(
+            "Print the start-up time to the first 3D frame and slider-to-readout times, then exit.")};
+    QCommandLineOption catalogue{
+        QStringLiteral("catalogue"),
+        QStringLiteral("More catalogue files for the Components dock, after the shipped "
+                       "and the user's (folders separated by ':'; may be given more "
+                       "than once)."),
+        QStringLiteral("DIR")};
+};
+
+int usageError(const QString& message) {
+    std::fprintf(stderr, "stewart-designer: %s\n", qPrintable(message));
+    return 2;
+}
+
+//! Parse the command line into `out`; an exit status when the program is done (help, version, bad usage).
+std::optional<int> parseCommandLine(CommandLine& out) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Design and analysis of Stewart platforms."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const Options o;
+    parser.addOptions({o.screenshot, o.drive, o.size, o.workspace, o.measure, o.catalogue});
+    parser.addPositionalArgument(QStringLiteral("FILE"),
+                                 QStringLiteral("Design file (*.stewart.json) to open."),
+                                 QStringLiteral("[FILE]"));
+    if (!parser.parse(QApplication::arguments()))
+        return usageError(parser.errorText());
+    if (parser.isSet(QStringLiteral("help"))) {
+        std::printf("%s", qPrintable(parser.helpText()));
+        return 0;
+    }
+    if (parser.isSet(QStringLiteral("version"))) {
+        std::printf("stewart-designer %s\n", qPrintable(QApplication::applicationVersion()));
+        return 0;
+    }
+    out.files = parser.positionalArguments();
+    if (out.files.size() > 1)
+        return usageError(QStringLiteral("at most one FILE, got %1").arg(out.files.size()));
+    if (!parseSize(parser.value(o.size), out.size))
+        return usageError(QStringLiteral("--size must be WIDTHxHEIGHT (200x150 to 8192x8192), got %1")
+                              .arg(parser.value(o.size)));
+    const QStringList workspaceModes{QStringLiteral("none"), QStringLiteral("surface"),
+                                     QStringLiteral("points")};
+    if (parser.isSet(o.workspace)) {
+        out.workspace = static_cast<int>(workspaceModes.indexOf(parser.value(o.workspace)));
+        if (out.workspace < 0)
+            return usageError(QStringLiteral("--workspace must be none, surface or points, got %1")
+                                  .arg(parser.value(o.workspace)));
+    }
+    if (parser.isSet(o.drive)) {
+        const QString drive = parser.value(o.drive);
+        if (drive != QLatin1String("pose") && drive != QLatin1String("leg-lengths"))
+            return usageError(QStringLiteral("--drive must be pose or leg-lengths, got %1").arg(drive));
+        out.drive = drive == QLatin1String("pose") ? PosePanel::Drive::Pose : PosePanel::Drive::LegLengths;
+    }
+    out.measure = parser.isSet(o.measure);
+    out.screenshot = parser.isSet(o.screenshot) ? parser.value(o.screenshot) : QString();
+    out.catalogues = parser.values(o.catalogue);
+    return std::nullopt;
+}
+
+void setUpApplication() {
+    QApplication::setOrganizationName(QStringLiteral("StewartDesigner"));
+    QApplication::setApplicationName(QStringLiteral("stewart-designer"));
+    QApplication::setApplicationDisplayName(QStringLiteral("Stewart Designer"));
+    QApplication::setApplicationVersion(QString::fromLatin1(stewart::kVersion));
+    initStewartResources();
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/stewart-designer.svg")));
+}
+
+MainWindow::Options windowOptions(const CommandLine& command) {
+    MainWindow::Options options;
+    options.use_settings = !command.scripted(); // scripted runs are reproducible and leave the settings alone
+    if (!command.scripted())
+        options.recovery_folder = defaultRecoveryFolder();
+    for (const QString& list : command.catalogues)
+        for (const auto& folder : catalogue::catalogueFolderList(list.toStdString()))
+            options.catalogue_folders.push_back(folder);
+    return options;
+}
+
+//! --workspace and --drive on the window.
+void applyViewOptions(MainWindow& window, const CommandLine& command) {
+    if (command.workspace >= 0) {
+        const char* names[] = {"actionWorkspaceHidden", "actionWorkspaceSurface", "actionWorkspacePoints"};
+        if (auto* action = window.findChild<QAction*>(QLatin1String(names[command.workspace])))
+            action->trigger();
+    }
+    if (command.drive)
+        window.posePanel()->setDrive(*command.drive);
+}
+
+//! --screenshot: wait for what the window computes (assembly modes, workspace, the first 3D frame), then
+//! write the PNG. `shownFrom` says where the design came from.
+int writeScreenshot(MainWindow& window, const QString& path, const QString& shownFrom) {
+    PosePanel* posePanel = window.posePanel();
+    if (posePanel->drive() == PosePanel::Drive::LegLengths) {
+        QElapsedTimer modes;
+        modes.start();
+        while (posePanel->legLengthPanel()->modesPending() && modes.elapsed() < 60000)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    if (!waitForWorkspace(window, 60000))
+        std::fprintf(stderr, "stewart-designer: the workspace was not computed within 60 s; the screenshot "
+                             "shows the 3D view without it\n");
+    waitForFrame(window, 20000);
+    QCoreApplication::processEvents();
+    const QImage image = window.grabWindowImage();
+    if (image.isNull() || !image.save(path, "PNG")) {
+        std::fprintf(stderr, "stewart-designer: could not write the screenshot to %s\n", qPrintable(path));
+        return 1;
+    }
+    std::printf("stewart-designer: wrote %s (%d×%d px): \"%s\" from %s\n", qPrintable(path), image.width(),
+                image.height(), window.document()->design().name.c_str(), qPrintable(shownFrom));
+    return 0;
+}
+
+//! --screenshot or --measure: FILE (if any) opened directly, the window at --size, then the mode.
+int runScripted(MainWindow& window, const CommandLine& command, const QElapsedTimer& sinceStart) {
+    // Where the design shown came from, for --screenshot's line: FILE, else the shipped example as found
+    // (an installed program looks beside itself, <bin>/../share/stewart-designer/designs: relocatable).
+    QString shownFrom = findShippedDesign(QStringLiteral("tabletop-sos.stewart.json"));
+    if (shownFrom.isEmpty())
+        shownFrom = QStringLiteral("the built-in study design");
+    if (!command.files.isEmpty()) {
+        const Problems problems = window.document()->open(command.files.front());
+        if (!problems.empty()) {
+            printProblems(QStringLiteral("“%1” could not be opened.").arg(command.files.front()), problems);
+            return 3;
+        }
+        shownFrom = QFileInfo(command.files.front()).canonicalFilePath();
+    }
+    applyViewOptions(window, command);
+    window.resize(command.size);
+    window.show();
+    if (command.measure)
+        return runMeasurements(window, sinceStart);
+    return writeScreenshot(window, command.screenshot, shownFrom);
+}
+
+//! The window shown; then the recovery offer and FILE, so that the questions and a bad file are reported
+//! over it (the tabletop design stays open). Work recovered from a crash is not replaced by FILE without
+//! asking.
+int runInteractive(MainWindow& window, const CommandLine& command) {
+    applyViewOptions(window, command);
+    window.show();
+    const QString file = command.files.isEmpty() ? QString() : command.files.front();
+    QTimer::singleShot(0, &window, [&window, file] {
+        const bool recovered = window.files()->offerRecovery();
+        if (!file.isEmpty())
+            window.files()->openFile(file, recovered);
+    });
+    return QApplication::exec();
+}
+
 } // namespace
 
 int runStewartDesigner(int argc, char** argv) {
@@ -75,178 +265,19 @@ int runStewartDesigner(int argc, char** argv) {
     prepareOpenGLDefaults();
 
     QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("StewartDesigner"));
-    QApplication::setApplicationName(QStringLiteral("stewart-designer"));
-    QApplication::setApplicationDisplayName(QStringLiteral("Stewart Designer"));
-    QApplication::setApplicationVersion(QString::fromLatin1(stewart::kVersion));
-    initStewartResources();
-    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/stewart-designer.svg")));
-
-    QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Design and analysis of Stewart platforms."));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    const QCommandLineOption screenshotOption(
-        QStringLiteral("screenshot"), QStringLiteral("Render the main window off screen to PNG and exit."),
-        QStringLiteral("PNG"));
-    const QCommandLineOption sizeOption(
-        QStringLiteral("size"),
-        QStringLiteral("Window size for --screenshot and --measure (default 1500x950)."),
-        QStringLiteral("WxH"), QStringLiteral("1500x950"));
-    const QCommandLineOption measureOption(
-        QStringLiteral("measure"),
-        QStringLiteral(
-            "Print the start-up time to the first 3D frame and slider-to-readout times, then exit."));
-    const QCommandLineOption workspaceOption(
-        QStringLiteral("workspace"),
-        QStringLiteral("Draw the workspace at the current orientation in the 3D view: none, surface or "
-                       "points (View > Workspace)."),
-        QStringLiteral("MODE"));
-    const QCommandLineOption driveOption(
-        QStringLiteral("drive"),
-        QStringLiteral("What the pose panel's sliders drive: pose or leg-lengths (forward kinematics, with "
-                       "every assembly mode listed)."),
-        QStringLiteral("MODE"));
-    const QCommandLineOption catalogueOption(
-        QStringLiteral("catalogue"),
-        QStringLiteral("More catalogue files for the Components dock, after the shipped and the user's "
-                       "(folders separated by ':'; may be given more than once)."),
-        QStringLiteral("DIR"));
-    parser.addOption(screenshotOption);
-    parser.addOption(driveOption);
-    parser.addOption(sizeOption);
-    parser.addOption(workspaceOption);
-    parser.addOption(measureOption);
-    parser.addOption(catalogueOption);
-    parser.addPositionalArgument(QStringLiteral("FILE"),
-                                 QStringLiteral("Design file (*.stewart.json) to open."),
-                                 QStringLiteral("[FILE]"));
-    if (!parser.parse(QApplication::arguments())) {
-        std::fprintf(stderr, "stewart-designer: %s\n", qPrintable(parser.errorText()));
-        return 2;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        std::printf("%s", qPrintable(parser.helpText()));
-        return 0;
-    }
-    if (parser.isSet(QStringLiteral("version"))) {
-        std::printf("stewart-designer %s\n", qPrintable(QApplication::applicationVersion()));
-        return 0;
-    }
-    const QStringList files = parser.positionalArguments();
-    if (files.size() > 1) {
-        std::fprintf(stderr, "stewart-designer: at most one FILE, got %lld\n",
-                     static_cast<long long>(files.size()));
-        return 2;
-    }
-    QSize size;
-    if (!parseSize(parser.value(sizeOption), size)) {
-        std::fprintf(stderr, "stewart-designer: --size must be WIDTHxHEIGHT (200x150 to 8192x8192), got %s\n",
-                     qPrintable(parser.value(sizeOption)));
-        return 2;
-    }
-    const QString workspaceMode = parser.value(workspaceOption);
-    const QStringList workspaceModes{QStringLiteral("none"), QStringLiteral("surface"),
-                                     QStringLiteral("points")};
-    if (parser.isSet(workspaceOption) && !workspaceModes.contains(workspaceMode)) {
-        std::fprintf(stderr, "stewart-designer: --workspace must be none, surface or points, got %s\n",
-                     qPrintable(workspaceMode));
-        return 2;
-    }
-    const QString drive = parser.value(driveOption);
-    if (parser.isSet(driveOption) && drive != QLatin1String("pose") &&
-        drive != QLatin1String("leg-lengths")) {
-        std::fprintf(stderr, "stewart-designer: --drive must be pose or leg-lengths, got %s\n",
-                     qPrintable(drive));
-        return 2;
-    }
-    const bool measure = parser.isSet(measureOption);
-    const bool scripted = screenshot || measure;
-
-    if (noDisplay && !scripted) {
+    setUpApplication();
+    CommandLine command;
+    if (const std::optional<int> done = parseCommandLine(command))
+        return *done;
+    if (noDisplay && !command.scripted()) {
         std::fprintf(stderr,
-                     "stewart-designer: no display to show the window on (DISPLAY and WAYLAND_DISPLAY are "
-                     "unset); use --screenshot PNG, or set QT_QPA_PLATFORM\n");
+                     "stewart-designer: no display to show the window on (DISPLAY and WAYLAND_DISPLAY "
+                     "are unset); use --screenshot PNG, or set QT_QPA_PLATFORM\n");
         return 1;
     }
-
-    MainWindow::Options options;
-    options.use_settings = !scripted; // scripted runs are reproducible and leave the user's settings alone
-    if (!scripted)
-        options.recovery_folder = defaultRecoveryFolder();
-    for (const QString& list : parser.values(catalogueOption))
-        for (const auto& folder : catalogue::catalogueFolderList(list.toStdString()))
-            options.catalogue_folders.push_back(folder);
-    MainWindow window(options);
+    MainWindow window(windowOptions(command));
     window.document()->reset(tabletopDesignFile());
-    // Where the design shown came from, for --screenshot's line: FILE, else the shipped example as found
-    // (an installed program looks beside itself, <bin>/../share/stewart-designer/designs: relocatable).
-    QString shownFrom = findShippedDesign(QStringLiteral("tabletop-sos.stewart.json"));
-    if (shownFrom.isEmpty())
-        shownFrom = QStringLiteral("the built-in study design");
-
-    if (scripted && !files.isEmpty()) {
-        const Problems problems = window.document()->open(files.front());
-        if (!problems.empty()) {
-            printProblems(QStringLiteral("“%1” could not be opened.").arg(files.front()), problems);
-            return 3;
-        }
-        shownFrom = QFileInfo(files.front()).canonicalFilePath();
-    }
-
-    if (parser.isSet(workspaceOption)) {
-        const char* names[] = {"actionWorkspaceHidden", "actionWorkspaceSurface", "actionWorkspacePoints"};
-        auto* workspaceAction =
-            window.findChild<QAction*>(QLatin1String(names[workspaceModes.indexOf(workspaceMode)]));
-        if (workspaceAction != nullptr)
-            workspaceAction->trigger();
-    }
-
-    auto* posePanel = window.findChild<PosePanel*>();
-    if (parser.isSet(driveOption) && posePanel != nullptr)
-        posePanel->setDrive(drive == QLatin1String("pose") ? PosePanel::Drive::Pose
-                                                           : PosePanel::Drive::LegLengths);
-
-    if (scripted) {
-        window.resize(size);
-        window.show();
-        if (measure)
-            return runMeasurements(window, sinceStart);
-        if (posePanel != nullptr && posePanel->drive() == PosePanel::Drive::LegLengths) {
-            QElapsedTimer modes;
-            modes.start();
-            while (posePanel->legLengthPanel()->modesPending() && modes.elapsed() < 60000)
-                QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        }
-        if (!waitForWorkspace(window, 60000))
-            std::fprintf(stderr,
-                         "stewart-designer: the workspace was not computed within 60 s; the screenshot "
-                         "shows the 3D view without it\n");
-        waitForFrame(window, 20000);
-        QCoreApplication::processEvents();
-        const QImage image = window.grabWindowImage();
-        const QString path = parser.value(screenshotOption);
-        if (image.isNull() || !image.save(path, "PNG")) {
-            std::fprintf(stderr, "stewart-designer: could not write the screenshot to %s\n",
-                         qPrintable(path));
-            return 1;
-        }
-        std::printf("stewart-designer: wrote %s (%d×%d px): \"%s\" from %s\n", qPrintable(path),
-                    image.width(), image.height(), window.document()->design().name.c_str(),
-                    qPrintable(shownFrom));
-        return 0;
-    }
-
-    window.show();
-    // After the window is up, so that the questions and a bad file are reported over it (the tabletop design
-    // stays open). Work recovered from a crash is not replaced by FILE without asking.
-    const QString file = files.isEmpty() ? QString() : files.front();
-    QTimer::singleShot(0, &window, [&window, file] {
-        const bool recovered = window.offerRecovery();
-        if (!file.isEmpty())
-            window.openFile(file, recovered);
-    });
-    return QApplication::exec();
+    return command.scripted() ? runScripted(window, command, sinceStart) : runInteractive(window, command);
 }
 
 } // namespace stewart::widgets

@@ -1,5 +1,6 @@
 #include "stewart/widgets/workspace_shape_controller.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
 
 #include <algorithm>
@@ -37,13 +38,16 @@ Result<workspace::WorkspaceGrid> computeGrid(const Design& design, const Pose& p
 
 } // namespace
 
-WorkspaceShapeController::WorkspaceShapeController(DesignDocument* document, QObject* parent)
-    : QObject(parent), m_document(document), m_pool(std::make_unique<WorkerPool>()),
+WorkspaceShapeController::WorkspaceShapeController(DesignDocument* document, const DisplayUnits* units,
+                                                   QObject* parent)
+    : QObject(parent), m_document(document), m_units(units), m_pool(std::make_unique<WorkerPool>()),
       m_runner(JobRunner::WhenSuperseded::Finish) {
     connect(document, &DesignDocument::designChanged, this, [this] { documentChanged(true); });
     connect(document, &DesignDocument::documentReplaced, this, [this] { documentChanged(true); });
     connect(document, &DesignDocument::poseChanged, this, [this] { documentChanged(false); });
     connect(&m_runner, &JobRunner::started, this, &WorkspaceShapeController::summaryChanged);
+    if (m_units != nullptr)
+        connect(m_units, &DisplayUnits::changed, this, &WorkspaceShapeController::summaryChanged);
 }
 
 WorkspaceShapeController::~WorkspaceShapeController() = default;
@@ -124,7 +128,8 @@ QString WorkspaceShapeController::summary() const {
     if (!m_grid)
         return tr("Workspace: computing…");
     const workspace::WorkspaceGrid& g = *m_grid;
-    const DisplayUnit deg = degrees(2);
+    const UnitSystem system = m_units != nullptr ? m_units->system() : UnitSystem::Engineering;
+    const DisplayUnit deg = degrees(system, 2);
     return tr("Workspace at rx %1, ry %2, rz %3: %4 reachable nodes, ≈ %5 cm³ (grid %6 × %7 × %8, "
               "spacing %9)%10")
         .arg(formatQuantity(g.pose.rx, deg), formatQuantity(g.pose.ry, deg), formatQuantity(g.pose.rz, deg))
@@ -133,7 +138,7 @@ QString WorkspaceShapeController::summary() const {
         .arg(g.counts[0])
         .arg(g.counts[1])
         .arg(g.counts[2])
-        .arg(formatQuantity(g.spacing, millimetres(2)))
+        .arg(formatQuantity(g.spacing, millimetres(system, 2)))
         .arg(isRunning() ? tr(", updating…") : QString());
 }
 

@@ -161,4 +161,23 @@ std::optional<Problem> setParameter(Design& design, const ParameterSpec& spec, d
     return std::nullopt;
 }
 
+Problems setJointCoordinate(Design& design, JointSide side, int leg, int axis, double value) {
+    const std::string path =
+        (side == JointSide::Base ? "geometry.base_joints[" : "geometry.platform_joints[") +
+        std::to_string(leg) + "][" + std::to_string(axis) + "]";
+    if (leg < 0 || leg >= kLegCount || axis < 0 || axis > 2)
+        return {Problem{"", path, "no such joint coordinate"}};
+    if (design.kind != GeometryKind::General)
+        return {Problem{"", path,
+                        "joints of a symmetric geometry follow from its parameters; make it general first"}};
+    if (!std::isfinite(value))
+        return {Problem{"", path, "must be a finite number, got " + formatValue(value)}};
+    Design candidate = design;
+    (side == JointSide::Base ? candidate.base_joints : candidate.platform_joints)(axis, leg) = value;
+    Problems problems = validate(candidate);
+    if (problems.empty())
+        design = std::move(candidate);
+    return problems;
+}
+
 } // namespace stewart

@@ -23,4 +23,14 @@ Result<Design> makeGeneralDesign(const Joints& base_joints, const Joints& platfo
 //! design).
 std::optional<Problem> setParameter(Design& design, const ParameterSpec& spec, double value);
 
+//! Which plate a joint is on: the base (b_i, in B) or the platform (a_i, in P).
+enum class JointSide { Base, Platform };
+
+//! Set coordinate `axis` (0 x, 1 y, 2 z) of joint `leg` (0..5, the study's joint leg + 1) on `side` of a
+//! general design to `value` [m; in B for the base, in P for the platform]. Returns every problem (the path
+//! `geometry.base_joints[leg][axis]` or `geometry.platform_joints[leg][axis]` and the value: no such
+//! coordinate, a symmetric design, a non-finite value, or the design `validate` refuses, such as coincident
+//! joints) and leaves the design unchanged; empty when it was set.
+Problems setJointCoordinate(Design& design, JointSide side, int leg, int axis, double value);
+
 } // namespace stewart

@@ -28,6 +28,8 @@ class WorkerPool;
 
 namespace stewart::widgets {
 
+class DisplayUnits;
+
 class AnalysisPanel : public QWidget {
     Q_OBJECT
 public:
@@ -40,7 +42,8 @@ public:
         double tolerance = 0; //!< the relative error these figures were computed to
     };
 
-    explicit AnalysisPanel(DesignDocument* document, QWidget* parent = nullptr);
+    //! Figures of `document`, shown in `units` (relabelled when they change, without going stale).
+    AnalysisPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
     ~AnalysisPanel() override;
 
     //! Start a computation of the document now (Compute). `tolerance` relative standard error [unitless].
@@ -51,7 +54,6 @@ public:
     [[nodiscard]] const std::optional<Figures>& figures() const { return m_figures; }
     //! V*'s half-ranges as edited (x y z [m], rx ry rz [rad]).
     [[nodiscard]] Vector6 halfRanges() const;
-    void setHalfRanges(const Vector6& half_ranges);
     //! The text of the results, for tests and the status bar.
     [[nodiscard]] QString resultText() const;
 
@@ -62,8 +64,11 @@ signals:
 private:
     void show(const Figures& figures, bool final);
     void markStale();
+    //! Show the region's spin boxes in the current units (same SI values, no staleness) and the figures.
+    void applyUnits();
 
     DesignDocument* m_document;
+    const DisplayUnits& m_units;
     std::array<QDoubleSpinBox*, 6> m_region{};
     QComboBox* m_tolerance = nullptr;
     QPushButton* m_compute = nullptr;

@@ -24,8 +24,8 @@
 
 namespace stewart::widgets {
 
-//! Which plate a joint belongs to.
-enum class JointSide { Base, Platform };
+//! The core's JointSide (model/validation.h): base or platform joint.
+using JointSide = stewart::JointSide;
 
 class DesignDocument : public QObject {
     Q_OBJECT

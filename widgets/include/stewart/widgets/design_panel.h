@@ -12,6 +12,8 @@
 
 #include "stewart/widgets/design_document.h"
 
+#include "stewart/support/units.h"
+
 #include <QWidget>
 
 #include <functional>
@@ -28,6 +30,8 @@ class QSlider;
 
 namespace stewart::widgets {
 
+class DisplayUnits;
+
 class DesignPanel : public QWidget {
     Q_OBJECT
 public:
@@ -35,6 +39,8 @@ public:
         //! The parameter-table groups to show; empty: all.
         std::function<bool(std::string_view group)> groups;
         bool show_name = true; //!< the design's name field on top
+        //! The units values are shown in (the rows relabel when they change); null: engineering units.
+        const DisplayUnits* units = nullptr;
     };
     explicit DesignPanel(DesignDocument* document, QWidget* parent = nullptr);
     DesignPanel(DesignDocument* document, Options options, QWidget* parent = nullptr);
@@ -61,6 +67,12 @@ private:
     struct Row;
     Row* row(std::string_view name) const;
     void build(const Options& options);
+    //! Row `row`'s spin box in its unit (decimals, range, step, suffix) and the tool tips that name it.
+    void applyUnit(Row& row);
+    //! The same label and spin-box widths in every group box, so the slider columns line up.
+    void alignColumns();
+    void unitsChanged();
+    [[nodiscard]] UnitSystem unitSystem() const;
     void refresh();
     void onSliderChanged(Row& row, int position);
     void onSpinBoxChanged(Row& row, double shown);
@@ -68,6 +80,7 @@ private:
     void report(const Problem& problem);
 
     DesignDocument* m_document;
+    const DisplayUnits* m_units = nullptr;
     QLineEdit* m_name = nullptr;
     std::vector<std::unique_ptr<Row>> m_rows;
 };

@@ -30,6 +30,8 @@ class QTableWidget;
 
 namespace stewart::widgets {
 
+class DisplayUnits;
+
 class LegLengthPanel : public QWidget {
     Q_OBJECT
 public:
@@ -39,7 +41,8 @@ public:
     //! itself stops at the core's ContinuationOptions::condition_number_2_limit (1e4).
     static constexpr double kWarningCondition = 1e3;
 
-    explicit LegLengthPanel(DesignDocument* document, QWidget* parent = nullptr);
+    //! Leg lengths of `document` in `units` (relabelled when they change).
+    LegLengthPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
 
     [[nodiscard]] QSlider* slider(int leg) const { return m_rows[static_cast<std::size_t>(leg)].slider; }
     [[nodiscard]] QDoubleSpinBox* spinBox(int leg) const {
@@ -95,6 +98,8 @@ private:
     void showModes();
 
     DesignDocument* m_document;
+    const DisplayUnits& m_units;
+    bool m_fine = false; //!< the spin boxes show a decimal more (the fine pose ranges)
     std::array<Row, 6> m_rows;
     double m_halfSpan = 50e-3; //!< [m]
     QLabel* m_warning = nullptr;

@@ -25,6 +25,8 @@ class QStackedWidget;
 
 namespace stewart::widgets {
 
+class DisplayUnits;
+
 class LegLengthPanel;
 
 class PosePanel : public QWidget {
@@ -44,7 +46,8 @@ public:
     //! Slider positions on each side of the centre.
     static constexpr int kHalfPositions = 1000;
 
-    explicit PosePanel(DesignDocument* document, QWidget* parent = nullptr);
+    //! The pose of `document`, shown in `units` (the spin boxes relabel when they change; the pose stays).
+    PosePanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
 
     [[nodiscard]] QSlider* slider(int coordinate) const {
         return m_rows[static_cast<std::size_t>(coordinate)].slider;
@@ -88,6 +91,7 @@ private:
     void refresh();
 
     DesignDocument* m_document;
+    const DisplayUnits& m_units;
     std::array<Row, 6> m_rows;
     QComboBox* m_range = nullptr;
     QPushButton* m_home = nullptr;

@@ -6,6 +6,8 @@
 
 #include "stewart/widgets/design_document.h"
 
+#include "stewart/support/units.h"
+
 #include <QWidget>
 
 #include <array>
@@ -14,12 +16,14 @@ class QLabel;
 
 namespace stewart::widgets {
 
+class DisplayUnits;
 class StrokeBar;
 
 class ReadoutsPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit ReadoutsPanel(DesignDocument* document, QWidget* parent = nullptr);
+    //! Readouts of `document` in `units` (formatted again when they change).
+    ReadoutsPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
 
     //! Text of the readouts, for tests and the status bar.
     [[nodiscard]] QString legLengthText(int leg) const;
@@ -32,8 +36,8 @@ public:
     [[nodiscard]] double strokeShown(int leg) const;
 
     //! How the panel formats the core's numbers (shared with the tests so they compare like with like).
-    static QString formatLegLength(double metres);
-    static QString formatJointAngle(double radians);
+    static QString formatLegLength(double metres, UnitSystem system);
+    static QString formatJointAngle(double radians, UnitSystem system);
     static QString formatDet(double det);
     static QString formatConditionNumber(const std::optional<double>& kappa);
     static QString formatSingularValues(const Vector6& sigma);
@@ -44,6 +48,7 @@ public slots:
 
 private:
     DesignDocument* m_document;
+    const DisplayUnits& m_units;
     QLabel* m_pose = nullptr;
     std::array<QLabel*, 6> m_lengths{};
     std::array<StrokeBar*, 6> m_strokes{};

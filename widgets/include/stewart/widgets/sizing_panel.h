@@ -59,10 +59,10 @@ public:
     [[nodiscard]] const SizingReport& report() const { return m_report; }
     //! `figure` of `report` formatted as the panel shows it (tests compare against the core through it).
     [[nodiscard]] static QString format(Figure figure, const SizingReport& report);
-
-private:
+    //! Compute and show the figures again (also when the display units change).
     void refresh();
 
+private:
     DesignDocument* m_document;
     SizingReport m_report;
     std::vector<QLabel*> m_values; //!< one per Figure

@@ -21,11 +21,15 @@
 
 namespace stewart::widgets {
 
+class DisplayUnits;
+
 class WorkspaceShapeController : public QObject {
     Q_OBJECT
 public:
     //! `document` must outlive this.
-    explicit WorkspaceShapeController(DesignDocument* document, QObject* parent = nullptr);
+    //! The workspace of `document`; the summary is in `units` (null: engineering units) and follows them.
+    explicit WorkspaceShapeController(DesignDocument* document, const DisplayUnits* units = nullptr,
+                                      QObject* parent = nullptr);
     //! Stops the running computation and waits for it.
     ~WorkspaceShapeController() override;
     WorkspaceShapeController(const WorkspaceShapeController&) = delete;
@@ -64,6 +68,7 @@ private:
     void finished(JobOutcome<Result<workspace::WorkspaceGrid>> outcome);
 
     DesignDocument* m_document;
+    const DisplayUnits* m_units;
     WorkspaceDisplay m_display = WorkspaceDisplay::Hidden;
     int m_resolution = 48;
     std::shared_ptr<const workspace::WorkspaceGrid> m_grid;

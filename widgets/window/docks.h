@@ -1,0 +1,41 @@
+#pragma once
+//! The main window's docks: every panel made (with the window's DisplayUnits) and put in its place: Design,
+//! Joints, History and Components on the left, Readouts, Heat map, Sizing, Analysis and Dynamics on the
+//! right, the Pose under the 3D view.
+
+#include <filesystem>
+#include <vector>
+
+class QMainWindow;
+
+namespace stewart::widgets {
+
+class AnalysisPanel;
+class DesignDocument;
+class DesignPanel;
+class DisplayUnits;
+class DynamicsPanel;
+class ComponentsPanel;
+class HeatmapPanel;
+class JointsPanel;
+class PosePanel;
+class ReadoutsPanel;
+class SizingPanel;
+
+struct WindowPanels {
+    DesignPanel* design = nullptr;
+    JointsPanel* joints = nullptr;
+    PosePanel* pose = nullptr;
+    ReadoutsPanel* readouts = nullptr;
+    SizingPanel* sizing = nullptr;
+    AnalysisPanel* analysis = nullptr;
+    HeatmapPanel* heatmap = nullptr;
+    DynamicsPanel* dynamics = nullptr;
+    ComponentsPanel* components = nullptr;
+};
+
+//! Make the panels of `document` and dock them in `window`.
+WindowPanels addPanelDocks(QMainWindow* window, DesignDocument* document, const DisplayUnits& units,
+                           const std::vector<std::filesystem::path>& catalogueFolders);
+
+} // namespace stewart::widgets
