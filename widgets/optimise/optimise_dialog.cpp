@@ -101,6 +101,30 @@ OptimiseDialog::OptimiseDialog(DesignDocument* document, QWidget* parent)
     tables->addLayout(right, 2);
     layout->addLayout(tables, 3);
 
+    layout->addLayout(buildControls(), 2);
+
+    m_status = new QLabel(tr("Tick variables and objectives, then Run."), this);
+    m_status->setObjectName(QStringLiteral("optimiseStatus"));
+    m_status->setWordWrap(true);
+    layout->addWidget(m_status);
+    m_comparison = makeTable({tr("Figure of merit"), tr("Before"), tr("After")}, this);
+    m_comparison->setObjectName(QStringLiteral("optimiseComparison"));
+    layout->addWidget(m_comparison, 2);
+    auto* close = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    connect(close, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    layout->addWidget(close);
+
+    connect(m_run, &QPushButton::clicked, this, &OptimiseDialog::run);
+    connect(m_cancel, &QPushButton::clicked, this, &OptimiseDialog::cancel);
+    connect(m_apply, &QPushButton::clicked, this, &OptimiseDialog::apply);
+    connect(m_document, &DesignDocument::documentReplaced, this, &OptimiseDialog::buildTables);
+    connect(m_document, &DesignDocument::designChanged, this, [this] { ++m_designGeneration; });
+    buildTables();
+    setBusy(false);
+    resize(1000, 760);
+}
+
+QHBoxLayout* OptimiseDialog::buildControls() {
     auto* controls = new QHBoxLayout;
     auto* form = new QFormLayout;
     m_budget = new QDoubleSpinBox(this);
@@ -134,6 +158,11 @@ OptimiseDialog::OptimiseDialog(DesignDocument* document, QWidget* parent)
     buttons->addWidget(m_cancel);
     buttons->addWidget(m_apply);
     controls->addLayout(buttons);
+    controls->addWidget(buildChart(), 1);
+    return controls;
+}
+
+QChartView* OptimiseDialog::buildChart() {
     m_series = new QLineSeries;
     m_series->setName(tr("best score"));
     auto* chart = new QChart;
@@ -150,28 +179,7 @@ OptimiseDialog::OptimiseDialog(DesignDocument* document, QWidget* parent)
     m_chart = new QChartView(chart, this);
     m_chart->setObjectName(QStringLiteral("optimiseChart"));
     m_chart->setMinimumHeight(160);
-    controls->addWidget(m_chart, 1);
-    layout->addLayout(controls, 2);
-
-    m_status = new QLabel(tr("Tick variables and objectives, then Run."), this);
-    m_status->setObjectName(QStringLiteral("optimiseStatus"));
-    m_status->setWordWrap(true);
-    layout->addWidget(m_status);
-    m_comparison = makeTable({tr("Figure of merit"), tr("Before"), tr("After")}, this);
-    m_comparison->setObjectName(QStringLiteral("optimiseComparison"));
-    layout->addWidget(m_comparison, 2);
-    auto* close = new QDialogButtonBox(QDialogButtonBox::Close, this);
-    connect(close, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    layout->addWidget(close);
-
-    connect(m_run, &QPushButton::clicked, this, &OptimiseDialog::run);
-    connect(m_cancel, &QPushButton::clicked, this, &OptimiseDialog::cancel);
-    connect(m_apply, &QPushButton::clicked, this, &OptimiseDialog::apply);
-    connect(m_document, &DesignDocument::documentReplaced, this, &OptimiseDialog::buildTables);
-    connect(m_document, &DesignDocument::designChanged, this, [this] { ++m_designGeneration; });
-    buildTables();
-    setBusy(false);
-    resize(1000, 760);
+    return m_chart;
 }
 
 OptimiseDialog::~OptimiseDialog() = default;

@@ -175,87 +175,7 @@ void DesignPanel::build(const Options& options) {
             layout->addWidget(box);
             found = groups.insert(groups.end(), {spec.group, box});
         }
-        QGroupBox* group = found->second;
-        auto* grid = static_cast<QGridLayout*>(group->layout());
-        auto row = std::make_unique<Row>();
-        row->spec = &spec;
-        row->unit = displayUnit(spec, unitSystem());
-        row->tip = toQString(spec.tooltip);
-        const QString tip =
-            QStringLiteral("%1\n%2 [%3]; design file: %4")
-                .arg(row->tip, toQString(spec.name), row->unit.symbol, toQString(spec.json_path));
-        row->label = new QLabel(toQString(spec.label), group);
-        row->label->setToolTip(tip);
-
-        const int r = grid->rowCount();
-        grid->addWidget(row->label, r, 0);
-        Row* raw = row.get();
-        if (spec.optional) {
-            row->present = new QCheckBox(group);
-            row->present->setObjectName(QStringLiteral("present_%1").arg(toQString(spec.name)));
-            row->present->setToolTip(tr("Set: use the value. Clear: absent, which means %1.")
-                                         .arg(spec.note.empty() ? tr("ideal") : toQString(spec.note)));
-            grid->addWidget(row->present, r, 3);
-            connect(raw->present, &QCheckBox::toggled, this,
-                    [this, raw](bool on) { onPresentToggled(*raw, on); });
-        }
-        if (spec.type == ParameterType::Boolean) {
-            row->check = new QCheckBox(group);
-            row->check->setObjectName(QStringLiteral("check_%1").arg(toQString(spec.name)));
-            row->check->setToolTip(tip);
-            grid->addWidget(row->check, r, 1, 1, 2);
-            connect(raw->check, &QCheckBox::toggled, this, [this, raw](bool on) {
-                if (auto problem = m_document->setParameter(*raw->spec, on ? 1.0 : 0.0))
-                    report(*problem);
-            });
-            m_rows.push_back(std::move(row));
-            continue;
-        }
-        if (spec.type == ParameterType::Choice) {
-            row->combo = new QComboBox(group);
-            row->combo->setObjectName(QStringLiteral("combo_%1").arg(toQString(spec.name)));
-            row->combo->setToolTip(tip);
-            for (std::string_view choice : spec.choices)
-                row->combo->addItem(toQString(choice));
-            grid->addWidget(row->combo, r, 1, 1, 2);
-            connect(raw->combo, &QComboBox::currentIndexChanged, this, [this, raw](int index) {
-                if (auto problem = m_document->setParameter(*raw->spec, static_cast<double>(index)))
-                    report(*problem);
-            });
-            m_rows.push_back(std::move(row));
-            continue;
-        }
-        const double span = spec.slider_maximum - spec.slider_minimum;
-        const int positions =
-            std::clamp(static_cast<int>(std::lround(span / spec.step)), 1, kMaxSliderPositions);
-        row->slider_step = span / positions;
-        row->positions = positions;
-        row->slider = new QSlider(Qt::Horizontal, group);
-        row->slider->setObjectName(QStringLiteral("slider_%1").arg(toQString(spec.name)));
-        row->slider->setRange(0, positions);
-        row->slider->setToolTip(tip);
-        row->slider->setMinimumWidth(60);
-
-        row->spin = new ExactSpinBox(spec.type == ParameterType::Integer ? 0 : row->unit.decimals, group);
-        row->spin->setObjectName(QStringLiteral("spin_%1").arg(toQString(spec.name)));
-        row->spin->setKeyboardTracking(false);
-        row->spin->setAccelerated(true);
-        row->spin->setAlignment(Qt::AlignRight);
-        applyUnit(*row);
-
-        grid->addWidget(row->slider, r, 1);
-        grid->addWidget(row->spin, r, 2);
-
-        connect(raw->slider, &QSlider::sliderPressed, this,
-                [this, raw] { raw->gesture = m_document->newGesture(); });
-        connect(raw->slider, &QSlider::sliderReleased, this, [this, raw] {
-            raw->gesture = 0;
-            refresh(); // centre the window on where the drag ended
-        });
-        connect(raw->slider, &QSlider::valueChanged, this, [this, raw](int p) { onSliderChanged(*raw, p); });
-        connect(raw->spin, &QDoubleSpinBox::valueChanged, this,
-                [this, raw](double v) { onSpinBoxChanged(*raw, v); });
-        m_rows.push_back(std::move(row));
+        addRow(spec, found->second);
     }
     // Every row has the column of the "set" boxes of optional rows (empty for the others), so the sliders
     // end at the same x in every group.
@@ -272,6 +192,94 @@ void DesignPanel::build(const Options& options) {
     }
     alignColumns();
     layout->addStretch(1);
+}
+
+void DesignPanel::addRow(const ParameterSpec& spec, QGroupBox* group) {
+    auto* grid = static_cast<QGridLayout*>(group->layout());
+    auto row = std::make_unique<Row>();
+    row->spec = &spec;
+    row->unit = displayUnit(spec, unitSystem());
+    row->tip = toQString(spec.tooltip);
+    const QString tip = QStringLiteral("%1\n%2 [%3]; design file: %4")
+                            .arg(row->tip, toQString(spec.name), row->unit.symbol, toQString(spec.json_path));
+    row->label = new QLabel(toQString(spec.label), group);
+    row->label->setToolTip(tip);
+
+    const int r = grid->rowCount();
+    grid->addWidget(row->label, r, 0);
+    Row* raw = row.get();
+    if (spec.optional) {
+        row->present = new QCheckBox(group);
+        row->present->setObjectName(QStringLiteral("present_%1").arg(toQString(spec.name)));
+        row->present->setToolTip(tr("Set: use the value. Clear: absent, which means %1.")
+                                     .arg(spec.note.empty() ? tr("ideal") : toQString(spec.note)));
+        grid->addWidget(row->present, r, 3);
+        connect(raw->present, &QCheckBox::toggled, this,
+                [this, raw](bool on) { onPresentToggled(*raw, on); });
+    }
+    if (spec.type == ParameterType::Boolean) {
+        row->check = new QCheckBox(group);
+        row->check->setObjectName(QStringLiteral("check_%1").arg(toQString(spec.name)));
+        row->check->setToolTip(tip);
+        grid->addWidget(row->check, r, 1, 1, 2);
+        connect(raw->check, &QCheckBox::toggled, this, [this, raw](bool on) {
+            if (auto problem = m_document->setParameter(*raw->spec, on ? 1.0 : 0.0))
+                report(*problem);
+        });
+        m_rows.push_back(std::move(row));
+        return;
+    }
+    if (spec.type == ParameterType::Choice) {
+        row->combo = new QComboBox(group);
+        row->combo->setObjectName(QStringLiteral("combo_%1").arg(toQString(spec.name)));
+        row->combo->setToolTip(tip);
+        for (std::string_view choice : spec.choices)
+            row->combo->addItem(toQString(choice));
+        grid->addWidget(row->combo, r, 1, 1, 2);
+        connect(raw->combo, &QComboBox::currentIndexChanged, this, [this, raw](int index) {
+            if (auto problem = m_document->setParameter(*raw->spec, static_cast<double>(index)))
+                report(*problem);
+        });
+        m_rows.push_back(std::move(row));
+        return;
+    }
+    addSliderControls(*row, grid, r, tip);
+    m_rows.push_back(std::move(row));
+}
+
+void DesignPanel::addSliderControls(Row& row, QGridLayout* grid, int r, const QString& tip) {
+    const ParameterSpec& spec = *row.spec;
+    QWidget* group = row.label->parentWidget();
+    Row* raw = &row;
+    const double span = spec.slider_maximum - spec.slider_minimum;
+    const int positions = std::clamp(static_cast<int>(std::lround(span / spec.step)), 1, kMaxSliderPositions);
+    row.slider_step = span / positions;
+    row.positions = positions;
+    row.slider = new QSlider(Qt::Horizontal, group);
+    row.slider->setObjectName(QStringLiteral("slider_%1").arg(toQString(spec.name)));
+    row.slider->setRange(0, positions);
+    row.slider->setToolTip(tip);
+    row.slider->setMinimumWidth(60);
+
+    row.spin = new ExactSpinBox(spec.type == ParameterType::Integer ? 0 : row.unit.decimals, group);
+    row.spin->setObjectName(QStringLiteral("spin_%1").arg(toQString(spec.name)));
+    row.spin->setKeyboardTracking(false);
+    row.spin->setAccelerated(true);
+    row.spin->setAlignment(Qt::AlignRight);
+    applyUnit(row);
+
+    grid->addWidget(row.slider, r, 1);
+    grid->addWidget(row.spin, r, 2);
+
+    connect(raw->slider, &QSlider::sliderPressed, this,
+            [this, raw] { raw->gesture = m_document->newGesture(); });
+    connect(raw->slider, &QSlider::sliderReleased, this, [this, raw] {
+        raw->gesture = 0;
+        refresh(); // centre the window on where the drag ended
+    });
+    connect(raw->slider, &QSlider::valueChanged, this, [this, raw](int p) { onSliderChanged(*raw, p); });
+    connect(raw->spin, &QDoubleSpinBox::valueChanged, this,
+            [this, raw](double v) { onSpinBoxChanged(*raw, v); });
 }
 
 void DesignPanel::alignColumns() {

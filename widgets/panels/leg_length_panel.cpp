@@ -113,23 +113,7 @@ LegLengthPanel::LegLengthPanel(DesignDocument* document, const DisplayUnits& uni
         "Every pose with these six leg lengths, found by a parameter homotopy (docs/forward-kinematics.md). "
         "Select a row to move the platform to that assembly mode."));
     right->addWidget(m_summary);
-    m_table = new QTableWidget(0, ColumnCount, this);
-    m_table->setObjectName(QStringLiteral("assemblyModesTable"));
-    m_table->setHorizontalHeaderLabels({tr("Mode"), tr("x [mm]"), tr("y [mm]"), tr("z [mm]"), tr("rx [deg]"),
-                                        tr("ry [deg]"), tr("rz [deg]"), tr("det J"), tr("κ₂(J')"),
-                                        tr("Reachable")});
-    m_table->horizontalHeaderItem(DetSign)->setToolTip(
-        tr("Sign of det J: which side of the singularity the mode lies on."));
-    m_table->horizontalHeaderItem(Kappa)->setToolTip(tr("Condition number κ₂ of the weighted Jacobian J'."));
-    m_table->verticalHeader()->setVisible(false);
-    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
-    m_table->setAlternatingRowColors(true);
-    m_table->setMinimumHeight(90);
-    right->addWidget(m_table, 1);
+    right->addWidget(buildModesTable(), 1);
     layout->addLayout(right, 3);
 
     connect(m_table, &QTableWidget::cellClicked, this, [this](int row, int) { selectMode(row); });
@@ -147,9 +131,39 @@ LegLengthPanel::LegLengthPanel(DesignDocument* document, const DisplayUnits& uni
         m_modesLengths = Vector6::Constant(-1.0); // the same lengths have other modes now
         m_table->setEnabled(false);
     });
-    connect(&m_units, &DisplayUnits::changed, this, [this] { setRange(m_halfSpan, m_fine); });
+    connect(&m_units, &DisplayUnits::changed, this, [this] {
+        setRange(m_halfSpan, m_fine);
+        setTableHeaders();
+        showModes();
+    });
     setRange(m_halfSpan, false);
     centreOnHome();
+}
+
+QTableWidget* LegLengthPanel::buildModesTable() {
+    m_table = new QTableWidget(0, ColumnCount, this);
+    m_table->setObjectName(QStringLiteral("assemblyModesTable"));
+    setTableHeaders();
+    m_table->horizontalHeaderItem(DetSign)->setToolTip(
+        tr("Sign of det J: which side of the singularity the mode lies on."));
+    m_table->horizontalHeaderItem(Kappa)->setToolTip(tr("Condition number κ₂ of the weighted Jacobian J'."));
+    m_table->verticalHeader()->setVisible(false);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
+    m_table->setAlternatingRowColors(true);
+    m_table->setMinimumHeight(90);
+    return m_table;
+}
+
+void LegLengthPanel::setTableHeaders() {
+    const QString mm = millimetres(m_units.system()).symbol;
+    const QString deg = degrees(m_units.system()).symbol;
+    m_table->setHorizontalHeaderLabels({tr("Mode"), tr("x [%1]").arg(mm), tr("y [%1]").arg(mm),
+                                        tr("z [%1]").arg(mm), tr("rx [%1]").arg(deg), tr("ry [%1]").arg(deg),
+                                        tr("rz [%1]").arg(deg), tr("det J"), tr("κ₂(J')"), tr("Reachable")});
 }
 
 void LegLengthPanel::setRange(double half_span, bool fine) {

@@ -50,6 +50,42 @@ PosePanel::PosePanel(DesignDocument* document, const DisplayUnits& units, QWidge
     : QWidget(parent), m_document(document), m_units(units) {
     auto* layout = new QVBoxLayout(this);
 
+    layout->addLayout(buildTopBar());
+
+    m_pages = new QStackedWidget(this);
+    m_pages->addWidget(buildPosePage());
+    m_legs = new LegLengthPanel(document, units, m_pages);
+    m_pages->addWidget(m_legs);
+    layout->addWidget(m_pages, 1);
+
+    connect(m_drive, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
+
+    connect(m_home, &QPushButton::clicked, this, &PosePanel::goHome);
+    connect(m_centre, &QPushButton::clicked, this, &PosePanel::centreRanges);
+    connect(m_range, &QComboBox::currentIndexChanged, this, [this](int index) {
+        applyUnits();
+        refresh();
+        const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, index))];
+        m_legs->setRange(preset.linear_range, preset.micrometres);
+        emit rangePresetChanged(index);
+    });
+    connect(m_document, &DesignDocument::poseChanged, this, &PosePanel::refresh);
+    connect(&m_units, &DisplayUnits::changed, this, [this] {
+        applyUnits();
+        refresh();
+    });
+    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
+        for (Row& row : m_rows)
+            row.centre = 0.0;
+        refresh();
+    });
+    applyUnits();
+    refresh();
+    const RangePreset& preset = rangePresets()[static_cast<std::size_t>(kDefaultRangePreset)];
+    m_legs->setRange(preset.linear_range, preset.micrometres);
+}
+
+QHBoxLayout* PosePanel::buildTopBar() {
     auto* top = new QHBoxLayout;
     top->addWidget(new QLabel(tr("Drive"), this));
     m_drive = new QComboBox(this);
@@ -84,10 +120,11 @@ PosePanel::PosePanel(DesignDocument* document, const DisplayUnits& units, QWidge
     top->addWidget(m_home);
     top->addWidget(m_centre);
     top->addStretch(1);
-    layout->addLayout(top);
+    return top;
+}
 
+QWidget* PosePanel::buildPosePage() {
     // Translations on the left, rotations on the right.
-    m_pages = new QStackedWidget(this);
     auto* posePage = new QWidget(m_pages);
     auto* grid = new QGridLayout(posePage);
     grid->setContentsMargins(0, 0, 0, 0);
@@ -130,36 +167,7 @@ PosePanel::PosePanel(DesignDocument* document, const DisplayUnits& units, QWidge
         connect(row.spin, &QDoubleSpinBox::valueChanged, this,
                 [this, k](double shown) { m_document->setPoseCoordinate(k, shown / scale(k)); });
     }
-    m_pages->addWidget(posePage);
-    m_legs = new LegLengthPanel(document, units, m_pages);
-    m_pages->addWidget(m_legs);
-    layout->addWidget(m_pages, 1);
-
-    connect(m_drive, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
-
-    connect(m_home, &QPushButton::clicked, this, &PosePanel::goHome);
-    connect(m_centre, &QPushButton::clicked, this, &PosePanel::centreRanges);
-    connect(m_range, &QComboBox::currentIndexChanged, this, [this](int index) {
-        applyUnits();
-        refresh();
-        const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, index))];
-        m_legs->setRange(preset.linear_range, preset.micrometres);
-        emit rangePresetChanged(index);
-    });
-    connect(m_document, &DesignDocument::poseChanged, this, &PosePanel::refresh);
-    connect(&m_units, &DisplayUnits::changed, this, [this] {
-        applyUnits();
-        refresh();
-    });
-    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
-        for (Row& row : m_rows)
-            row.centre = 0.0;
-        refresh();
-    });
-    applyUnits();
-    refresh();
-    const RangePreset& preset = rangePresets()[static_cast<std::size_t>(kDefaultRangePreset)];
-    m_legs->setRange(preset.linear_range, preset.micrometres);
+    return posePage;
 }
 
 PosePanel::Drive PosePanel::drive() const {

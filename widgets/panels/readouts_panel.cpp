@@ -53,39 +53,7 @@ ReadoutsPanel::ReadoutsPanel(DesignDocument* document, const DisplayUnits& units
     poseLayout->addWidget(m_pose);
     layout->addWidget(poseGroup);
 
-    auto* legGroup = new QGroupBox(tr("Legs"), this);
-    auto* legs = new QGridLayout(legGroup);
-    legs->setColumnStretch(2, 1);
-    legs->addWidget(headerLabel(tr("Leg"), tr("Leg i joins base joint b_i to platform joint a_i."), legGroup),
-                    0, 0);
-    legs->addWidget(headerLabel(tr("Length ℓ"), tr("ℓ_i = |R a_i + t − b_i|"), legGroup), 0, 1);
-    legs->addWidget(
-        headerLabel(
-            tr("Stroke"), // short: the column fits a 1280-px window (the tooltip says what it is)
-            tr("Where the leg stands between the shortest (0 %) and the longest (100 %) allowed length."),
-            legGroup),
-        0, 2);
-    legs->addWidget(headerLabel(tr("∠ base"),
-                                tr("Angle between the leg and the base normal at its base joint."), legGroup),
-                    0, 3);
-    legs->addWidget(headerLabel(tr("∠ platform"),
-                                tr("Angle between the leg and the platform normal at its platform joint."),
-                                legGroup),
-                    0, 4);
-    for (int i = 0; i < kLegCount; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        legs->addWidget(new QLabel(QString::number(i + 1), legGroup), i + 1, 0, Qt::AlignCenter);
-        m_lengths[k] = valueLabel(legGroup, QStringLiteral("legLength%1").arg(i + 1));
-        m_strokes[k] = new StrokeBar(legGroup);
-        m_strokes[k]->setObjectName(QStringLiteral("strokeBar%1").arg(i + 1));
-        m_baseAngles[k] = valueLabel(legGroup, QStringLiteral("baseJointAngle%1").arg(i + 1));
-        m_platformAngles[k] = valueLabel(legGroup, QStringLiteral("platformJointAngle%1").arg(i + 1));
-        legs->addWidget(m_lengths[k], i + 1, 1, Qt::AlignRight);
-        legs->addWidget(m_strokes[k], i + 1, 2);
-        legs->addWidget(m_baseAngles[k], i + 1, 3, Qt::AlignRight);
-        legs->addWidget(m_platformAngles[k], i + 1, 4, Qt::AlignRight);
-    }
-    layout->addWidget(legGroup);
+    layout->addWidget(buildLegsGroup());
 
     auto* jGroup = new QGroupBox(tr("Weighted Jacobian J'"), this);
     auto* form = new QFormLayout(jGroup);
@@ -130,6 +98,42 @@ ReadoutsPanel::ReadoutsPanel(DesignDocument* document, const DisplayUnits& units
     connect(m_document, &DesignDocument::evaluationChanged, this, &ReadoutsPanel::refresh);
     connect(&m_units, &DisplayUnits::changed, this, &ReadoutsPanel::refresh);
     refresh();
+}
+
+QGroupBox* ReadoutsPanel::buildLegsGroup() {
+    auto* legGroup = new QGroupBox(tr("Legs"), this);
+    auto* legs = new QGridLayout(legGroup);
+    legs->setColumnStretch(2, 1);
+    legs->addWidget(headerLabel(tr("Leg"), tr("Leg i joins base joint b_i to platform joint a_i."), legGroup),
+                    0, 0);
+    legs->addWidget(headerLabel(tr("Length ℓ"), tr("ℓ_i = |R a_i + t − b_i|"), legGroup), 0, 1);
+    legs->addWidget(
+        headerLabel(
+            tr("Stroke"), // short: the column fits a 1280-px window (the tooltip says what it is)
+            tr("Where the leg stands between the shortest (0 %) and the longest (100 %) allowed length."),
+            legGroup),
+        0, 2);
+    legs->addWidget(headerLabel(tr("∠ base"),
+                                tr("Angle between the leg and the base normal at its base joint."), legGroup),
+                    0, 3);
+    legs->addWidget(headerLabel(tr("∠ platform"),
+                                tr("Angle between the leg and the platform normal at its platform joint."),
+                                legGroup),
+                    0, 4);
+    for (int i = 0; i < kLegCount; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        legs->addWidget(new QLabel(QString::number(i + 1), legGroup), i + 1, 0, Qt::AlignCenter);
+        m_lengths[k] = valueLabel(legGroup, QStringLiteral("legLength%1").arg(i + 1));
+        m_strokes[k] = new StrokeBar(legGroup);
+        m_strokes[k]->setObjectName(QStringLiteral("strokeBar%1").arg(i + 1));
+        m_baseAngles[k] = valueLabel(legGroup, QStringLiteral("baseJointAngle%1").arg(i + 1));
+        m_platformAngles[k] = valueLabel(legGroup, QStringLiteral("platformJointAngle%1").arg(i + 1));
+        legs->addWidget(m_lengths[k], i + 1, 1, Qt::AlignRight);
+        legs->addWidget(m_strokes[k], i + 1, 2);
+        legs->addWidget(m_baseAngles[k], i + 1, 3, Qt::AlignRight);
+        legs->addWidget(m_platformAngles[k], i + 1, 4, Qt::AlignRight);
+    }
+    return legGroup;
 }
 
 QString ReadoutsPanel::formatLegLength(double metres, UnitSystem system) {

@@ -12,6 +12,8 @@ target_sources(stewart_widgets PRIVATE
   measurement.h
   prompter.cpp
   report_export.cpp
+  view_sync.cpp
+  view_sync.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/application.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/export_files.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/help.h

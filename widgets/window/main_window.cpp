@@ -1,6 +1,7 @@
 #include "stewart/widgets/main_window.h"
 
 #include "docks.h"
+#include "view_sync.h"
 
 #include "stewart/widgets/actions/export_reactions.h"
 #include "stewart/widgets/actions/file_reactions.h"
@@ -36,18 +37,6 @@ namespace stewart::widgets {
 
 namespace {
 
-//! Size of the mechanism for the camera: the largest joint distance from B's or P's origin, or the home
-//! height [m].
-double designExtent(const Design& design) {
-    double extent = design.home_height;
-    for (int i = 0; i < kLegCount; ++i)
-        extent = std::max({extent, design.base_joints.col(i).norm(), design.platform_joints.col(i).norm()});
-    return extent;
-}
-
-//! The camera fits the mechanism again when its size changes by more than this factor since the last fit.
-constexpr double kRefitFactor = 1.4;
-
 QString renderModeText(RenderMode mode) {
     switch (mode) {
     case RenderMode::Interactive:
@@ -80,6 +69,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
         {.use_settings = m_options.use_settings, .recovery_folder = m_options.recovery_folder}, this);
     connect(m_files, &DocumentFileController::statusMessage, this, &MainWindow::showStatus);
     createViews();
+    m_viewSync = new ViewSync(m_document, m_view, this);
     const WindowPanels panels = addPanelDocks(this, m_document, *m_units, m_options.catalogue_folders);
     m_designPanel = panels.design;
     m_jointsPanel = panels.joints;
@@ -92,29 +82,19 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     connect(m_jointsPanel, &JointsPanel::problemReported, this, problem);
     connect(panels.components, &ComponentsPanel::problemReported, this, problem);
     // The replay draws the simulated (magnified) pose in the 3D view without touching the document.
-    connect(panels.dynamics, &DynamicsPanel::replayPoseChanged, this, [this](const Pose& pose) {
-        LegState legs;
-        inverseKinematics(m_document->design(), pose, legs);
-        m_view->showState(m_document->design(), legs, {});
-    });
-    connect(panels.dynamics, &DynamicsPanel::replayEnded, this, &MainWindow::updateView);
+    connect(panels.dynamics, &DynamicsPanel::replayPoseChanged, m_viewSync, &ViewSync::showPose);
+    connect(panels.dynamics, &DynamicsPanel::replayEnded, m_viewSync, &ViewSync::update);
     connect(m_posePanel, &PosePanel::rangePresetChanged, this, [this](int index) {
         if (m_options.use_settings)
             QSettings().setValue(QStringLiteral("pose/rangePreset"), index);
     });
     createMenus();
 
-    connect(m_document, &DesignDocument::evaluationChanged, this, &MainWindow::updateView);
-    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
-        m_view->resetCamera();
-        m_fittedExtent = designExtent(m_document->design());
-    });
-    m_fittedExtent = designExtent(m_document->design());
     if (m_options.use_settings)
         readSettings();
     else
         resize(1500, 950);
-    updateView();
+    m_viewSync->update();
 }
 
 MainWindow::~MainWindow() {
@@ -139,6 +119,10 @@ void MainWindow::bridgeProcessWideUnits() {
             heatmap->controller()->setSettings(
                 heatmap->controller()->settings()); // spin boxes in the new unit
     });
+}
+
+int MainWindow::cameraRefits() const {
+    return m_viewSync->cameraRefits();
 }
 
 Autosave* MainWindow::autosave() const {
@@ -274,17 +258,6 @@ void MainWindow::createMenus() {
     help->addActions({helpActions->actions().begin(), helpActions->actions().end()});
     help->addSeparator();
     help->addAction(helpActions->about());
-}
-
-void MainWindow::updateView() {
-    m_view->showState(m_document->design(), m_document->evaluation().legs, m_document->violatedLegs());
-    // A design that grows out of the view (or shrinks to a speck) is fitted again.
-    const double extent = designExtent(m_document->design());
-    if (extent > kRefitFactor * m_fittedExtent || kRefitFactor * extent < m_fittedExtent) {
-        m_view->resetCamera();
-        m_fittedExtent = extent;
-        ++m_cameraFits;
-    }
 }
 
 void MainWindow::readSettings() {

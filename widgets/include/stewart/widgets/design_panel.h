@@ -24,6 +24,8 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGridLayout;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QSlider;
@@ -67,6 +69,10 @@ private:
     struct Row;
     Row* row(std::string_view name) const;
     void build(const Options& options);
+    //! The label and controls of `spec` in `group`'s grid.
+    void addRow(const ParameterSpec& spec, QGroupBox* group);
+    //! A real or integer row's slider and spin box, in grid row `r`.
+    void addSliderControls(Row& row, QGridLayout* grid, int r, const QString& tip);
     //! Row `row`'s spin box in its unit (decimals, range, step, suffix) and the tool tips that name it.
     void applyUnit(Row& row);
     //! The same label and spin-box widths in every group box, so the slider columns line up.

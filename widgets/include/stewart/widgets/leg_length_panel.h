@@ -96,6 +96,9 @@ private:
     void refresh();
     void showWarning(const DesignDocument::LegDrive* drive);
     void showModes();
+    //! The assembly-mode table (m_table), its headers in the current units.
+    QTableWidget* buildModesTable();
+    void setTableHeaders();
 
     DesignDocument* m_document;
     const DisplayUnits& m_units;

@@ -2,8 +2,8 @@
 //! The main window assembles the parts and owns none of their logic: the 3D view in the centre (a tab widget,
 //! so further views can sit beside it), the panels in docks (window/docks.cpp), the document's file life in a
 //! DocumentFileController, the menus from one small reaction per action (stewart/widgets/actions/), and the
-//! one DisplayUnits every panel subscribes to. It keeps the 3D view in step with the document and the
-//! window's layout in QSettings.
+//! one DisplayUnits every panel subscribes to. ViewSync keeps the 3D view in step with the document;
+//! the window keeps its layout in QSettings.
 
 #include "stewart/widgets/design_document.h"
 #include "stewart/widgets/platform_view.h"
@@ -28,6 +28,7 @@ class JointsPanel;
 class PosePanel;
 class ReadoutsPanel;
 class SizingPanel;
+class ViewSync;
 class WorkspaceShapeController;
 
 class MainWindow : public QMainWindow {
@@ -69,7 +70,7 @@ public:
     //! File > Export report.
     [[nodiscard]] ExportReportReaction* reportReaction() const { return m_report; }
     //! How often the camera was fitted again because the design grew or shrank (for tests).
-    [[nodiscard]] int cameraRefits() const { return m_cameraFits; }
+    [[nodiscard]] int cameraRefits() const;
     //! The autosave of the document, or nullptr when Options::recovery_folder is empty.
     [[nodiscard]] Autosave* autosave() const;
 
@@ -90,7 +91,6 @@ private:
     void createViewMenu();
     //! The Sizing, Heat map and Dynamics docks still read the process-wide unit system: keep it in step.
     void bridgeProcessWideUnits();
-    void updateView();
     void showStatus(const QString& text, int timeoutMs);
     void readSettings();
     void writeSettings() const;
@@ -109,8 +109,7 @@ private:
     WorkspaceShapeController* m_workspace = nullptr;
     ExportReportReaction* m_report = nullptr;
     QMenu* m_viewMenu = nullptr;
-    double m_fittedExtent = 0.0; //!< designExtent when the camera was last fitted [m]
-    int m_cameraFits = 0;
+    ViewSync* m_viewSync = nullptr;
 };
 
 } // namespace stewart::widgets

@@ -17,6 +17,7 @@
 
 #include <optional>
 
+class QHBoxLayout;
 class QLabel;
 class QLineSeries;
 class QChartView;
@@ -71,6 +72,10 @@ signals:
     void runFinished();
 
 private:
+    //! The budget, evaluations and seed, the Run, Cancel and Apply buttons and the chart.
+    QHBoxLayout* buildControls();
+    //! The best score against evaluations (m_chart).
+    QChartView* buildChart();
     void buildTables();
     void showResult();
     void setBusy(bool busy);

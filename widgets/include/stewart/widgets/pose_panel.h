@@ -17,6 +17,7 @@
 #include <array>
 
 class QComboBox;
+class QHBoxLayout;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -87,6 +88,10 @@ private:
     };
     [[nodiscard]] double range(int coordinate) const;
     [[nodiscard]] double scale(int coordinate) const;
+    //! The drive and range choices, Home and Centre.
+    QHBoxLayout* buildTopBar();
+    //! The six pose rows: translations on the left, rotations on the right.
+    QWidget* buildPosePage();
     void applyUnits();
     void refresh();
 

@@ -12,6 +12,7 @@
 
 #include <array>
 
+class QGroupBox;
 class QLabel;
 
 namespace stewart::widgets {
@@ -47,6 +48,9 @@ public slots:
     void refresh();
 
 private:
+    //! One row per leg: length, stroke, joint angles.
+    QGroupBox* buildLegsGroup();
+
     DesignDocument* m_document;
     const DisplayUnits& m_units;
     QLabel* m_pose = nullptr;
