@@ -435,7 +435,7 @@ private slots:
                     ->headerData(0, Qt::Horizontal)
                     .toString()
                     .contains(QStringLiteral("[m]")));
-        QCOMPARE(m_window->analysisPanel()->halfRanges(), region);
+        QVERIFY(m_window->analysisPanel()->halfRanges() == region);
         auto* regionX = m_window->analysisPanel()->findChild<QDoubleSpinBox*>(QStringLiteral("region_x"));
         QVERIFY(regionX != nullptr);
         QCOMPARE(regionX->suffix(), QStringLiteral(" m"));

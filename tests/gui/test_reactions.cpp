@@ -54,8 +54,8 @@ private slots:
         DisplayUnits units;
         auto* reaction = new UnitsReaction(&units, true, m_window);
         QSignalSpy changed(&units, &DisplayUnits::changed);
-        auto* si = reaction->menu()->findChild<QAction*>(QStringLiteral("actionUnits_si"));
-        auto* engineering = reaction->menu()->findChild<QAction*>(QStringLiteral("actionUnits_engineering"));
+        auto* si = m_window->findChild<QAction*>(QStringLiteral("actionUnits_si"));
+        auto* engineering = m_window->findChild<QAction*>(QStringLiteral("actionUnits_engineering"));
         QVERIFY(si != nullptr && engineering != nullptr);
         QVERIFY(engineering->isChecked());
         si->trigger();
@@ -93,9 +93,9 @@ private slots:
         WorkspaceShapeController shape(m_document);
         auto* reaction = new WorkspaceDisplayReaction(&shape, false, m_window);
         QCOMPARE(shape.display(), WorkspaceDisplay::Hidden);
-        reaction->menu()->findChild<QAction*>(QStringLiteral("actionWorkspaceSurface"))->trigger();
+        m_window->findChild<QAction*>(QStringLiteral("actionWorkspaceSurface"))->trigger();
         QCOMPARE(shape.display(), WorkspaceDisplay::Surface);
-        reaction->menu()->findChild<QAction*>(QStringLiteral("actionWorkspaceFine"))->trigger();
+        m_window->findChild<QAction*>(QStringLiteral("actionWorkspaceFine"))->trigger();
         QCOMPARE(shape.resolution(), 96);
         delete reaction; // before the shape it acts on
     }

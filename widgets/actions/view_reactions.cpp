@@ -87,6 +87,7 @@ WorkspaceDisplayReaction::WorkspaceDisplayReaction(WorkspaceShapeController* sha
         QAction* action = makeAction(group, c.text, QLatin1String(c.name), {}, c.tip);
         action->setCheckable(true);
         action->setChecked(static_cast<int>(c.display) == saved);
+        group->addAction(action);
         m_menu->addAction(action);
         connect(action, &QAction::triggered, this, [this, display = c.display] { setDisplay(display); });
     }
@@ -112,6 +113,7 @@ WorkspaceDisplayReaction::WorkspaceDisplayReaction(WorkspaceShapeController* sha
                        tr("Sample the workspace with %1 grid nodes along its longest edge").arg(level.nodes));
         action->setCheckable(true);
         action->setChecked(level.nodes == savedNodes);
+        resolutions->addAction(action);
         m_menu->addAction(action);
         connect(action, &QAction::triggered, this, [this, nodes = level.nodes] { setResolution(nodes); });
     }
@@ -144,6 +146,7 @@ UnitsReaction::UnitsReaction(DisplayUnits* units, bool useSettings, QWidget* par
             makeAction(group, text, QStringLiteral("actionUnits_%1").arg(toQString(enumName(system))), {},
                        tr("Show every length, angle, speed and volume in %1 units").arg(text));
         action->setCheckable(true);
+        group->addAction(action);
         m_menu->addAction(action);
         connect(action, &QAction::triggered, this, [this, chosen = system] { choose(chosen); });
     }

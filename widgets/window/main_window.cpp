@@ -255,7 +255,8 @@ void MainWindow::createMenus() {
     createViewMenu();
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     auto* helpActions = new HelpReactions(this);
-    help->addActions({helpActions->actions().begin(), helpActions->actions().end()});
+    for (QAction* a : helpActions->actions())
+        help->addAction(a);
     help->addSeparator();
     help->addAction(helpActions->about());
 }
