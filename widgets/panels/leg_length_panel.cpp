@@ -116,6 +116,12 @@ LegLengthPanel::LegLengthPanel(DesignDocument* document, const DisplayUnits& uni
     right->addWidget(buildModesTable(), 1);
     layout->addLayout(right, 3);
 
+    connectDocument();
+    setRange(m_halfSpan, false);
+    centreOnHome();
+}
+
+void LegLengthPanel::connectDocument() {
     connect(m_table, &QTableWidget::cellClicked, this, [this](int row, int) { selectMode(row); });
     connect(m_document, &DesignDocument::evaluationChanged, this, [this] {
         refresh();
@@ -136,8 +142,6 @@ LegLengthPanel::LegLengthPanel(DesignDocument* document, const DisplayUnits& uni
         setTableHeaders();
         showModes();
     });
-    setRange(m_halfSpan, false);
-    centreOnHome();
 }
 
 QTableWidget* LegLengthPanel::buildModesTable() {

@@ -99,6 +99,8 @@ private:
     //! The assembly-mode table (m_table), its headers in the current units.
     QTableWidget* buildModesTable();
     void setTableHeaders();
+    //! Follow the document (evaluation, replacement, design) and the display units.
+    void connectDocument();
 
     DesignDocument* m_document;
     const DisplayUnits& m_units;
