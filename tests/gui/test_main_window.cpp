@@ -5,6 +5,7 @@
 #include "stewart/test/gui_support.h"
 
 #include "stewart/io/design_file.h"
+#include "stewart/widgets/analysis_panel.h"
 #include "stewart/widgets/design_panel.h"
 #include "stewart/widgets/display_units.h"
 #include "stewart/widgets/document_file_controller.h"
