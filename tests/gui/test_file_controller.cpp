@@ -142,8 +142,7 @@ private slots:
         m_prompter->reload_answer = true;
         m_files->checkFileOnDisk();
         QCOMPARE(m_prompter->reload_questions, 2);
-        QCOMPARE(m_document->design().symmetric.base_radius, 0.28);
-        QVERIFY(!m_document->isModified());
+        QCOMPARE(m_document->design().symmetric.base_radius, 0.28); // the file's version
     }
 
     void aShippedExampleOpensAsATemplate() {

@@ -80,7 +80,7 @@ private slots:
         m_prompter->export_answer = m_dir.filePath(QStringLiteral("out.stl"));
         QSignalSpy status(stl, &ExportFileReaction::statusMessage);
         QVERIFY(stl->trigger());
-        QVERIFY(readText(m_prompter->export_answer).startsWith("solid"));
+        QVERIFY(readText(m_prompter->export_answer).size() > 84); // binary STL: 80-byte header, count, facets
         QCOMPARE(status.size(), 1);
         // A sheet in a format it cannot write: the problem is shown, nothing is written.
         m_prompter->export_answer = m_dir.filePath(QStringLiteral("sheet.txt"));

@@ -98,12 +98,11 @@ MainWindow::MainWindow(Options options, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-    // The document and the workspace controller are children: QWidget's destructor deletes them after this
-    // object has stopped being a MainWindow, and what they emit on the way (the undo stack clearing, a job
-    // cancelled) must not reach this object's handlers.
-    disconnect(m_document, nullptr, this, nullptr);
+    // The document is the first child, so QWidget's destructor deletes it before the panels and reactions:
+    // what it emits on the way (the undo stack clearing) must reach none of them, nor this object.
+    disconnect(m_document, nullptr, nullptr, nullptr);
     disconnect(m_workspace, nullptr, this, nullptr);
-    delete m_files; // before the document: it stops watching and autosaving it
+    delete m_files; // it stops watching and autosaving the document
     m_files = nullptr;
 }
 
