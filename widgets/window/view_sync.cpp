@@ -30,10 +30,7 @@ ViewSync::ViewSync(DesignDocument* document, PlatformView* view, QObject* parent
     });
 }
 
-ViewSync::~ViewSync() {
-    // The document may go after this object (both are the window's children).
-    disconnect(m_document, nullptr, this, nullptr);
-}
+ViewSync::~ViewSync() = default;
 
 void ViewSync::update() {
     m_view->showState(m_document->design(), m_document->evaluation().legs, m_document->violatedLegs());
