@@ -110,7 +110,11 @@ AnalysisPanel::AnalysisPanel(DesignDocument* document, const DisplayUnits& units
                             .arg(toQString(kPoseCoordinates[static_cast<size_t>(k)].name)));
         region->addRow(toQString(kPoseCoordinates[static_cast<size_t>(k)].name), box);
         m_region[static_cast<size_t>(k)] = box;
-        connect(box, &QDoubleSpinBox::valueChanged, this, &AnalysisPanel::markStale);
+        m_half[static_cast<size_t>(k)] = defaults[k];
+        connect(box, &QDoubleSpinBox::valueChanged, this, [this, box, k](double shown) {
+            m_half[static_cast<size_t>(k)] = shown / box->property("siScale").toDouble();
+            markStale();
+        });
     }
     layout->addWidget(regionBox);
 
@@ -163,15 +167,13 @@ AnalysisPanel::~AnalysisPanel() = default;
 
 Vector6 AnalysisPanel::halfRanges() const {
     Vector6 h;
-    for (int k = 0; k < 6; ++k) {
-        const QDoubleSpinBox* box = m_region[static_cast<size_t>(k)];
-        h[k] = box->value() / box->property("siScale").toDouble();
-    }
+    for (int k = 0; k < 6; ++k)
+        h[k] = m_half[static_cast<size_t>(k)];
     return h;
 }
 
 void AnalysisPanel::applyUnits() {
-    const Vector6 half = halfRanges();
+    const Vector6 half = halfRanges(); // as set: shown rounded, never rounded by a switch
     for (int k = 0; k < 6; ++k) {
         QDoubleSpinBox* box = m_region[static_cast<size_t>(k)];
         const QSignalBlocker block(box); // the same region: the figures stay valid

@@ -70,6 +70,7 @@ private:
     DesignDocument* m_document;
     const DisplayUnits& m_units;
     std::array<QDoubleSpinBox*, 6> m_region{};
+    std::array<double, 6> m_half{}; //!< V*'s half-ranges as set [m, rad] (the boxes show them rounded)
     QComboBox* m_tolerance = nullptr;
     QPushButton* m_compute = nullptr;
     QPushButton* m_cancel = nullptr;
