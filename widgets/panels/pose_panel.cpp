@@ -1,5 +1,6 @@
 #include "stewart/widgets/pose_panel.h"
 
+#include "stewart/widgets/display_units.h"
 #include "stewart/widgets/format.h"
 #include "stewart/widgets/leg_length_panel.h"
 
@@ -45,9 +46,46 @@ const std::array<PosePanel::RangePreset, 5>& PosePanel::rangePresets() {
     return presets;
 }
 
-PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
+PosePanel::PosePanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
+    : QWidget(parent), m_document(document), m_units(units) {
     auto* layout = new QVBoxLayout(this);
 
+    layout->addLayout(buildTopBar());
+
+    m_pages = new QStackedWidget(this);
+    m_pages->addWidget(buildPosePage());
+    m_legs = new LegLengthPanel(document, units, m_pages);
+    m_pages->addWidget(m_legs);
+    layout->addWidget(m_pages, 1);
+
+    connect(m_drive, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
+
+    connect(m_home, &QPushButton::clicked, this, &PosePanel::goHome);
+    connect(m_centre, &QPushButton::clicked, this, &PosePanel::centreRanges);
+    connect(m_range, &QComboBox::currentIndexChanged, this, [this](int index) {
+        applyUnits();
+        refresh();
+        const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, index))];
+        m_legs->setRange(preset.linear_range, preset.micrometres);
+        emit rangePresetChanged(index);
+    });
+    connect(m_document, &DesignDocument::poseChanged, this, &PosePanel::refresh);
+    connect(&m_units, &DisplayUnits::changed, this, [this] {
+        applyUnits();
+        refresh();
+    });
+    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
+        for (Row& row : m_rows)
+            row.centre = 0.0;
+        refresh();
+    });
+    applyUnits();
+    refresh();
+    const RangePreset& preset = rangePresets()[static_cast<std::size_t>(kDefaultRangePreset)];
+    m_legs->setRange(preset.linear_range, preset.micrometres);
+}
+
+QHBoxLayout* PosePanel::buildTopBar() {
     auto* top = new QHBoxLayout;
     top->addWidget(new QLabel(tr("Drive"), this));
     m_drive = new QComboBox(this);
@@ -82,10 +120,11 @@ PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent
     top->addWidget(m_home);
     top->addWidget(m_centre);
     top->addStretch(1);
-    layout->addLayout(top);
+    return top;
+}
 
+QWidget* PosePanel::buildPosePage() {
     // Translations on the left, rotations on the right.
-    m_pages = new QStackedWidget(this);
     auto* posePage = new QWidget(m_pages);
     auto* grid = new QGridLayout(posePage);
     grid->setContentsMargins(0, 0, 0, 0);
@@ -128,32 +167,7 @@ PosePanel::PosePanel(DesignDocument* document, QWidget* parent) : QWidget(parent
         connect(row.spin, &QDoubleSpinBox::valueChanged, this,
                 [this, k](double shown) { m_document->setPoseCoordinate(k, shown / scale(k)); });
     }
-    m_pages->addWidget(posePage);
-    m_legs = new LegLengthPanel(document, m_pages);
-    m_pages->addWidget(m_legs);
-    layout->addWidget(m_pages, 1);
-
-    connect(m_drive, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
-
-    connect(m_home, &QPushButton::clicked, this, &PosePanel::goHome);
-    connect(m_centre, &QPushButton::clicked, this, &PosePanel::centreRanges);
-    connect(m_range, &QComboBox::currentIndexChanged, this, [this](int index) {
-        applyUnits();
-        refresh();
-        const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, index))];
-        m_legs->setRange(preset.linear_range, preset.micrometres);
-        emit rangePresetChanged(index);
-    });
-    connect(m_document, &DesignDocument::poseChanged, this, &PosePanel::refresh);
-    connect(m_document, &DesignDocument::documentReplaced, this, [this] {
-        for (Row& row : m_rows)
-            row.centre = 0.0;
-        refresh();
-    });
-    applyUnits();
-    refresh();
-    const RangePreset& preset = rangePresets()[static_cast<std::size_t>(kDefaultRangePreset)];
-    m_legs->setRange(preset.linear_range, preset.micrometres);
+    return posePage;
 }
 
 PosePanel::Drive PosePanel::drive() const {
@@ -179,10 +193,11 @@ double PosePanel::range(int coordinate) const {
 }
 
 double PosePanel::scale(int coordinate) const {
+    const UnitSystem system = m_units.system();
     const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, rangePreset()))];
     if (isLinear(coordinate))
-        return preset.micrometres ? micrometres().scale : millimetres().scale;
-    return preset.milliradians ? milliradians().scale : degrees().scale;
+        return preset.micrometres ? micrometres(system).scale : millimetres(system).scale;
+    return preset.milliradians ? milliradians(system).scale : degrees(system).scale;
 }
 
 double PosePanel::sliderValue(int coordinate, int position) const {
@@ -191,12 +206,14 @@ double PosePanel::sliderValue(int coordinate, int position) const {
 }
 
 void PosePanel::applyUnits() {
+    const UnitSystem system = m_units.system();
     const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, rangePreset()))];
     for (int k = 0; k < 6; ++k) {
         Row& row = m_rows[static_cast<std::size_t>(k)];
         const bool linear = isLinear(k);
-        const DisplayUnit unit = linear ? (preset.micrometres ? micrometres(2) : millimetres(3))
-                                        : (preset.milliradians ? milliradians(4) : degrees(3));
+        const DisplayUnit unit = linear
+                                     ? (preset.micrometres ? micrometres(system, 2) : millimetres(system, 3))
+                                     : (preset.milliradians ? milliradians(system, 4) : degrees(system, 3));
         const double limit = (linear ? kLinearLimit : kAngularLimit) * unit.scale;
         const QSignalBlocker block(row.spin);
         row.spin->setDecimals(unit.decimals);

@@ -12,6 +12,8 @@
 
 #include "stewart/widgets/design_document.h"
 
+#include "stewart/support/units.h"
+
 #include <QWidget>
 
 #include <functional>
@@ -22,11 +24,15 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGridLayout;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QSlider;
 
 namespace stewart::widgets {
+
+class DisplayUnits;
 
 class DesignPanel : public QWidget {
     Q_OBJECT
@@ -35,6 +41,8 @@ public:
         //! The parameter-table groups to show; empty: all.
         std::function<bool(std::string_view group)> groups;
         bool show_name = true; //!< the design's name field on top
+        //! The units values are shown in (the rows relabel when they change); null: engineering units.
+        const DisplayUnits* units = nullptr;
     };
     explicit DesignPanel(DesignDocument* document, QWidget* parent = nullptr);
     DesignPanel(DesignDocument* document, Options options, QWidget* parent = nullptr);
@@ -61,6 +69,16 @@ private:
     struct Row;
     Row* row(std::string_view name) const;
     void build(const Options& options);
+    //! The label and controls of `spec` in `group`'s grid.
+    void addRow(const ParameterSpec& spec, QGroupBox* group);
+    //! A real or integer row's slider and spin box, in grid row `r`.
+    void addSliderControls(Row& row, QGridLayout* grid, int r, const QString& tip);
+    //! Row `row`'s spin box in its unit (decimals, range, step, suffix) and the tool tips that name it.
+    void applyUnit(Row& row);
+    //! The same label and spin-box widths in every group box, so the slider columns line up.
+    void alignColumns();
+    void unitsChanged();
+    [[nodiscard]] UnitSystem unitSystem() const;
     void refresh();
     void onSliderChanged(Row& row, int position);
     void onSpinBoxChanged(Row& row, double shown);
@@ -68,6 +86,7 @@ private:
     void report(const Problem& problem);
 
     DesignDocument* m_document;
+    const DisplayUnits* m_units = nullptr;
     QLineEdit* m_name = nullptr;
     std::vector<std::unique_ptr<Row>> m_rows;
 };

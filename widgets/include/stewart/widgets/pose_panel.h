@@ -17,6 +17,7 @@
 #include <array>
 
 class QComboBox;
+class QHBoxLayout;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -24,6 +25,8 @@ class QSlider;
 class QStackedWidget;
 
 namespace stewart::widgets {
+
+class DisplayUnits;
 
 class LegLengthPanel;
 
@@ -44,7 +47,8 @@ public:
     //! Slider positions on each side of the centre.
     static constexpr int kHalfPositions = 1000;
 
-    explicit PosePanel(DesignDocument* document, QWidget* parent = nullptr);
+    //! The pose of `document`, shown in `units` (the spin boxes relabel when they change; the pose stays).
+    PosePanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
 
     [[nodiscard]] QSlider* slider(int coordinate) const {
         return m_rows[static_cast<std::size_t>(coordinate)].slider;
@@ -84,10 +88,15 @@ private:
     };
     [[nodiscard]] double range(int coordinate) const;
     [[nodiscard]] double scale(int coordinate) const;
+    //! The drive and range choices, Home and Centre.
+    QHBoxLayout* buildTopBar();
+    //! The six pose rows: translations on the left, rotations on the right.
+    QWidget* buildPosePage();
     void applyUnits();
     void refresh();
 
     DesignDocument* m_document;
+    const DisplayUnits& m_units;
     std::array<Row, 6> m_rows;
     QComboBox* m_range = nullptr;
     QPushButton* m_home = nullptr;
