@@ -1,7 +1,7 @@
 #include "stewart/control/trajectory_csv.h"
 
-#include "stewart/io/workspace_json.h"
 #include "stewart/model/pose.h"
+#include "stewart/support/number_text.h"
 
 namespace stewart::control {
 
@@ -18,10 +18,10 @@ std::string simulationCsv(const SimulationResult& run) {
     out.reserve(out.size() + run.samples.size() * 600);
     auto number = [&out](double value) {
         out += ',';
-        workspace::appendNumber(out, value);
+        appendNumber(out, value);
     };
     for (const SimulationSample& s : run.samples) {
-        workspace::appendNumber(out, s.time);
+        appendNumber(out, s.time);
         for (int k = 0; k < 6; ++k)
             number(s.pose[k]);
         for (int k = 0; k < 6; ++k)

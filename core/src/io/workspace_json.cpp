@@ -3,7 +3,6 @@
 #include "stewart/io/analysis_json.h"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -13,14 +12,6 @@ namespace stewart::workspace {
 
 using Json = nlohmann::ordered_json;
 
-void appendNumber(std::string& out, double value) {
-    if (!std::isfinite(value))
-        return;
-    char buffer[32];
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-    out.append(buffer, end);
-}
-
 namespace {
 
 //! Bytes handed to the sink at a time by writeMapCsv: large enough that the sink's cost (a write(2))
@@ -28,12 +19,6 @@ namespace {
 constexpr size_t kCsvChunkBytes = size_t{1} << 16;
 
 } // namespace
-
-std::string formatNumber(double value) {
-    std::string out;
-    appendNumber(out, value);
-    return out;
-}
 
 void writeMapCsv(const MapResult& result, const TextSink& sink) {
     const MapSpec& spec = result.spec();

@@ -1,4 +1,4 @@
-# core/support — problems and results, the worker pool, quasi-random sampling, the version. Uses nothing else of the core.
+# core/support — problems and results, the worker pool, quasi-random sampling, numbers as text, the version. Uses nothing else of the core.
 # (Layer order and rules: docs/architecture.md.)
 target_sources(stewart_core
   PRIVATE
@@ -6,6 +6,7 @@ target_sources(stewart_core
   sampling.cpp
   worker_pool.cpp
   limits.cpp
+  number_text.cpp
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/enum_names.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/problems.h
@@ -14,6 +15,7 @@ target_sources(stewart_core
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/units.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/worker_pool.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/limits.h
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/support/number_text.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/xml.h)
 configure_file(${PROJECT_SOURCE_DIR}/core/include/stewart/support/version.h.in
                ${PROJECT_BINARY_DIR}/core/include/stewart/support/version.h @ONLY)

@@ -4,6 +4,7 @@
 //! exist.
 
 #include "stewart/io/design_file.h"
+#include "stewart/support/number_text.h"
 #include "stewart/workspace/dexterity.h"
 #include "stewart/workspace/map.h"
 #include "stewart/workspace/reachable.h"
@@ -13,11 +14,6 @@
 #include <string>
 
 namespace stewart::workspace {
-
-//! A double in the shortest form that reads back exactly ("0.1", "1e-05"); empty for NaN/infinity.
-std::string formatNumber(double value);
-//! formatNumber(value) appended to `out`, without a string of its own (the writers' inner loops).
-void appendNumber(std::string& out, double value);
 
 //! The map as CSV: header `X,Y,METRIC,reason`, then one row per cell (rows of the grid in order, columns
 //! within): both coordinates, the metric (empty when it does not exist) and the primary reason code (empty
