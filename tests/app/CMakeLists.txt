@@ -4,6 +4,7 @@ foreach(suite cli cli_maps cli_commands cli_executable cli_fk cli_dynamics cli_o
   stewart_add_test(NAME test_${suite} SOURCES test_${suite}.cpp LIBS Stewart::cli Qt6::Core LABELS cli)
 endforeach()
 add_dependencies(test_cli_executable stewart-cli)
+target_link_libraries(test_cli_optimize PRIVATE stewart_study)
 # stewart-cli report: HTML and PDF (PDF through Qt Gui on the offscreen platform; poppler-utils' pdftotext and
 # pdftocairo read it back).
 if(TARGET stewart_report_pdf)

@@ -9,6 +9,11 @@ endforeach()
 set(STEWART_FORWARD_ROUND_TRIPS 50000 CACHE STRING "IK-to-FK round trips of test_forward (a multiple of 1000)")
 target_compile_definitions(test_forward PRIVATE STEWART_FORWARD_ROUND_TRIPS=${STEWART_FORWARD_ROUND_TRIPS}L)
 
+# The suites that check the core against the design study's closed forms (tests/support/study).
+foreach(module design study sizing optimisation)
+  target_link_libraries(test_${module} PRIVATE stewart_study)
+endforeach()
+
 # The suites that count heap allocations get the counting operator new (once each).
 foreach(module jacobian forward map)
   target_link_libraries(test_${module} PRIVATE stewart_allocation_counter)
