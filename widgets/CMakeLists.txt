@@ -28,6 +28,5 @@ foreach(part jobs render document panels window heatmap workspace dynamics optim
   add_subdirectory(${part})
 endforeach()
 vtk_module_autoinit(TARGETS stewart_widgets MODULES ${VTK_LIBRARIES})
-# The report's PDF renderer: its own small library (Qt Gui only), which stewart-cli links too.
-add_subdirectory(report_pdf)
-target_link_libraries(stewart_widgets PUBLIC stewart_report_pdf)
+# The PDF writers are a library of their own (pdf/, Qt Gui only), which stewart-cli links too.
+target_link_libraries(stewart_widgets PUBLIC Stewart::pdf)

@@ -1,6 +1,6 @@
 // stewart-cli export: the assembled platform as STL or OBJ, and the plates' manufacturing sheets as SVG, DXF
 // or PDF (docs/exports.md). PDF draws the sheet's SVG through Qt Gui on the offscreen platform
-// (widgets/report_pdf, the code File > Export uses); a build without Qt has no --pdf.
+// (pdf/svg_pdf.h, the code File > Export uses); a build without Qt has no --pdf.
 #include "command.h"
 #include "options.h"
 #include "output.h"
@@ -10,7 +10,7 @@
 #include "stewart/io/platform_mesh.h"
 
 #ifdef STEWART_CLI_PDF
-#include "stewart/report_pdf/svg_pdf.h"
+#include "stewart/pdf/svg_pdf.h"
 #endif
 
 #include <filesystem>

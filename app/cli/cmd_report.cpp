@@ -8,7 +8,7 @@
 #include "stewart/report/sections.h"
 
 #ifdef STEWART_CLI_PDF
-#include "stewart/report_pdf/report_pdf.h"
+#include "stewart/pdf/report_pdf.h"
 #endif
 
 #include <nlohmann/json.hpp>

@@ -7,7 +7,7 @@ add_dependencies(test_cli_executable stewart-cli)
 target_link_libraries(test_cli_optimize PRIVATE stewart_study)
 # stewart-cli report: HTML and PDF (PDF through Qt Gui on the offscreen platform; poppler-utils' pdftotext and
 # pdftocairo read it back).
-if(TARGET stewart_report_pdf)
+if(TARGET stewart_pdf)
   stewart_add_test(NAME test_cli_report SOURCES test_cli_report.cpp LIBS Stewart::cli Qt6::Gui LABELS cli
     ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 endif()
@@ -15,7 +15,7 @@ endif()
 stewart_add_test(NAME test_cli_export SOURCES test_cli_export.cpp LIBS Stewart::cli Qt6::Core LABELS cli)
 # stewart-cli export --sheet SIDE --pdf: the real executable with no display (poppler's pdfinfo and pdftotext
 # read the PDF back).
-if(TARGET stewart_report_pdf)
+if(TARGET stewart_pdf)
   stewart_add_test(NAME test_cli_export_pdf SOURCES test_cli_export_pdf.cpp LIBS Stewart::cli Qt6::Core
     LABELS cli)
   add_dependencies(test_cli_export_pdf stewart-cli)

@@ -20,9 +20,9 @@ endif()
 
 # The design report's time, HTML and PDF (docs/report.md); offscreen Qt Gui, no X server. Built, not run by
 # ctest: build/release/tests/benchmarks/stewart-report-benchmarks
-if(TARGET stewart_report_pdf)
+if(TARGET stewart_pdf)
   add_executable(stewart-report-benchmarks bench_report.cpp)
-  target_link_libraries(stewart-report-benchmarks PRIVATE stewart_report_pdf Qt6::Gui benchmark::benchmark)
+  target_link_libraries(stewart-report-benchmarks PRIVATE Stewart::pdf Qt6::Gui benchmark::benchmark)
   target_compile_definitions(stewart-report-benchmarks PRIVATE STEWART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   stewart_set_warnings(stewart-report-benchmarks)
 endif()

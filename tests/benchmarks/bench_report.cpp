@@ -6,10 +6,10 @@
 //   what `stewart-cli report DESIGN --html F --pdf F` computes (file writes excluded).
 // Sample counts are the report's defaults (ReportOptions, docs/report.md).
 #include "stewart/io/design_file.h"
+#include "stewart/pdf/report_pdf.h"
 #include "stewart/report/content_hash.h"
 #include "stewart/report/html.h"
 #include "stewart/report/sections.h"
-#include "stewart/report_pdf/report_pdf.h"
 
 #include <benchmark/benchmark.h>
 

@@ -4,7 +4,7 @@
 
 #include "stewart/io/design_file.h"
 #include "stewart/io/plate_sheet.h"
-#include "stewart/report_pdf/svg_pdf.h"
+#include "stewart/pdf/svg_pdf.h"
 #include "stewart/test/gui_support.h"
 #include "stewart/widgets/export_files.h"
 #include "stewart/widgets/main_window.h"

@@ -3,7 +3,7 @@
 #include "stewart/io/design_file.h"
 #include "stewart/io/plate_sheet.h"
 #include "stewart/io/platform_mesh.h"
-#include "stewart/report_pdf/svg_pdf.h"
+#include "stewart/pdf/svg_pdf.h"
 
 #include <QFileInfo>
 

@@ -1,6 +1,6 @@
 # core/report — the design report: a document model of sections (each one function of the design), the
 # sections themselves and the HTML renderer (docs/report.md). Uses every layer before it. The PDF renderer
-# draws the same model with Qt (widgets/report_pdf), outside the core.
+# draws the same model with Qt (pdf/, stewart_pdf), outside the core.
 target_sources(stewart_core
   PRIVATE
   closed_loop.cpp

@@ -1,7 +1,7 @@
 #pragma once
 //! The design report as data (docs/report.md): a document of sections, each a list of blocks — paragraphs,
 //! tables whose cells keep their SI value, unit and pass/fail, vector figures and images. The HTML renderer
-//! (report/html.h) and the PDF renderer (widgets' report_pdf, Qt) draw the same model, so both formats show
+//! (report/html.h) and the PDF renderer (pdf/report_pdf.h, Qt) draw the same model, so both formats show
 //! the same numbers and the same figures.
 //!
 //! Figures are in points (1/72 in), x to the right and y downwards from the top-left corner, as in SVG and

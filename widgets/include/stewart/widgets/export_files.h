@@ -1,7 +1,7 @@
 #pragma once
 //! File > Export: the assembled platform (STL, OBJ) and the plates' manufacturing sheets (SVG, DXF, PDF)
 //! written from the GUI (docs/exports.md). The core makes the text; PDF is the sheet's SVG rendered by Qt at
-//! 1:1 (stewart/report_pdf/svg_pdf.h, which stewart-cli uses too).
+//! 1:1 (stewart/pdf/svg_pdf.h, which stewart-cli uses too).
 
 #include "stewart/model/design.h"
 

@@ -1,4 +1,4 @@
-#include "stewart/report_pdf/report_pdf.h"
+#include "stewart/pdf/report_pdf.h"
 
 #include "gui_application.h"
 

@@ -1,4 +1,4 @@
-#include "stewart/report_pdf/svg_pdf.h"
+#include "stewart/pdf/svg_pdf.h"
 
 #include "gui_application.h"
 
