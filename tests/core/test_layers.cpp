@@ -1,110 +1,81 @@
 // The core's layers (docs/architecture.md): every #include of every core header and source is checked against
-// the layer order written in docs/architecture.md, the module graph has no cycle, and the core includes no
-// Qt, VTK or widgets header. The order is read from the document, so the document and the code cannot drift
-// apart.
+// the layer graph written in docs/architecture.md, every arrow of the graph is one the code needs, the module
+// graph has no cycle, and the core includes no Qt, VTK, pdf or widgets header. The graph is read from the
+// document, so the document and the code cannot drift apart.
+#include "stewart/test/layer_rules.h"
+
 #include <QtTest/QtTest>
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <functional>
-#include <map>
-#include <regex>
-#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace fs = std::filesystem;
+using namespace stewart::test;
 
 namespace {
 
 const fs::path kSource = STEWART_SOURCE_DIR;
 
-std::string readText(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+LayerGraph coreGraph() {
+    return documentedGraph(readText(kSource / "docs/architecture.md"), "core");
 }
 
-//! The layer order from docs/architecture.md: the line "Layer order: `a` → `b` → ...".
-std::vector<std::string> documentedOrder() {
-    const std::string doc = readText(kSource / "docs/architecture.md");
-    std::smatch line;
-    if (!std::regex_search(doc, line, std::regex("Layer order: ([^\n]*)")))
-        return {};
-    std::vector<std::string> order;
-    const std::string text = line[1];
-    const std::regex name("`([a-z_]+)`");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), name); it != std::sregex_iterator(); ++it)
-        order.push_back((*it)[1]);
-    return order;
-}
-
-struct Include {
-    std::string target; //!< "kinematics/jacobian.h" (public) or the private header's path under core/src
-    int line = 0;
+struct CoreScan {
+    std::vector<ScannedFile> files;
+    std::vector<std::string> foreign; //!< includes of Qt, VTK, pdf or widgets headers, as "path:line: X"
 };
 
-struct CoreFile {
-    fs::path path; //!< relative to the source tree
-    std::string layer;
-    std::string module; //!< "kinematics/jacobian": a header and its source are one module
-    std::vector<Include> includes;
-    std::vector<std::string> foreign; //!< includes of Qt, VTK or widgets headers
-};
-
-//! Every .h and .cpp under core/include/stewart and core/src with its includes.
-std::vector<CoreFile> scanCore() {
-    std::vector<CoreFile> files;
-    const std::regex include_re(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
+//! Every .h, .cpp and .h.in under core/include/stewart and core/src with its includes: "stewart/L/x.h" is
+//! layer L, module L/x; a quoted include without "stewart/" is a private header beside the source.
+CoreScan scanCore(const std::vector<std::string>& layers) {
+    CoreScan scan;
     for (const fs::path& root : {kSource / "core/include/stewart", kSource / "core/src"}) {
-        for (const auto& entry : fs::recursive_directory_iterator(root)) {
-            const auto ext = entry.path().extension();
-            if (!entry.is_regular_file() || (ext != ".h" && ext != ".cpp" && ext != ".in"))
-                continue;
-            CoreFile f;
-            f.path = fs::relative(entry.path(), kSource);
-            const fs::path rel = fs::relative(entry.path(), root);
-            f.layer = rel.has_parent_path() ? rel.begin()->string() : std::string();
+        for (const fs::path& path : filesUnder(root, {".h", ".cpp", ".in"})) {
+            ScannedFile f;
+            f.path = fs::relative(path, kSource).generic_string();
+            const fs::path rel = fs::relative(path, root);
+            f.unit = rel.has_parent_path() ? rel.begin()->string() : std::string();
             fs::path stem = rel;
             stem.replace_extension();
             if (stem.extension() == ".h") // version.h.in
                 stem.replace_extension();
             f.module = stem.generic_string();
-            std::istringstream text(readText(entry.path()));
-            std::string line;
-            int number = 0;
-            while (std::getline(text, line)) {
-                ++number;
-                std::smatch m;
-                if (!std::regex_search(line, m, include_re))
-                    continue;
-                const std::string target = m[2];
-                if (target.starts_with("stewart/widgets/") || target.starts_with("Q") ||
-                    target.starts_with("vtk") || target.starts_with("qt"))
-                    f.foreign.push_back(target + " (line " + std::to_string(number) + ")");
-                else if (target.starts_with("stewart/"))
-                    f.includes.push_back({target.substr(8), number});
-                else if (m[1] == "\"") // a private header beside the source
-                    f.includes.push_back({(rel.parent_path() / target).generic_string(), number});
+            for (const IncludeLine& inc : readIncludes(path)) {
+                const std::string& t = inc.target;
+                const std::string where = f.path + ":" + std::to_string(inc.line) + ": " + t;
+                if (t.starts_with("stewart/")) {
+                    const std::string rest = t.substr(8);
+                    const std::string layer = rest.substr(0, rest.find('/'));
+                    if (std::find(layers.begin(), layers.end(), layer) == layers.end() ||
+                        rest.find('/') == std::string::npos) {
+                        scan.foreign.push_back(where);
+                        continue;
+                    }
+                    fs::path module = rest;
+                    module.replace_extension();
+                    f.uses.push_back({layer, module.generic_string(), t, inc.line});
+                } else if (t.starts_with("Q") || t.starts_with("vtk") || t.starts_with("qt")) {
+                    scan.foreign.push_back(where);
+                } else if (inc.quoted) {
+                    fs::path module = rel.parent_path() / t;
+                    module.replace_extension();
+                    f.uses.push_back({f.unit, module.generic_string(), t, inc.line});
+                }
             }
-            files.push_back(std::move(f));
+            scan.files.push_back(std::move(f));
         }
     }
-    return files;
+    return scan;
 }
 
-std::string layerOf(const std::string& include_target) {
-    const auto slash = include_target.find('/');
-    return slash == std::string::npos ? std::string() : include_target.substr(0, slash);
-}
-
-std::string moduleOf(const std::string& include_target) {
-    fs::path p(include_target);
-    p.replace_extension();
-    return p.generic_string();
+std::vector<std::string> builtLayers() {
+    std::vector<std::string> built;
+    std::stringstream list(STEWART_CORE_LAYERS);
+    for (std::string layer; std::getline(list, layer, ',');)
+        built.push_back(layer);
+    return built;
 }
 
 } // namespace
@@ -112,130 +83,136 @@ std::string moduleOf(const std::string& include_target) {
 class TestLayers : public QObject {
     Q_OBJECT
 private slots:
-    void documentNamesTheBuiltLayers();
+    void documentGivesTheGraph();
+    void graphNamesTheBuiltLayers();
     void everyFileIsInALayer();
-    void includesFollowTheLayerOrder();
+    void includesFollowTheGraph();
+    void everyArrowIsNeeded();
     void modulesHaveNoCycle();
-    void coreIncludesNoQtVtkOrWidgets();
+    void coreIncludesNoQtVtkPdfOrWidgets();
+    void publicHeadersAreInstalled();
     void checkerCatchesAViolation();
 };
 
-void TestLayers::documentNamesTheBuiltLayers() {
-    const auto order = documentedOrder();
-    QVERIFY2(order.size() >= 7, "docs/architecture.md must have a line 'Layer order: `support` → ...'");
-    // The layers CMake builds (core/CMakeLists.txt, STEWART_CORE_LAYERS, comma-separated here) are the
-    // documented ones, all of them, in order.
-    std::vector<std::string> built;
-    std::stringstream list(STEWART_CORE_LAYERS);
-    for (std::string layer; std::getline(list, layer, ',');)
-        built.push_back(layer);
-    QCOMPARE(built.size(), order.size());
+void TestLayers::documentGivesTheGraph() {
+    const LayerGraph graph = coreGraph();
+    for (const auto& p : graph.problems)
+        qWarning("%s", p.c_str());
+    QVERIFY(graph.problems.empty());
+    QVERIFY2(graph.nodes.size() >= 8, "docs/architecture.md must give the core's layer graph");
+    const std::string cycle = graphCycle(graph);
+    QVERIFY2(cycle.empty(), ("the documented graph has a cycle: " + cycle).c_str());
+}
+
+void TestLayers::graphNamesTheBuiltLayers() {
+    // The layers CMake builds (core/CMakeLists.txt, STEWART_CORE_LAYERS) are the graph's, each after the
+    // layers it uses.
+    const LayerGraph graph = coreGraph();
+    const auto built = builtLayers();
+    std::vector<std::string> a = built, b = graph.nodes;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    QCOMPARE(a, b);
     for (size_t i = 0; i < built.size(); ++i)
-        QCOMPARE(QString::fromStdString(built[i]), QString::fromStdString(order[i]));
-    // Folders may exist only for documented layers.
-    for (const auto& entry : fs::directory_iterator(kSource / "core/include/stewart"))
-        if (entry.is_directory())
-            QVERIFY2(std::find(order.begin(), order.end(), entry.path().filename().string()) != order.end(),
-                     ("undocumented layer folder " + entry.path().string()).c_str());
+        for (const auto& used : graph.uses.at(built[i]))
+            QVERIFY2(
+                std::find(built.begin(), built.begin() + static_cast<long>(i), used) !=
+                    built.begin() + static_cast<long>(i),
+                ("STEWART_CORE_LAYERS lists " + built[i] + " before " + used + ", which it uses").c_str());
+    // Folders exist for the graph's layers and only for them.
+    for (const fs::path& root : {kSource / "core/include/stewart", kSource / "core/src"}) {
+        for (const auto& entry : fs::directory_iterator(root))
+            if (entry.is_directory())
+                QVERIFY2(graph.has(entry.path().filename().string()),
+                         ("undocumented layer folder " + entry.path().string()).c_str());
+        for (const auto& layer : graph.nodes)
+            QVERIFY2(fs::is_directory(root / layer), ("no folder " + (root / layer).string()).c_str());
+    }
 }
 
 void TestLayers::everyFileIsInALayer() {
-    const auto order = documentedOrder();
-    const auto files = scanCore();
+    const LayerGraph graph = coreGraph();
+    const auto files = scanCore(graph.nodes).files;
     QVERIFY(files.size() > 40);
     for (const auto& f : files)
-        QVERIFY2(std::find(order.begin(), order.end(), f.layer) != order.end(),
-                 (f.path.string() + " is not inside a layer folder").c_str());
+        QVERIFY2(graph.has(f.unit), (f.path + " is not inside a layer folder").c_str());
 }
 
-namespace {
-
-//! Every include against the layer order, as "file:line: includes X (layer a above layer b)".
-std::vector<std::string> layerViolations(const std::vector<CoreFile>& files,
-                                         const std::vector<std::string>& order) {
-    std::vector<std::string> out;
-    auto rank = [&](const std::string& layer) {
-        return static_cast<int>(std::find(order.begin(), order.end(), layer) - order.begin());
-    };
-    for (const auto& f : files)
-        for (const auto& inc : f.includes) {
-            const std::string target_layer = layerOf(inc.target);
-            if (rank(target_layer) > rank(f.layer) || rank(target_layer) >= static_cast<int>(order.size()))
-                out.push_back(f.path.string() + ":" + std::to_string(inc.line) + ": includes " + inc.target +
-                              " (layer " + target_layer + " is not below or at " + f.layer + ")");
-        }
-    return out;
-}
-
-//! A cycle in the module graph ("a -> b -> a"), or empty.
-std::string findCycle(const std::vector<CoreFile>& files) {
-    std::map<std::string, std::set<std::string>> edges;
-    for (const auto& f : files)
-        for (const auto& inc : f.includes)
-            if (moduleOf(inc.target) != f.module)
-                edges[f.module].insert(moduleOf(inc.target));
-    std::map<std::string, int> state; // 0 new, 1 on the stack, 2 done
-    std::vector<std::string> stack;
-    std::string cycle;
-    std::function<bool(const std::string&)> visit = [&](const std::string& m) {
-        state[m] = 1;
-        stack.push_back(m);
-        for (const auto& next : edges[m]) {
-            if (state[next] == 1) {
-                auto it = std::find(stack.begin(), stack.end(), next);
-                for (; it != stack.end(); ++it)
-                    cycle += *it + " -> ";
-                cycle += next;
-                return true;
-            }
-            if (state[next] == 0 && visit(next))
-                return true;
-        }
-        stack.pop_back();
-        state[m] = 2;
-        return false;
-    };
-    for (const auto& [m, _] : edges)
-        if (state[m] == 0 && visit(m))
-            return cycle;
-    return {};
-}
-
-} // namespace
-
-void TestLayers::includesFollowTheLayerOrder() {
-    const auto violations = layerViolations(scanCore(), documentedOrder());
+void TestLayers::includesFollowTheGraph() {
+    const LayerGraph graph = coreGraph();
+    const auto violations = includeViolations(scanCore(graph.nodes).files, graph);
     for (const auto& v : violations)
         qWarning("%s", v.c_str());
     QCOMPARE(violations.size(), size_t(0));
 }
 
+void TestLayers::everyArrowIsNeeded() {
+    const LayerGraph graph = coreGraph();
+    const auto unused = unusedArrows(scanCore(graph.nodes).files, graph);
+    for (const auto& a : unused)
+        qWarning("docs/architecture.md: no include needs the arrow %s", a.c_str());
+    QCOMPARE(unused.size(), size_t(0));
+}
+
 void TestLayers::modulesHaveNoCycle() {
-    const std::string cycle = findCycle(scanCore());
+    const std::string cycle = moduleCycle(scanCore(coreGraph().nodes).files);
     QVERIFY2(cycle.empty(), ("include cycle: " + cycle).c_str());
 }
 
-void TestLayers::coreIncludesNoQtVtkOrWidgets() {
-    for (const auto& f : scanCore())
-        for (const auto& what : f.foreign)
-            QFAIL((f.path.string() + " includes " + what + "; the core is Qt- and VTK-free").c_str());
+void TestLayers::coreIncludesNoQtVtkPdfOrWidgets() {
+    for (const auto& what : scanCore(coreGraph().nodes).foreign)
+        QFAIL((what + ": the core includes only itself (no Qt, VTK, pdf or widgets)").c_str());
+}
+
+void TestLayers::publicHeadersAreInstalled() {
+    // Each public header is in its layer's FILE_SET HEADERS (core/src/<layer>/CMakeLists.txt), which
+    // `cmake --install` copies: a header missing there breaks find_package(StewartCore) users that include
+    // it.
+    for (const auto& layer : coreGraph().nodes) {
+        const std::string cmake = readText(kSource / "core/src" / layer / "CMakeLists.txt");
+        for (const fs::path& header : filesUnder(kSource / "core/include/stewart" / layer, {".h"})) {
+            const std::string listed =
+                "${PROJECT_SOURCE_DIR}/" + fs::relative(header, kSource).generic_string();
+            QVERIFY2(cmake.find(listed + "\n") != std::string::npos ||
+                         cmake.find(listed + ")") != std::string::npos,
+                     (listed + " is not in core/src/" + layer + "/CMakeLists.txt's file set").c_str());
+        }
+    }
 }
 
 void TestLayers::checkerCatchesAViolation() {
-    // The checks above are only as good as the scanner: a made-up upward include and a made-up cycle are
-    // found.
-    const auto order = documentedOrder();
-    CoreFile low{
-        "core/src/kinematics/inverse.cpp", "kinematics", "kinematics/inverse", {{"workspace/cell.h", 7}}, {}};
-    QCOMPARE(layerViolations({low}, order).size(), size_t(1));
-    CoreFile a{"a", "model", "model/a", {{"model/b.h", 1}}, {}};
-    CoreFile b{"b", "model", "model/b", {{"model/a.h", 1}}, {}};
-    QCOMPARE(QString::fromStdString(findCycle({a, b})), QString("model/a -> model/b -> model/a"));
-    // And the real tree is scanned: jacobian.h includes limits.h.
+    // The checks above are only as good as the reader and the scanner: a made-up graph is read, a made-up
+    // upward include, unused arrow and cycle are found, and the real tree is scanned.
+    const LayerGraph made_up = documentedGraph("<!-- test_layers reads this graph: t -->\n```text\n"
+                                               "c  → b, a   a comment\nb → a\na\n```\n",
+                                               "t");
+    QVERIFY(made_up.problems.empty());
+    QCOMPARE(made_up.nodes, (std::vector<std::string>{"c", "b", "a"}));
+    QCOMPARE(made_up.uses.at("c"), (std::vector<std::string>{"b", "a"}));
+    QCOMPARE(allowedFrom(made_up, "b"), (std::set<std::string>{"a", "b"}));
+    QVERIFY(!documentedGraph("<!-- test_layers reads this graph: t -->\n```\na → z\n```\n", "t")
+                 .problems.empty());
+
+    const LayerGraph graph = coreGraph();
+    ScannedFile low{"core/src/kinematics/inverse.cpp",
+                    "kinematics",
+                    "kinematics/inverse",
+                    {{"workspace", "workspace/cell", "stewart/workspace/cell.h", 7}}};
+    QCOMPARE(includeViolations({low}, graph).size(), size_t(1));
+    ScannedFile dynamics_io{"core/src/dynamics/modes.cpp",
+                            "dynamics",
+                            "dynamics/modes",
+                            {{"io", "io/design_file", "stewart/io/design_file.h", 3}}};
+    QCOMPARE(includeViolations({dynamics_io}, graph).size(), size_t(1));
+    QCOMPARE(unusedArrows({ScannedFile{"x", "b", "b/x", {{"a", "a/y", "a/y.h", 1}}}}, made_up),
+             (std::vector<std::string>{"c → b", "c → a"}));
+    ScannedFile a{"a", "model", "model/a", {{"model", "model/b", "model/b.h", 1}}};
+    ScannedFile b{"b", "model", "model/b", {{"model", "model/a", "model/a.h", 1}}};
+    QCOMPARE(QString::fromStdString(moduleCycle({a, b})), QString("model/a -> model/b -> model/a"));
     bool seen = false;
-    for (const auto& f : scanCore())
-        for (const auto& inc : f.includes)
-            seen = seen || (f.module == "kinematics/jacobian" && inc.target == "kinematics/limits.h");
+    for (const auto& f : scanCore(graph.nodes).files)
+        for (const auto& use : f.uses)
+            seen = seen || (f.module == "kinematics/jacobian" && use.module == "kinematics/limits");
     QVERIFY(seen);
 }
 

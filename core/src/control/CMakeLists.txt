@@ -14,6 +14,7 @@ target_sources(stewart_core
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/pid.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/reference.h
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/control/request_limits.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/response.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/simulation.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/tuning.h
