@@ -22,6 +22,8 @@ endforeach()
 # The layer graphs (docs/architecture.md) checked on every #include: of the core (test_layers), and of the
 # libraries, the GUI's parts and the programs (test_layers_widgets). Both read sources only.
 stewart_add_test(NAME test_layers SOURCES test_layers.cpp LIBS Qt6::Core stewart_layer_rules LABELS core)
+stewart_add_test(NAME test_layers_widgets SOURCES test_layers_widgets.cpp LIBS Qt6::Core stewart_layer_rules
+  LABELS core)
 string(REPLACE ";" "," _layers "${STEWART_CORE_LAYERS}")
 target_compile_definitions(test_layers PRIVATE STEWART_CORE_LAYERS="${_layers}")
 
