@@ -8,6 +8,7 @@
 #include <QtTest/QtTest>
 
 #include <algorithm>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
@@ -217,7 +218,13 @@ void TestLayersWidgets::partsFollowTheGraph() {
     QVERIFY(files.size() > 50);
     expectNone(includeViolations(files, graph), "includes against the parts' graph");
     expectNone(unusedArrows(files, graph), "arrows of the parts' graph no include needs");
-    const std::string cycle = moduleCycle(files);
+    // No cycle between headers. (A source and its header are not one module here, as they are in the core: a
+    // part's private header may include the part's public header that its source implements, as the
+    // document's undo commands do.)
+    std::vector<ScannedFile> headers;
+    std::copy_if(files.begin(), files.end(), std::back_inserter(headers),
+                 [](const ScannedFile& f) { return f.path.ends_with(".h"); });
+    const std::string cycle = moduleCycle(headers);
     QVERIFY2(cycle.empty(), ("include cycle: " + cycle).c_str());
 }
 
