@@ -13,7 +13,6 @@
 #include "stewart/pdf/svg_pdf.h"
 #endif
 
-#include <filesystem>
 #include <ostream>
 
 namespace stewart::cli {
@@ -76,13 +75,9 @@ int run(const Invocation& in) {
     const bool force = in.args.flag("force");
     bool refused = false;
     for (const auto& [name, path] :
-         {std::pair{"stl", stl}, {"obj", obj}, {"svg", svg}, {"dxf", dxf}, {"pdf", pdf}}) {
-        std::error_code ec;
-        if (path && !force && std::filesystem::exists(*path, ec)) {
-            in.err << "--" << name << ": " << *path << ": exists already; not overwritten (add --force)\n";
+         {std::pair{"stl", stl}, {"obj", obj}, {"svg", svg}, {"dxf", dxf}, {"pdf", pdf}})
+        if (path && !mayOverwrite(in.args, in.err, name, *path))
             refused = true;
-        }
-    }
     if (refused)
         return kExitInvalid;
 

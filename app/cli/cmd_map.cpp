@@ -7,7 +7,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <ostream>
 
@@ -15,19 +14,6 @@ namespace stewart::cli {
 namespace {
 
 using namespace stewart::workspace;
-
-std::vector<std::string_view> split(std::string_view text, char separator) {
-    std::vector<std::string_view> parts;
-    size_t start = 0;
-    while (true) {
-        const size_t at = text.find(separator, start);
-        parts.push_back(
-            text.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
-        if (at == std::string_view::npos)
-            return parts;
-        start = at + 1;
-    }
-}
 
 //! --x / --y: AXIS:MIN:MAX:N; nullopt when bad (printed).
 std::optional<MapAxis> axisOption(OptionReader& read, const std::string& option, const std::string& text) {
@@ -120,13 +106,8 @@ int run(const Invocation& in) {
     }
     const auto csv = in.args.value("csv");
     const bool force = in.args.flag("force");
-    if (csv && !force) {
-        std::error_code ec;
-        if (std::filesystem::exists(*csv, ec)) {
-            in.err << "--csv: " << *csv << ": exists already; not overwritten (add --force)\n";
-            return kExitInvalid;
-        }
-    }
+    if (csv && !mayOverwrite(in.args, in.err, "csv", *csv))
+        return kExitInvalid;
 
     MapResult result(std::move(spec));
     const Stopwatch stopwatch;

@@ -5,7 +5,6 @@
 
 #include "stewart/optimisation/optimiser.h"
 
-#include <filesystem>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -14,20 +13,6 @@ namespace stewart::cli {
 namespace {
 
 using namespace stewart::optimisation;
-
-//! `text` split at `separator`.
-std::vector<std::string> split(std::string_view text, char separator) {
-    std::vector<std::string> out;
-    size_t start = 0;
-    while (true) {
-        const size_t at = text.find(separator, start);
-        out.emplace_back(
-            text.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
-        if (at == std::string_view::npos)
-            return out;
-        start = at + 1;
-    }
-}
 
 //! One number of an item, or nullopt with `why` set.
 std::optional<double> number(const std::string& text, std::string& why) {
@@ -222,13 +207,8 @@ int run(const Invocation& in) {
     }
     const auto write = in.args.value("write");
     const bool force = in.args.flag("force");
-    if (write && !force) {
-        std::error_code ec;
-        if (std::filesystem::exists(*write, ec)) {
-            in.err << "--write: " << *write << ": exists already; not overwritten (add --force)\n";
-            return kExitInvalid;
-        }
-    }
+    if (write && !mayOverwrite(in.args, in.err, "write", *write))
+        return kExitInvalid;
     const OptimisationResult r = optimise(problem, options);
     if (write && r.feasible) {
         DesignFile file = in.file;

@@ -13,7 +13,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -29,24 +28,11 @@ std::string fileHash(const std::string& path) {
     return report::sha256Hex(bytes.str());
 }
 
+//! The comma-separated names of `text`, empty ones dropped.
 std::vector<std::string> splitList(const std::string& text) {
-    std::vector<std::string> items;
-    std::string item;
-    std::istringstream in(text);
-    while (std::getline(in, item, ','))
-        if (!item.empty())
-            items.push_back(item);
+    std::vector<std::string> items = split(text, ',');
+    std::erase(items, std::string());
     return items;
-}
-
-//! True when `path` may be written: it does not exist, or --force.
-bool mayWrite(const Invocation& in, const std::string& option, const std::string& path) {
-    std::error_code ec;
-    if (!in.args.flag("force") && std::filesystem::exists(path, ec)) {
-        in.err << "--" << option << ": " << path << ": exists already; not overwritten (add --force)\n";
-        return false;
-    }
-    return true;
 }
 
 int run(const Invocation& in) {
@@ -64,7 +50,8 @@ int run(const Invocation& in) {
         return kExitInvalid;
     }
 #endif
-    if ((html && !mayWrite(in, "html", *html)) || (pdf && !mayWrite(in, "pdf", *pdf)))
+    if ((html && !mayOverwrite(in.args, in.err, "html", *html)) ||
+        (pdf && !mayOverwrite(in.args, in.err, "pdf", *pdf)))
         return kExitInvalid;
     OptionReader read(in.args, in.err);
     report::ReportInput input{

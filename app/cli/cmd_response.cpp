@@ -5,7 +5,6 @@
 #include "output.h"
 #include "stewart/control/request_limits.h"
 
-#include <filesystem>
 #include <iomanip>
 #include <numbers>
 #include <ostream>
@@ -54,13 +53,8 @@ int run(const Invocation& in) {
     }
     const auto csv = in.args.value("csv");
     const bool force = in.args.flag("force");
-    if (csv && !force) {
-        std::error_code ec;
-        if (std::filesystem::exists(*csv, ec)) {
-            in.err << "--csv: " << *csv << ": exists already; not overwritten (add --force)\n";
-            return kExitInvalid;
-        }
-    }
+    if (csv && !mayOverwrite(in.args, in.err, "csv", *csv))
+        return kExitInvalid;
     dynamics::LinearModel model;
     try {
         model = dynamics::linearise(design, *pose);

@@ -6,7 +6,6 @@
 #include "stewart/control/request_limits.h"
 #include "stewart/control/trajectory_csv.h"
 
-#include <filesystem>
 #include <ostream>
 
 namespace stewart::cli {
@@ -24,13 +23,8 @@ int run(const Invocation& in) {
         return kExitInvalid;
     const auto csv = in.args.value("csv");
     const bool force = in.args.flag("force");
-    if (csv && !force) {
-        std::error_code ec;
-        if (std::filesystem::exists(*csv, ec)) {
-            in.err << "--csv: " << *csv << ": exists already; not overwritten (add --force)\n";
-            return kExitInvalid;
-        }
-    }
+    if (csv && !mayOverwrite(in.args, in.err, "csv", *csv))
+        return kExitInvalid;
     // The limits first: a run beyond them is refused before its reference file is read.
     if (auto p = control::checkSimulationRequest(options.duration, options.output_rate)) {
         if (p->path == "output_rate")

@@ -4,7 +4,6 @@
 #include "options.h"
 #include "output.h"
 
-#include <filesystem>
 #include <ostream>
 
 namespace stewart::cli {
@@ -19,13 +18,8 @@ int run(const Invocation& in) {
         return kExitInvalid;
     const auto write = in.args.value("write");
     const bool force = in.args.flag("force");
-    if (write && !force) {
-        std::error_code ec;
-        if (std::filesystem::exists(*write, ec)) {
-            in.err << "--write: " << *write << ": exists already; not overwritten (add --force)\n";
-            return kExitInvalid;
-        }
-    }
+    if (write && !mayOverwrite(in.args, in.err, "write", *write))
+        return kExitInvalid;
     const auto result = control::tune(design, bandwidth);
     if (!result.ok()) {
         printOptionProblems(in.err, in.design_path, result.problems, "bandwidth");

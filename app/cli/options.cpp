@@ -3,10 +3,33 @@
 #include "stewart/support/limits.h"
 
 #include <charconv>
+#include <filesystem>
 #include <ostream>
 #include <sstream>
 
 namespace stewart::cli {
+
+std::vector<std::string> split(std::string_view text, char separator) {
+    std::vector<std::string> out;
+    size_t start = 0;
+    while (true) {
+        const size_t at = text.find(separator, start);
+        out.emplace_back(
+            text.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
+        if (at == std::string_view::npos)
+            return out;
+        start = at + 1;
+    }
+}
+
+bool mayOverwrite(const Arguments& args, std::ostream& err, std::string_view option,
+                  const std::string& path) {
+    std::error_code ec;
+    if (args.flag("force") || !std::filesystem::exists(path, ec))
+        return true;
+    err << "--" << option << ": " << path << ": exists already; not overwritten (add --force)\n";
+    return false;
+}
 
 OptionSpec jsonOption() {
     return {"json", "", "print one JSON object on stdout (SI units: m, rad, N, N m, kg, s, Hz)"};

@@ -14,8 +14,17 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace stewart::cli {
+
+//! `text` split at every `separator`; empty pieces are kept ("a,,b" gives "a", "", "b").
+std::vector<std::string> split(std::string_view text, char separator);
+
+//! Whether the file `path` of option --`option` may be written: it does not exist, or --force is given.
+//! When not, says so on `err` ("--OPTION: PATH: exists already; not overwritten (add --force)"): nothing is
+//! written over an existing file unless asked.
+bool mayOverwrite(const Arguments& args, std::ostream& err, std::string_view option, const std::string& path);
 
 //! --json, a flag of every command.
 OptionSpec jsonOption();
