@@ -53,8 +53,15 @@ install_missing() {
   fi
 }
 
+# ccache as the compiler launcher, when it is installed.
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
+# The release build of run, test and package (the one CI makes): warnings are errors.
 build() {
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTEWART_WARNINGS_AS_ERRORS=ON "${launcher[@]}"
   cmake --build "$build_dir" -j "$jobs"
 }
 
@@ -62,10 +69,6 @@ build() {
 build_preset() {
   local preset=$1
   shift
-  local launcher=()
-  if command -v ccache >/dev/null; then
-    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-  fi
   cmake --preset "$preset" "${launcher[@]}" >/dev/null
   cmake --build "build/$preset" -j "$jobs" "$@"
 }

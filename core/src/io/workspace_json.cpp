@@ -67,20 +67,6 @@ std::string mapToCsv(const MapResult& result) {
 
 namespace {
 
-Json axisJson(const MapAxis& axis) {
-    Json j;
-    j["name"] = std::string(axis.name());
-    j["unit"] = std::string(axis.unit());
-    j["minimum"] = axis.minimum;
-    j["maximum"] = axis.maximum;
-    j["count"] = axis.count;
-    Json values = Json::array();
-    for (int k = 0; k < axis.count; ++k)
-        values.push_back(axis.value(k));
-    j["values"] = values;
-    return j;
-}
-
 Json boxJson(const CoordinateBox& box, WorkspaceKind kind) {
     Json j;
     Json names = Json::array();
