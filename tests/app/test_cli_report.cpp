@@ -92,7 +92,7 @@ private slots:
             QRegularExpression("\\|det J'\\|\\s+" + QRegularExpression::escape(homeDetText()))));
         QVERIFY(page.contains("<td class=\"num\">" + homeDetText() + "</td>"));
         for (const QString& number :
-             {"986.96 N", "1741.26 N", "824.357 µm", "362.16 mm", "1.47871", "6.33265"}) {
+             QStringList{"986.96 N", "1741.26 N", "824.357 µm", "362.16 mm", "1.47871", "6.33265"}) {
             QVERIFY2(text.contains(number), qPrintable(number));
             QVERIFY2(page.contains(number), qPrintable(number));
         }

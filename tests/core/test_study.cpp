@@ -343,9 +343,10 @@ void TestStudy::pseudoinverseEqualsInverseTransposeOnlyWhenBlocksAreOrthogonal()
         QVERIFY((p - inverse.leftCols(3)).norm() > 0.01);
         // pinv's forces produce the force but also a torque; J⁻ᵀ's produce the force alone.
         const Eigen::Vector3d F(0, 0, 1);
-        QVERIFY((Jt.bottomRows(3) * (p * F)).norm() > 1e-3);
-        QVERIFY((Jt.bottomRows(3) * (inverse.leftCols(3) * F)).norm() < 1e-13);
-        QVERIFY((Jt.topRows(3) * (inverse.leftCols(3) * F) - F).norm() < 1e-13);
+        const Vector6 u_pinv = p * F, u_inverse = inverse.leftCols(3) * F;
+        QVERIFY((Jt.bottomRows(3) * u_pinv).norm() > 1e-3);
+        QVERIFY((Jt.bottomRows(3) * u_inverse).norm() < 1e-13);
+        QVERIFY((Jt.topRows(3) * u_inverse - F).norm() < 1e-13);
     }
 }
 
