@@ -7,6 +7,7 @@
 #include <QtTest/QtTest>
 
 #include <algorithm>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -70,6 +71,38 @@ CoreScan scanCore(const std::vector<std::string>& layers) {
     return scan;
 }
 
+//! The layers docs/architecture.md puts in `namespace stewart` (the line "Vocabulary layers (in `namespace
+//! stewart`): `support`, ..."); every other layer L is in stewart::L.
+std::vector<std::string> vocabularyLayers() {
+    const std::string doc = readText(kSource / "docs/architecture.md");
+    std::smatch line;
+    if (!std::regex_search(doc, line, std::regex("Vocabulary layers \\(in `namespace stewart`\\): ([^\n]*)")))
+        return {};
+    std::vector<std::string> out;
+    const std::string text = line[1];
+    const std::regex name("`([a-z_]+)`");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), name); it != std::sregex_iterator(); ++it)
+        out.push_back((*it)[1]);
+    return out;
+}
+
+//! Files whose named namespaces are not `expected` or `expected`::detail, or headers that open none, as
+//! "path: opens X (expected Y)".
+std::vector<std::string> namespaceViolations(const std::vector<fs::path>& files,
+                                             const std::string& expected) {
+    std::vector<std::string> out;
+    for (const fs::path& path : files) {
+        const std::string shown = fs::relative(path, kSource).generic_string();
+        const auto opened = openedNamespaces(path);
+        if (opened.empty() && path.extension() == ".h")
+            out.push_back(shown + ": opens no namespace (expected " + expected + ")");
+        for (const auto& n : opened)
+            if (n != expected && n != expected + "::detail")
+                out.push_back(shown + ": opens " + n + " (expected " + expected + ")");
+    }
+    return out;
+}
+
 std::vector<std::string> builtLayers() {
     std::vector<std::string> built;
     std::stringstream list(STEWART_CORE_LAYERS);
@@ -91,6 +124,7 @@ private slots:
     void modulesHaveNoCycle();
     void coreIncludesNoQtVtkPdfOrWidgets();
     void publicHeadersAreInstalled();
+    void namespacesFollowTheScheme();
     void checkerCatchesAViolation();
 };
 
@@ -180,6 +214,33 @@ void TestLayers::publicHeadersAreInstalled() {
     }
 }
 
+void TestLayers::namespacesFollowTheScheme() {
+    // docs/architecture.md, "Namespaces": the vocabulary layers in stewart, every other layer L in
+    // stewart::L, the study's closed forms (tests/support/study) in stewart::study; ::detail inside each.
+    const auto vocabulary = vocabularyLayers();
+    QVERIFY2(vocabulary.size() >= 3, "docs/architecture.md must name the vocabulary layers");
+    const LayerGraph graph = coreGraph();
+    std::vector<std::string> problems;
+    for (const auto& layer : vocabulary)
+        QVERIFY2(graph.has(layer), (layer + " is a vocabulary layer but not a layer").c_str());
+    for (const auto& layer : graph.nodes) {
+        const bool plain = std::find(vocabulary.begin(), vocabulary.end(), layer) != vocabulary.end();
+        for (const fs::path& root :
+             {kSource / "core/include/stewart" / layer, kSource / "core/src" / layer}) {
+            const auto found = namespaceViolations(filesUnder(root, {".h", ".cpp"}),
+                                                   plain ? "stewart" : "stewart::" + layer);
+            problems.insert(problems.end(), found.begin(), found.end());
+        }
+    }
+    const auto study =
+        namespaceViolations(filesUnder(kSource / "tests/support/study", {".h", ".cpp"}), "stewart::study");
+    QVERIFY(filesUnder(kSource / "tests/support/study", {".h"}).size() >= 3);
+    problems.insert(problems.end(), study.begin(), study.end());
+    for (const auto& p : problems)
+        qWarning("%s", p.c_str());
+    QCOMPARE(problems.size(), size_t(0));
+}
+
 void TestLayers::checkerCatchesAViolation() {
     // The checks above are only as good as the reader and the scanner: a made-up graph is read, a made-up
     // upward include, unused arrow and cycle are found, and the real tree is scanned.
@@ -209,6 +270,13 @@ void TestLayers::checkerCatchesAViolation() {
     ScannedFile a{"a", "model", "model/a", {{"model", "model/b", "model/b.h", 1}}};
     ScannedFile b{"b", "model", "model/b", {{"model", "model/a", "model/a.h", 1}}};
     QCOMPARE(QString::fromStdString(moduleCycle({a, b})), QString("model/a -> model/b -> model/a"));
+    // A header in the wrong namespace is found; a forward declaration of another namespace's class is not an
+    // opening (widgets/.../analysis_panel.h forward-declares stewart::WorkerPool).
+    QCOMPARE(namespaceViolations({kSource / "core/include/stewart/workspace/map.h"}, "stewart").size(),
+             size_t(1));
+    QCOMPARE(
+        namespaceViolations({kSource / "core/include/stewart/workspace/map.h"}, "stewart::workspace").size(),
+        size_t(0));
     bool seen = false;
     for (const auto& f : scanCore(graph.nodes).files)
         for (const auto& use : f.uses)

@@ -146,6 +146,7 @@ private slots:
     void publicHeadersAreInTheirPart();
     void partsFollowTheGraph();
     void librariesFollowTheGraph();
+    void namespacesFollowTheScheme();
     void checkerCatchesAViolation();
 };
 
@@ -234,6 +235,30 @@ void TestLayersWidgets::librariesFollowTheGraph() {
     QVERIFY(files.size() > 200);
     expectNone(includeViolations(files, graph), "includes against the libraries' graph");
     expectNone(unusedArrows(files, graph), "arrows of the libraries' graph no include needs");
+}
+
+void TestLayersWidgets::namespacesFollowTheScheme() {
+    // docs/architecture.md, "Namespaces": pdf/ in stewart::report, widgets/ in stewart::widgets (or inside it),
+    // app/cli/ in stewart::cli, each with its ::detail; every header opens its namespace. (A block of forward
+    // declarations does not count as opening a namespace.)
+    struct Rule {
+        fs::path root;
+        std::string expected;
+    };
+    std::vector<std::string> problems;
+    for (const Rule& rule : {Rule{kSource / "pdf", "stewart::report"}, Rule{kWidgets, "stewart::widgets"},
+                             Rule{kSource / "app/cli", "stewart::cli"}}) {
+        for (const fs::path& path : filesUnder(rule.root, {".h", ".cpp"})) {
+            const std::string shown = fs::relative(path, kSource).generic_string();
+            const auto opened = openedNamespaces(path);
+            if (opened.empty() && path.extension() == ".h")
+                problems.push_back(shown + ": opens no namespace (expected " + rule.expected + ")");
+            for (const auto& n : opened)
+                if (n != rule.expected && !n.starts_with(rule.expected + "::"))
+                    problems.push_back(shown + ": opens " + n + " (expected " + rule.expected + ")");
+        }
+    }
+    expectNone(problems, "namespaces");
 }
 
 void TestLayersWidgets::checkerCatchesAViolation() {

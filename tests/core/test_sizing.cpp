@@ -122,7 +122,7 @@ void TestSizing::wrenchRequirementPerAxis() {
 }
 
 void TestSizing::studyPlatformReproducesTable1() {
-    const StudyPlatform s = studyPlatform(Payload{}, Requirements{});
+    const study::StudyPlatform s = study::studyPlatform(Payload{}, Requirements{});
     QVERIFY(std::abs(s.platform_radius - 0.15) < 1e-15); // "r_a = 15 cm"
     QVERIFY(std::abs(s.base_radius - 0.30) < 1e-15);     // "r_b = 30 cm"
     QVERIFY(std::abs(s.home_height - 0.15 * sqrt3) < 1e-15);
@@ -136,7 +136,7 @@ void TestSizing::studyPlatformReproducesTable1() {
     // Half again the payload: everything scales with the ratio I Δφ / (m Δx).
     Payload heavy;
     heavy.inertia = 0.02 * Matrix3::Identity();
-    QVERIFY(std::abs(studyPlatform(heavy, Requirements{}).platform_radius - 0.30) < 1e-15);
+    QVERIFY(std::abs(study::studyPlatform(heavy, Requirements{}).platform_radius - 0.30) < 1e-15);
 }
 
 void TestSizing::boxAndBallAgainstHandExample() {

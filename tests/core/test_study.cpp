@@ -167,8 +167,8 @@ void TestStudy::determinantScalesWithWeightingLength() {
     const Design d2 = symmetricDesign(0.15, 0.3, 0.05, 0.025, 0.26, 0.15);
     const double det1 = evaluateHome(d1).det_weighted_jacobian, det2 = evaluateHome(d2).det_weighted_jacobian;
     QVERIFY(std::abs(det2 - det1 / std::pow(0.15, 3)) < 1e-12 * std::abs(det2));
-    const DetOptimum o1 = maximiseDetWeightedJacobian(1.0, 1.2, 1.0),
-                     o2 = maximiseDetWeightedJacobian(1.0, 1.2, 0.3);
+    const study::DetOptimum o1 = study::maximiseDetWeightedJacobian(1.0, 1.2, 1.0),
+                            o2 = study::maximiseDetWeightedJacobian(1.0, 1.2, 0.3);
     QVERIFY(std::abs(o1.base_radius - o2.base_radius) < 1e-6);
     QVERIFY(std::abs(o1.half_angle_sum - o2.half_angle_sum) < 1e-6);
     QVERIFY(std::abs(o2.det_weighted_jacobian - o1.det_weighted_jacobian / std::pow(0.3, 3)) <
@@ -188,7 +188,7 @@ void TestStudy::optimumAgainstNlopt() {
     // for z < √3 and the − solution for z > √3. The stated branch gives a clearly smaller |det J'| (z = 0.8:
     // 2.31 instead of 6.75).
     QFETCH(double, z);
-    const DetOptimum numeric = maximiseDetWeightedJacobian(1.0, z, 1.0);
+    const study::DetOptimum numeric = study::maximiseDetWeightedJacobian(1.0, z, 1.0);
     const study::Optimum stated = study::optimumAsStated(z);
     const study::Optimum corrected = study::optimum(z);
     const double truth = pi / 3 - std::atan(z);
@@ -245,14 +245,14 @@ void TestStudy::optimumValueIsTheSameAtEveryHeight() {
         const double s = pi / 3 - std::atan(z);
         const double closed = study::detWeightedJacobian(1, std::sqrt(1 + z * z), s, z, 1);
         QVERIFY(std::abs(closed - 6.75) < 1e-12);
-        const DetOptimum numeric = maximiseDetWeightedJacobian(1.0, z, 1.0);
+        const study::DetOptimum numeric = study::maximiseDetWeightedJacobian(1.0, z, 1.0);
         QVERIFY(std::abs(numeric.det_weighted_jacobian - 6.75) < 1e-9);
     }
 }
 
 void TestStudy::optimumScalesWithPlatformRadius() {
     // Table 1's scale: r_a = 0.15 m, height √3 r_a → r_b = 2 r_a = 0.30 m, α_a + α_b = 0.
-    const DetOptimum o = maximiseDetWeightedJacobian(0.15, sqrt3 * 0.15, 0.15);
+    const study::DetOptimum o = study::maximiseDetWeightedJacobian(0.15, sqrt3 * 0.15, 0.15);
     QVERIFY(std::abs(o.base_radius - 0.30) < 1e-6 * 0.15);
     QVERIFY(std::abs(o.half_angle_sum) < 1e-6);
     QVERIFY(std::abs(o.det_weighted_jacobian - 6.75) < 1e-9); // 27 r_a³/(4 w³) with w = r_a

@@ -138,12 +138,24 @@ std::vector<IncludeLine> readIncludes(const fs::path& path) {
 }
 
 std::vector<std::string> openedNamespaces(const fs::path& path) {
-    std::vector<std::string> out;
-    const std::regex open_re(R"(^\s*(?:inline\s+)?namespace\s+([A-Za-z_][A-Za-z_0-9:]*)\s*\{)");
+    std::vector<std::string> lines;
     std::istringstream text(readText(path));
-    for (std::string line; std::getline(text, line);) {
+    for (std::string line; std::getline(text, line);)
+        lines.push_back(line);
+    std::vector<std::string> out;
+    const std::regex open_re(R"(^\s*(?:inline\s+)?namespace\s+([A-Za-z_][A-Za-z_0-9:]*)\s*\{\s*$)");
+    const std::regex declaration_re(R"(^\s*((class|struct|enum class|enum struct)\s+\w+\s*;)?\s*$)");
+    for (size_t i = 0; i < lines.size(); ++i) {
         std::smatch m;
-        if (std::regex_search(line, m, open_re))
+        if (!std::regex_match(lines[i], m, open_re))
+            continue;
+        // A block of forward declarations only ("namespace stewart { class WorkerPool; }") uses the namespace
+        // without opening it.
+        size_t end = i + 1;
+        while (end < lines.size() && std::regex_match(lines[end], declaration_re))
+            ++end;
+        const bool forward_only = end < lines.size() && end > i + 1 && lines[end].starts_with("}");
+        if (!forward_only)
             out.push_back(m[1]);
     }
     return out;

@@ -403,7 +403,7 @@ Problems HeatmapController::exportCsv(const QString& path, bool overwrite) const
     // whole.
     const workspace::MapResult& shown = *m_shown;
     return writeFileAtomically(
-        toPath(path), [&shown](const TextSink& sink) { workspace::writeMapCsv(shown, sink); }, overwrite);
+        toPath(path), [&shown](const TextSink& sink) { writeMapCsv(shown, sink); }, overwrite);
 }
 
 } // namespace stewart::widgets

@@ -8,8 +8,9 @@
 #include <map>
 #include <vector>
 
-namespace stewart::workspace {
+namespace stewart {
 
+using namespace stewart::workspace;
 using Json = nlohmann::ordered_json;
 
 namespace {
@@ -278,4 +279,4 @@ Json dexterityToJson(const DexterityResult& d) {
     return j;
 }
 
-} // namespace stewart::workspace
+} // namespace stewart

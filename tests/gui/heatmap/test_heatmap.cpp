@@ -437,7 +437,7 @@ void TestHeatmap::csvExportRoundTrips() {
                                          toQString(workspace::metricName(k.metric))));
         QCOMPARE(lines.size(), 1 + 24 * 20);
         // Exactly the core's writer.
-        QCOMPARE(QString::fromUtf8(QByteArray::fromStdString(workspace::mapToCsv(result))),
+        QCOMPARE(QString::fromUtf8(QByteArray::fromStdString(mapToCsv(result))),
                  lines.join(QLatin1Char('\n')) + QLatin1Char('\n'));
         int empty = 0;
         for (int row = 0; row < 20; ++row)

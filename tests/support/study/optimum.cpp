@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace stewart {
+namespace stewart::study {
 
 namespace {
 
@@ -73,4 +73,4 @@ DetOptimum maximiseDetWeightedJacobian(double platform_radius, double height, do
     return DetOptimum{x[0], x[1], detAt(p, x[0], x[1]), p.evaluations};
 }
 
-} // namespace stewart
+} // namespace stewart::study

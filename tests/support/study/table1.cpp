@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace stewart {
+namespace stewart::study {
 
 StudyPlatform studyPlatform(const Payload& payload, const Requirements& requirements) {
     const WrenchRequirement w = wrenchRequirement(payload, requirements);
@@ -20,4 +20,4 @@ StudyPlatform studyPlatform(const Payload& payload, const Requirements& requirem
     return s;
 }
 
-} // namespace stewart
+} // namespace stewart::study

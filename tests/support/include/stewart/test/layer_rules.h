@@ -39,7 +39,8 @@ struct IncludeLine {
 };
 std::vector<IncludeLine> readIncludes(const std::filesystem::path& path);
 
-//! The named namespaces a file opens ("namespace stewart::report {"), in order.
+//! The named namespaces a file opens ("namespace stewart::report {"), in order; a block of forward
+//! declarations only ("namespace stewart {", "class WorkerPool;", "}") is not an opening.
 std::vector<std::string> openedNamespaces(const std::filesystem::path& path);
 
 //! An include resolved to the unit and module it reaches.

@@ -3,7 +3,7 @@
 
 #include "stewart/model/design.h"
 
-namespace stewart {
+namespace stewart::study {
 
 //! Result of maximising |det J'| at the home pose over r_b and α_a + α_b, with r_a and z fixed.
 struct DetOptimum {
@@ -19,4 +19,4 @@ struct DetOptimum {
 DetOptimum maximiseDetWeightedJacobian(double platform_radius, double height, double weighting_length,
                                        double tolerance = 1e-12);
 
-} // namespace stewart
+} // namespace stewart::study

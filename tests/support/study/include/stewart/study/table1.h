@@ -4,7 +4,7 @@
 
 #include "stewart/model/design.h"
 
-namespace stewart {
+namespace stewart::study {
 
 //! The study's Table 1 platform derived from the requirements alone.
 struct StudyPlatform {
@@ -17,4 +17,4 @@ struct StudyPlatform {
 //! Table 1's r_a, r_b, height and peak actuator force from the payload and requirements (box model).
 StudyPlatform studyPlatform(const Payload& payload, const Requirements& requirements);
 
-} // namespace stewart
+} // namespace stewart::study
