@@ -202,7 +202,7 @@ private slots:
         QVERIFY(r.err.contains("requirements.bandwidth"));
     }
 
-    // Issue 9, defect 11: an unknown key is kept, and every command warns on stderr naming it and the
+    // An unknown key is kept, and every command warns on stderr naming it and the
     // nearest known key; stdout (JSON, SI) and the exit status are unchanged.
     void unknownKeyIsWarnedAbout() {
         std::string text = shippedText();
@@ -219,7 +219,7 @@ private slots:
         QVERIFY(runCli({"analyze", shippedDesign()}).err.isEmpty());
     }
 
-    // Issue 9, defect 12: one unit choice for every readable figure (--units, engineering by default, on
+    // One unit choice for every readable figure (--units, engineering by default, on
     // every command), problems included; --json stays SI.
     void unitsOption() {
         const auto engineering = runCli({"analyze", shippedDesign(), "--pose", "0.01,0,0.26,0.02,0,0"});
@@ -295,7 +295,7 @@ private slots:
             QVERIFY(std::abs(v["value"].get<double>() - 0.010) < 1e-9);
             QCOMPARE(v["bound"].get<double>(), 0.0105);
         }
-        // Problems in the run's units (issue 9, defect 12): engineering by default, SI on request.
+        // Problems in the run's units: engineering by default, SI on request.
         QCOMPARE(r.err.count(QStringLiteral("closer than limits.leg_diameter 10.5 mm")), 6);
         const auto si = runCli({"analyze", path, "--json", "--units", "si"});
         QCOMPARE(si.err.count(QStringLiteral("closer than limits.leg_diameter 0.0105 m")), 6);

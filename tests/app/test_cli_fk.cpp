@@ -97,7 +97,7 @@ private slots:
         QCOMPARE(r.exit_code, 0);
         QVERIFY(r.out.contains("assembly modes: "));
         QVERIFY(r.out.contains("reachable"));
-        // Engineering units, one per dimension (issue 9, defect 12: every angle in deg, none in mrad).
+        // Engineering units, one per dimension (every angle in deg, none in mrad).
         QVERIFY(r.out.contains(" mm") && r.out.contains(" deg") && !r.out.contains(" mrad"));
         QVERIFY(!r.out.contains(QRegularExpression("\\b(nan|inf)\\b")));
     }

@@ -1,4 +1,4 @@
-// Benchmarks of the catalogues (issue 13). Not run by ctest:
+// Benchmarks of the catalogues. Not run by ctest:
 //   build/release/tests/benchmarks/stewart-benchmarks --benchmark_filter=Catalogue
 // - loading the shipped catalogue (four files, 36 entries) from resources/catalogue;
 // - the verdicts of every shipped entry on the study's design (componentVerdicts: the design's figures once,

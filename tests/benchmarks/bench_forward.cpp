@@ -1,4 +1,4 @@
-// Benchmarks of the forward kinematics (issue 14). Not run by ctest:
+// Benchmarks of the forward kinematics. Not run by ctest:
 //   build/release/tests/benchmarks/stewart-benchmarks --benchmark_filter=Forward
 // Tracking from a nearby guess (the previous pose of a 1 kHz sensor loop: the truth moved by ~0.1 mm and
 // ~0.1 mrad), tracking from home, and every assembly mode of a general design (Dietmaier's 40-real platform

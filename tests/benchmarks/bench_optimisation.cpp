@@ -1,4 +1,4 @@
-// Benchmarks of the general optimiser (issue 13). Not run by ctest:
+// Benchmarks of the general optimiser. Not run by ctest:
 //   build/release/tests/benchmarks/stewart-benchmarks --benchmark_filter=Optimisation
 // - evaluations per second of each objective alone (evaluateCandidate of the shipped design, one term, no
 //   constraint) and of the travel constraint;

@@ -1,4 +1,4 @@
-// The design report's time (issue 12; target ≤ 3 s headless for the whole report of the shipped design).
+// The design report's time (target ≤ 3 s headless for the whole report of the shipped design).
 // Not run by ctest:
 //   QT_QPA_PLATFORM=offscreen build/release/tests/benchmarks/stewart-report-benchmarks
 // - Report/Model: every section of the shipped design (reading and hashing the file included);

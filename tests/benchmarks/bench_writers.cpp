@@ -1,4 +1,4 @@
-// Throughput of the writers of results (docs/reliability.md, "Large inputs"; issue 12 asks >= 300 MB/s for
+// Throughput of the writers of results (docs/reliability.md, "Large inputs"; the target is >= 300 MB/s for
 // CSV and JSON): the map's CSV (writeMapCsv, what `stewart-cli map --csv` and the heat map's Export CSV
 // write), the map's JSON (`stewart-cli map --json`), a design file (serializeDesign), and a simulated run's
 // trajectory CSV (control::simulationCsv: `simulate --csv` and the Dynamics dock's Export trajectory). Not

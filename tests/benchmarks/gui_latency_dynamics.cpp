@@ -1,4 +1,4 @@
-// The GUI thread's event-loop latency while the Dynamics dock runs a simulation on its JobRunner (issue 10):
+// The GUI thread's event-loop latency while the Dynamics dock runs a simulation on its JobRunner:
 // a 1 ms PreciseTimer on the GUI thread, its lateness (interval between timeouts − 1 ms) recorded during an
 // idle second and during a 1 s run of the default design (10 kHz digital PID, 20 kHz RK4 step) and 300 ms
 // after it. Offscreen Qt, no X server. Prints the count, median, 99th percentile and maximum [ms]. A

@@ -62,7 +62,7 @@ private slots:
         QVERIFY(std::abs(v.bounding_box.maximum[2] - kShellLegMax) < 0.002);
         QVERIFY(v.sampling_box.minimum[2] <= kShellLegMin * std::cos(kShellCone) &&
                 v.sampling_box.maximum[2] >= kShellLegMax);
-        // The extent (issue 9, defect 14) is the closed form to the stated tolerance, and contains the
+        // The extent is the closed form to the stated tolerance, and contains the
         // samples' box.
         QVERIFY(v.extent_converged);
         QCOMPARE(v.extent_tolerance, WorkspaceOptions{}.extent_tolerance);

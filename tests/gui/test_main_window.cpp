@@ -229,7 +229,7 @@ private slots:
         QVERIFY(next.findChild<QDockWidget*>(QStringLiteral("poseDock"))->isHidden());
     }
 
-    // Issue 9, defect 10: New is a blank symmetric design; templates and shipped examples open without a
+    // New is a blank symmetric design; templates and shipped examples open without a
     // path, so Save asks where to write and never overwrites the example.
     void examplesOpenAsTemplates() {
         QVERIFY(m_window->newFromTemplate(QStringLiteral("tabletop-sos.stewart.json")));
@@ -264,7 +264,7 @@ private slots:
             QCOMPARE(spec.get(m_window->document()->design()), spec.default_value);
     }
 
-    // Issue 9, defect 11: an unknown key is kept, and the window warns naming it and the nearest known key.
+    // An unknown key is kept, and the window warns naming it and the nearest known key.
     void unknownKeyIsWarnedAbout() {
         const QString path = m_files.filePath(QStringLiteral("typo.stewart.json"));
         DesignFile file;
@@ -282,7 +282,7 @@ private slots:
         QVERIFY(m_window->lastWarnings().isEmpty());
     }
 
-    // Issue 9, defect 9: Save As has a shortcut, Recent shows the folder, the 3D status says what it means,
+    // Save As has a shortcut, Recent shows the folder, the 3D status says what it means,
     // the open dialog starts in the last folder used.
     void shortcutsRecentPathsAndFolders() {
         auto* saveAs = m_window->findChild<QAction*>(QStringLiteral("actionSaveAs"));
@@ -300,7 +300,7 @@ private slots:
         QCOMPARE(m_prompter->asked_folder, QFileInfo(m_design).absolutePath());
     }
 
-    // Issue 9, Help: the user guide is built in and opens; the shortcut list is generated from the actions.
+    // Help: the user guide is built in and opens; the shortcut list is generated from the actions.
     void helpOpens() {
         QVERIFY(userGuideMarkdown().contains(QStringLiteral("Table 1")));
         m_window->findChild<QAction*>(QStringLiteral("actionUserGuide"))->trigger();
@@ -321,7 +321,7 @@ private slots:
         QVERIFY(m_window->sizingPanel() != nullptr);
     }
 
-    // Issue 9, defect 8: the heat map's settings come back after a restart (the temporary settings file).
+    // The heat map's settings come back after a restart (the temporary settings file).
     void heatmapSettingsAreRemembered() {
         auto* panel = m_window->findChild<HeatmapPanel*>();
         QVERIFY(panel != nullptr);
@@ -349,7 +349,7 @@ private slots:
         QCOMPARE(third.findChild<HeatmapPanel*>()->controller()->settings().x.name(), std::string_view("x"));
     }
 
-    // Issue 9, defect 6: the camera fits the mechanism again when it grows far (a 1 m platform), not on
+    // The camera fits the mechanism again when it grows far (a 1 m platform), not on
     // every small change.
     void cameraRefitsWhenTheDesignGrows() {
         const int before = m_window->cameraRefits();
@@ -360,7 +360,7 @@ private slots:
         QVERIFY(m_window->cameraRefits() > before);
     }
 
-    // Issue 9: every panel at 1280 × 720 and 1920 × 1080, raised in its dock: nothing needs a horizontal
+    // Every panel at 1280 × 720 and 1920 × 1080, raised in its dock: nothing needs a horizontal
     // scroll bar (cut off), and a picture of each is written to the build folder (panel-NAME-WxH.png) to look
     // at.
     void everyPanelFitsAtCommonSizes() {
@@ -398,7 +398,7 @@ private slots:
         }
     }
 
-    // Issue 9, defect 12 (GUI): View > Units switches every panel between engineering and SI units, and the
+    // View > Units switches every panel between engineering and SI units, and the
     // choice comes back after a restart.
     void unitsPreference() {
         QCOMPARE(unitSystem(), UnitSystem::Engineering);

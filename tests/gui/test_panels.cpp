@@ -349,7 +349,7 @@ private slots:
         verifyNoNonFiniteText(m_readouts);
     }
 
-    // Issue 9, defect 2: a design slider shows a window around the value, fine enough to drag, and a drag
+    // A design slider shows a window around the value, fine enough to drag, and a drag
     // after a release goes further; typed values stay exact.
     void designSlidersGiveFineControl() {
         m_design->resize(370, 900);
@@ -398,7 +398,7 @@ private slots:
         QCOMPARE(m_doc->design().symmetric.platform_radius, 151.2345 / 1e3);
     }
 
-    // Issue 9, defect 3 (spin boxes): Enter on a spin box that shows a rounded value (h = √3 r_a =
+    // Enter on a spin box that shows a rounded value (h = √3 r_a =
     // 259.8076… mm shown as 259.8 mm) changes nothing and adds no undo step.
     void committingAShownValueChangesNothing() {
         QVERIFY(showExposed(*m_design));
@@ -416,7 +416,7 @@ private slots:
         QVERIFY(m_design->spinBox("home_height")->text().startsWith(QStringLiteral("259.8")));
     }
 
-    // Issue 9, defect 9: the slider columns line up across group boxes.
+    // The slider columns line up across group boxes.
     void sliderColumnsLineUp() {
         m_design->resize(370, 900);
         QVERIFY(showExposed(*m_design));
@@ -436,7 +436,7 @@ private slots:
         }
     }
 
-    // Issue 9, defect 3: committing an unchanged Joints cell keeps the stored coordinate bit for bit and adds
+    // Committing an unchanged Joints cell keeps the stored coordinate bit for bit and adds
     // no undo step; a typed value is kept as typed.
     void jointCellRoundTripIsExact() {
         m_doc->setGeometryKind(GeometryKind::General);
@@ -467,7 +467,7 @@ private slots:
         QCOMPARE(m_doc->undoStack()->count(), steps + 1);
     }
 
-    // Issue 9, defect 5: the stroke bar's percentage is in one colour: wholly on the fill or wholly off it.
+    // The stroke bar's percentage is in one colour: wholly on the fill or wholly off it.
     void strokeTextNeverStraddlesTheFillEdge() {
         QVERIFY(showExposed(*m_readouts));
         auto* bar = m_readouts->findChild<QWidget*>(QStringLiteral("strokeBar1"));
@@ -493,7 +493,7 @@ private slots:
         }
     }
 
-    // Issue 9: the Sizing panel is the study's Table 1, live, from the core's sizeActuators.
+    // The Sizing panel is the study's Table 1, live, from the core's sizeActuators.
     void sizingPanelShowsTable1Live() {
         SizingPanel sizing(m_doc);
         using F = SizingPanel::Figure;
@@ -532,7 +532,7 @@ private slots:
                 QVERIFY2(!label->toolTip().isEmpty(), qPrintable(label->objectName()));
     }
 
-    // Issue 9: the requirements summary, pass/fail with the margin, against the core's leg stroke.
+    // The requirements summary, pass/fail with the margin, against the core's leg stroke.
     void requirementsSummary() {
         SizingPanel sizing(m_doc);
         const Design& d = m_doc->design();
@@ -558,7 +558,7 @@ private slots:
                     .contains(QStringLiteral("FAIL")));
     }
 
-    // Issue 9: workspace volumes, DI and GCI in the GUI, in the background, the same numbers as the core's
+    // Workspace volumes, DI and GCI in the GUI, in the background, the same numbers as the core's
     // (same options and seed), coarse first; a change marks them out of date.
     void analysisPanelComputesInTheBackground() {
         AnalysisPanel analysis(m_doc);

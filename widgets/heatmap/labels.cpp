@@ -65,7 +65,7 @@ std::optional<MapAxis> defaultHeatmapAxis(std::string_view name, const DesignDoc
         axis.parameter = spec;
         // Centred on the current value with half the value (or a twentieth of the slider range, if more)
         // either side, inside the slider range: the table's whole range (base radius 20–2000 mm) squeezes
-        // the reachable designs into a sliver (issue 9, defect 7).
+        // the reachable designs into a sliver.
         const double value = spec->get(document.design());
         const double range = spec->slider_maximum - spec->slider_minimum;
         const double half = std::min(0.5 * range, std::max(0.5 * std::abs(value), 0.05 * range));

@@ -147,7 +147,7 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, QWidget* parent)
         grid->addWidget(row->maximum, r, 4);
     }
     // "At" gets a row of its own (shown for design-parameter axes only), so the buttons never widen the
-    // panel beyond a narrow dock (issue 9, defect 1).
+    // panel beyond a narrow dock.
     m_poseLabel = label(tr("At"));
     grid->addWidget(m_poseLabel, 3, 0);
     grid->addWidget(m_pose, 3, 1, 1, 4);

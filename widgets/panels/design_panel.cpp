@@ -25,7 +25,7 @@ namespace {
 
 //! At most this many slider positions over the table's slider range, whatever its step.
 constexpr int kMaxSliderPositions = 1000000;
-//! The slider shows a window around the current value (defect 2 of issue 9: the whole table range in a
+//! The slider shows a window around the current value (the whole table range in a
 //! dock's width is tens of millimetres per pixel). Its half-width is the largest of this fraction of the
 //! value, ...
 constexpr double kWindowFractionOfValue = 0.1;

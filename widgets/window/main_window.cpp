@@ -665,7 +665,7 @@ void MainWindow::updateView() {
     if (m_view == nullptr)
         return;
     m_view->showState(m_document->design(), m_document->evaluation().legs, m_document->violatedLegs());
-    // A design that grows out of the view (or shrinks to a speck) is fitted again (issue 9, defect 6).
+    // A design that grows out of the view (or shrinks to a speck) is fitted again.
     const double extent = designExtent(m_document->design());
     if (extent > kRefitFactor * m_fittedExtent || kRefitFactor * extent < m_fittedExtent) {
         m_view->resetCamera();

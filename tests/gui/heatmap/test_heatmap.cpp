@@ -651,7 +651,7 @@ void TestHeatmap::dockInAMainWindow() {
     QVERIFY(window.grabWindowImage().save(outputPath(QStringLiteral("heatmap-main-window.png"))));
 }
 
-// Issue 9, defect 1: at the default size and at 1280 × 720, whichever axis kinds are chosen ("At" row
+// At the default size and at 1280 × 720, whichever axis kinds are chosen ("At" row
 // shown) and after Cancel, the panel fits its dock: no horizontal scroll bar, nothing cut off.
 void TestHeatmap::panelFitsItsDockWithEveryAxisKind() {
     for (const QSize size : {QSize(1500, 950), QSize(1280, 720)}) {
@@ -695,7 +695,7 @@ void TestHeatmap::panelFitsItsDockWithEveryAxisKind() {
     }
 }
 
-// Issue 9, defect 7: a design-parameter axis starts centred on the current value with a useful span.
+// A design-parameter axis starts centred on the current value with a useful span.
 void TestHeatmap::designAxisDefaultsAreCentred() {
     DesignDocument doc;
     loadTabletop(doc);
@@ -719,7 +719,7 @@ void TestHeatmap::designAxisDefaultsAreCentred() {
     QCOMPARE(r->maximum, 0.45);
 }
 
-// Issue 9, defect 4: an exported PNG has the chosen size and resolution, whatever the dock's width, and its
+// An exported PNG has the chosen size and resolution, whatever the dock's width, and its
 // title is the full title (not elided as in a narrow dock).
 void TestHeatmap::pngExportAtAChosenSize() {
     DesignDocument doc;
@@ -746,7 +746,7 @@ void TestHeatmap::pngExportAtAChosenSize() {
     QVERIFY(!panel.exportPng(path, true, {}, 0.0).empty());
 }
 
-// Issue 12: every map exports as SVG too. The SVG drawn back (QSvgRenderer) is the PNG export of the same
+// Every map exports as SVG too. The SVG drawn back (QSvgRenderer) is the PNG export of the same
 // size: the same colours across the whole figure, the cells as one embedded image, the titles and colour-bar
 // labels as text.
 void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {

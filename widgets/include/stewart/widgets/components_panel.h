@@ -1,5 +1,5 @@
 #pragma once
-//! The "Components" dock (issue 13, docs/catalogue.md): every catalogue entry — actuators, sensors, joints,
+//! The "Components" dock (docs/catalogue.md): every catalogue entry — actuators, sensors, joints,
 //! plate materials — with its verdict on the current design and the reasons, each a number against a number
 //! with units, from the core's catalogue layer (verdicts.h). One table per kind, rows coloured by verdict,
 //! "Hide entries that fail", and Choose (the button or a double-click), which writes the entry into the

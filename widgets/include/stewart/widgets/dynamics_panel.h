@@ -1,6 +1,6 @@
 #pragma once
 //! The "Dynamics" dock: will this design, with its struts, sensors and controller, follow the required
-//! motion at the required bandwidth? (issue 10; the model is docs/dynamics.md.)
+//! motion at the required bandwidth? (The model is docs/dynamics.md.)
 //!
 //! - The reference: kind (step, sine, chirp), axis, amplitude [µm or µrad], frequency or sweep [Hz],
 //!   duration [ms]. The strut, sensor and controller values are rows of the parameter table, edited in the
