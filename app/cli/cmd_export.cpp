@@ -1,6 +1,6 @@
 // stewart-cli export: the assembled platform as STL or OBJ, and the plates' manufacturing sheets as SVG, DXF
 // or PDF (docs/exports.md). PDF draws the sheet's SVG through Qt Gui on the offscreen platform
-// (widgets/report_pdf, the code File > Export uses); a build without Qt has no --pdf.
+// (pdf/svg_pdf.h, the code File > Export uses); a build without Qt has no --pdf.
 #include "command.h"
 #include "options.h"
 #include "output.h"
@@ -10,10 +10,9 @@
 #include "stewart/io/platform_mesh.h"
 
 #ifdef STEWART_CLI_PDF
-#include "stewart/report_pdf/svg_pdf.h"
+#include "stewart/pdf/svg_pdf.h"
 #endif
 
-#include <filesystem>
 #include <ostream>
 
 namespace stewart::cli {
@@ -76,13 +75,9 @@ int run(const Invocation& in) {
     const bool force = in.args.flag("force");
     bool refused = false;
     for (const auto& [name, path] :
-         {std::pair{"stl", stl}, {"obj", obj}, {"svg", svg}, {"dxf", dxf}, {"pdf", pdf}}) {
-        std::error_code ec;
-        if (path && !force && std::filesystem::exists(*path, ec)) {
-            in.err << "--" << name << ": " << *path << ": exists already; not overwritten (add --force)\n";
+         {std::pair{"stl", stl}, {"obj", obj}, {"svg", svg}, {"dxf", dxf}, {"pdf", pdf}})
+        if (path && !mayOverwrite(in.args, in.err, name, *path))
             refused = true;
-        }
-    }
     if (refused)
         return kExitInvalid;
 

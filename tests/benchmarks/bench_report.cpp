@@ -1,4 +1,4 @@
-// The design report's time (issue 12; target ≤ 3 s headless for the whole report of the shipped design).
+// The design report's time (target ≤ 3 s headless for the whole report of the shipped design).
 // Not run by ctest:
 //   QT_QPA_PLATFORM=offscreen build/release/tests/benchmarks/stewart-report-benchmarks
 // - Report/Model: every section of the shipped design (reading and hashing the file included);
@@ -6,10 +6,10 @@
 //   what `stewart-cli report DESIGN --html F --pdf F` computes (file writes excluded).
 // Sample counts are the report's defaults (ReportOptions, docs/report.md).
 #include "stewart/io/design_file.h"
+#include "stewart/pdf/report_pdf.h"
 #include "stewart/report/content_hash.h"
 #include "stewart/report/html.h"
 #include "stewart/report/sections.h"
-#include "stewart/report_pdf/report_pdf.h"
 
 #include <benchmark/benchmark.h>
 

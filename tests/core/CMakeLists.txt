@@ -9,13 +9,21 @@ endforeach()
 set(STEWART_FORWARD_ROUND_TRIPS 50000 CACHE STRING "IK-to-FK round trips of test_forward (a multiple of 1000)")
 target_compile_definitions(test_forward PRIVATE STEWART_FORWARD_ROUND_TRIPS=${STEWART_FORWARD_ROUND_TRIPS}L)
 
+# The suites that check the core against the design study's closed forms (tests/support/study).
+foreach(module design study sizing optimisation)
+  target_link_libraries(test_${module} PRIVATE stewart_study)
+endforeach()
+
 # The suites that count heap allocations get the counting operator new (once each).
 foreach(module jacobian forward map)
   target_link_libraries(test_${module} PRIVATE stewart_allocation_counter)
 endforeach()
 
-# The layer rules (docs/architecture.md) checked on every #include of the core.
-stewart_add_test(NAME test_layers SOURCES test_layers.cpp LIBS Qt6::Core LABELS core)
+# The layer graphs (docs/architecture.md) checked on every #include: of the core (test_layers), and of the
+# libraries, the GUI's parts and the programs (test_layers_widgets). Both read sources only.
+stewart_add_test(NAME test_layers SOURCES test_layers.cpp LIBS Qt6::Core stewart_layer_rules LABELS core)
+stewart_add_test(NAME test_layers_widgets SOURCES test_layers_widgets.cpp LIBS Qt6::Core stewart_layer_rules
+  LABELS core)
 string(REPLACE ";" "," _layers "${STEWART_CORE_LAYERS}")
 target_compile_definitions(test_layers PRIVATE STEWART_CORE_LAYERS="${_layers}")
 

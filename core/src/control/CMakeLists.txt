@@ -16,6 +16,7 @@ target_sources(stewart_core
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/closed_loop.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/pid.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/reference.h
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/control/request_limits.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/response.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/simulation.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/control/tuning.h

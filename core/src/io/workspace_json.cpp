@@ -3,23 +3,15 @@
 #include "stewart/io/analysis_json.h"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <map>
 #include <vector>
 
-namespace stewart::workspace {
+namespace stewart {
 
+using namespace stewart::workspace;
 using Json = nlohmann::ordered_json;
-
-void appendNumber(std::string& out, double value) {
-    if (!std::isfinite(value))
-        return;
-    char buffer[32];
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-    out.append(buffer, end);
-}
 
 namespace {
 
@@ -28,12 +20,6 @@ namespace {
 constexpr size_t kCsvChunkBytes = size_t{1} << 16;
 
 } // namespace
-
-std::string formatNumber(double value) {
-    std::string out;
-    appendNumber(out, value);
-    return out;
-}
 
 void writeMapCsv(const MapResult& result, const TextSink& sink) {
     const MapSpec& spec = result.spec();
@@ -81,20 +67,6 @@ std::string mapToCsv(const MapResult& result) {
 }
 
 namespace {
-
-Json axisJson(const MapAxis& axis) {
-    Json j;
-    j["name"] = std::string(axis.name());
-    j["unit"] = std::string(axis.unit());
-    j["minimum"] = axis.minimum;
-    j["maximum"] = axis.maximum;
-    j["count"] = axis.count;
-    Json values = Json::array();
-    for (int k = 0; k < axis.count; ++k)
-        values.push_back(axis.value(k));
-    j["values"] = values;
-    return j;
-}
 
 Json boxJson(const CoordinateBox& box, WorkspaceKind kind) {
     Json j;
@@ -307,4 +279,4 @@ Json dexterityToJson(const DexterityResult& d) {
     return j;
 }
 
-} // namespace stewart::workspace
+} // namespace stewart

@@ -441,7 +441,7 @@ void TestHeatmap::csvExportRoundTrips() {
                                          toQString(workspace::metricName(k.metric))));
         QCOMPARE(lines.size(), 1 + 24 * 20);
         // Exactly the core's writer.
-        QCOMPARE(QString::fromUtf8(QByteArray::fromStdString(workspace::mapToCsv(result))),
+        QCOMPARE(QString::fromUtf8(QByteArray::fromStdString(mapToCsv(result))),
                  lines.join(QLatin1Char('\n')) + QLatin1Char('\n'));
         int empty = 0;
         for (int row = 0; row < 20; ++row)
@@ -659,7 +659,7 @@ void TestHeatmap::dockInAMainWindow() {
     QVERIFY(window.grabWindowImage().save(outputPath(QStringLiteral("heatmap-main-window.png"))));
 }
 
-// Issue 9, defect 1: at the default size and at 1280 × 720, whichever axis kinds are chosen ("At" row
+// At the default size and at 1280 × 720, whichever axis kinds are chosen ("At" row
 // shown) and after Cancel, the panel fits its dock: no horizontal scroll bar, nothing cut off.
 void TestHeatmap::panelFitsItsDockWithEveryAxisKind() {
     for (const QSize size : {QSize(1500, 950), QSize(1280, 720)}) {
@@ -703,7 +703,7 @@ void TestHeatmap::panelFitsItsDockWithEveryAxisKind() {
     }
 }
 
-// Issue 9, defect 7: a design-parameter axis starts centred on the current value with a useful span.
+// A design-parameter axis starts centred on the current value with a useful span.
 void TestHeatmap::designAxisDefaultsAreCentred() {
     DesignDocument doc;
     loadTabletop(doc);
@@ -727,7 +727,7 @@ void TestHeatmap::designAxisDefaultsAreCentred() {
     QCOMPARE(r->maximum, 0.45);
 }
 
-// Issue 9, defect 4: an exported PNG has the chosen size and resolution, whatever the dock's width, and its
+// An exported PNG has the chosen size and resolution, whatever the dock's width, and its
 // title is the full title (not elided as in a narrow dock).
 void TestHeatmap::pngExportAtAChosenSize() {
     DesignDocument doc;
@@ -755,7 +755,7 @@ void TestHeatmap::pngExportAtAChosenSize() {
     QVERIFY(!panel.exportPng(path, true, {}, 0.0).empty());
 }
 
-// Issue 12: every map exports as SVG too. The SVG drawn back (QSvgRenderer) is the PNG export of the same
+// Every map exports as SVG too. The SVG drawn back (QSvgRenderer) is the PNG export of the same
 // size: the same colours across the whole figure, the cells as one embedded image, the titles and colour-bar
 // labels as text.
 void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
