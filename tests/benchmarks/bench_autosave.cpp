@@ -7,8 +7,8 @@
 //   build/release/tests/benchmarks/stewart-gui-benchmarks --benchmark_filter=Autosave
 // Manual time = the GUI thread's time in saveNow per autosave; recovery_kB = the size of the recovery file.
 
-#include "stewart/widgets/autosave.h"
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/autosave.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include <benchmark/benchmark.h>
 

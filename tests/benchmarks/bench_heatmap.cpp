@@ -6,9 +6,9 @@
 // maxima, how many requests reached the screen).
 
 #include "stewart/test/gui_support.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/heatmap_controller.h"
-#include "stewart/widgets/heatmap_panel.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/heatmap/controller.h"
+#include "stewart/widgets/heatmap/panel.h"
 
 #include <benchmark/benchmark.h>
 

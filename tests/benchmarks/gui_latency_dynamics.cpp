@@ -4,9 +4,9 @@
 // after it. Offscreen Qt, no X server. Prints the count, median, 99th percentile and maximum [ms]. A
 // measurement, not a test:
 //   build/release/tests/benchmarks/stewart-gui-latency-dynamics
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/dynamics_panel.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/dynamics/dynamics_panel.h"
+#include "stewart/widgets/panels/display_units.h"
 
 #include <QApplication>
 #include <QDoubleSpinBox>

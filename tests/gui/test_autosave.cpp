@@ -8,9 +8,9 @@
 
 #include "stewart/io/design_file.h"
 #include "stewart/model/parameters.h"
-#include "stewart/widgets/autosave.h"
-#include "stewart/widgets/document_file_controller.h"
-#include "stewart/widgets/main_window.h"
+#include "stewart/widgets/document/autosave.h"
+#include "stewart/widgets/document/document_file_controller.h"
+#include "stewart/widgets/window/main_window.h"
 
 #include <QDir>
 #include <QElapsedTimer>

@@ -6,10 +6,10 @@
 #include "stewart/catalogue/choose.h"
 #include "stewart/catalogue/verdicts.h"
 #include "stewart/dynamics/modes.h"
-#include "stewart/widgets/components_panel.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/dynamics_panel.h"
-#include "stewart/widgets/main_window.h"
+#include "stewart/widgets/components/components_panel.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/dynamics/dynamics_panel.h"
+#include "stewart/widgets/window/main_window.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>

@@ -4,7 +4,7 @@
 #include "stewart/test/gui_support.h"
 
 #include "stewart/io/design_file.h"
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include <QSignalSpy>
 #include <QTemporaryDir>

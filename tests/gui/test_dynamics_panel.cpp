@@ -12,13 +12,13 @@
 #include "stewart/io/design_file.h"
 #include "stewart/kinematics/inverse.h"
 #include "stewart/model/parameters.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/dynamics_panel.h"
-#include "stewart/widgets/format.h"
-#include "stewart/widgets/main_window.h"
-#include "stewart/widgets/plot_decimation.h"
-#include "stewart/widgets/png_export.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/dynamics/dynamics_panel.h"
+#include "stewart/widgets/dynamics/plot_decimation.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
+#include "stewart/widgets/panels/png_export.h"
+#include "stewart/widgets/window/main_window.h"
 
 #include "scene_view.h" // widgets/render: the scene behind the 3D view
 

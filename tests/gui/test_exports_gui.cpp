@@ -6,8 +6,8 @@
 #include "stewart/io/plate_sheet.h"
 #include "stewart/pdf/svg_pdf.h"
 #include "stewart/test/gui_support.h"
-#include "stewart/widgets/export_files.h"
-#include "stewart/widgets/main_window.h"
+#include "stewart/widgets/window/export_files.h"
+#include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
 #include <QRegularExpression>

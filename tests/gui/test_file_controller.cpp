@@ -4,7 +4,7 @@
 #include "stewart/test/gui_support.h"
 
 #include "stewart/io/design_file.h"
-#include "stewart/widgets/document_file_controller.h"
+#include "stewart/widgets/document/document_file_controller.h"
 
 #include <QSignalSpy>
 #include <QTemporaryDir>

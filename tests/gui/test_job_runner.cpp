@@ -1,11 +1,11 @@
-// The background-job runner (stewart/widgets/job_runner.h) under Qt's offscreen platform: the job runs off
-// the GUI thread and its progress and outcome arrive on it, progress in order and before the outcome;
+// The background-job runner (stewart/widgets/jobs/job_runner.h) under Qt's offscreen platform: the job runs
+// off the GUI thread and its progress and outcome arrive on it, progress in order and before the outcome;
 // cancel() stops the running job and drops the waiting request; ten quick requests run the first and the
 // newest only (the running job told it is superseded, and stopped under WhenSuperseded::Stop); an exception
 // becomes problems; destroying the runner while a job runs stops and waits for it and delivers nothing more.
 // Jobs that must run "for a while" wait at a Gate the test opens: no test sleeps.
 
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/jobs/job_runner.h"
 
 #include <QCoreApplication>
 #include <QSignalSpy>

@@ -5,10 +5,10 @@
 
 #include "stewart/kinematics/forward.h"
 #include "stewart/kinematics/inverse.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/leg_length_panel.h"
-#include "stewart/widgets/pose_panel.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/leg_length_panel.h"
+#include "stewart/widgets/panels/pose_panel.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

@@ -7,9 +7,9 @@
 
 #include "stewart/model/parameters.h"
 #include "stewart/optimisation/optimiser.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/main_window.h"
-#include "stewart/widgets/optimise_dialog.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/optimise/optimise_dialog.h"
+#include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
 #include <QLabel>

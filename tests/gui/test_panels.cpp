@@ -4,15 +4,15 @@
 
 #include "stewart/io/design_file.h"
 #include "stewart/test/gui_support.h"
-#include "stewart/widgets/analysis_panel.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/design_panel.h"
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/format.h"
-#include "stewart/widgets/joints_panel.h"
-#include "stewart/widgets/pose_panel.h"
-#include "stewart/widgets/readouts_panel.h"
-#include "stewart/widgets/sizing_panel.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/panels/analysis_panel.h"
+#include "stewart/widgets/panels/design_panel.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
+#include "stewart/widgets/panels/joints_panel.h"
+#include "stewart/widgets/panels/pose_panel.h"
+#include "stewart/widgets/panels/readouts_panel.h"
+#include "stewart/widgets/panels/sizing_panel.h"
 
 #include <QAbstractItemModelTester>
 #include <QCheckBox>

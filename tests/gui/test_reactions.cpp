@@ -7,9 +7,9 @@
 #include "stewart/widgets/actions/export_reactions.h"
 #include "stewart/widgets/actions/file_reactions.h"
 #include "stewart/widgets/actions/view_reactions.h"
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/document_file_controller.h"
-#include "stewart/widgets/optimise_dialog.h"
+#include "stewart/widgets/document/document_file_controller.h"
+#include "stewart/widgets/optimise/optimise_dialog.h"
+#include "stewart/widgets/panels/display_units.h"
 
 #include <QMenu>
 #include <QSignalSpy>

@@ -6,8 +6,8 @@
 
 #include "stewart/io/design_file.h"
 #include "stewart/widgets/actions/export_reactions.h"
-#include "stewart/widgets/document_file_controller.h"
-#include "stewart/widgets/main_window.h"
+#include "stewart/widgets/document/document_file_controller.h"
+#include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
 #include <QCryptographicHash>

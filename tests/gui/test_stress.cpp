@@ -19,9 +19,9 @@
 #include "stewart/io/design_file.h"
 #include "stewart/kinematics/jacobian.h"
 #include "stewart/model/parameters.h"
-#include "stewart/widgets/document_file_controller.h"
-#include "stewart/widgets/main_window.h"
-#include "stewart/widgets/readouts_panel.h"
+#include "stewart/widgets/document/document_file_controller.h"
+#include "stewart/widgets/panels/readouts_panel.h"
+#include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
 #include <QDir>

@@ -6,8 +6,8 @@
 
 #include "stewart/model/parameters.h"
 #include "stewart/test/gui_support.h"
-#include "stewart/widgets/main_window.h"
-#include "stewart/widgets/workspace_shape_controller.h"
+#include "stewart/widgets/window/main_window.h"
+#include "stewart/widgets/workspace/shape_controller.h"
 
 #include <QAction>
 #include <QLabel>

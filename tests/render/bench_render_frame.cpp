@@ -14,7 +14,7 @@
 
 #include "stewart/kinematics/limits.h"
 #include "stewart/model/design.h"
-#include "stewart/widgets/platform_view.h"
+#include "stewart/widgets/render/platform_view.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

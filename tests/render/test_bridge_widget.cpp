@@ -5,7 +5,7 @@
 #include "interactive_view.h"
 #include "render_test_support.h"
 #include "stewart/test/gui_support.h"
-#include "stewart/widgets/platform_view.h"
+#include "stewart/widgets/render/platform_view.h"
 #include "vtk_bridge_widget.h"
 
 #include <QVBoxLayout>

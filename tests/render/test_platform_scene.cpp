@@ -4,7 +4,7 @@
 #include "platform_scene.h"
 #include "render_test_support.h"
 #include "stewart/test/gui_support.h"
-#include "stewart/widgets/platform_view.h"
+#include "stewart/widgets/render/platform_view.h"
 
 #include <Eigen/Geometry>
 #include <QLabel>

@@ -1,6 +1,6 @@
 #include "stewart/widgets/actions/file_reactions.h"
 
-#include "stewart/widgets/document_file_controller.h"
+#include "stewart/widgets/document/document_file_controller.h"
 
 #include <QCoreApplication>
 #include <QDir>

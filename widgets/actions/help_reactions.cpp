@@ -1,6 +1,6 @@
 #include "stewart/widgets/actions/help_reactions.h"
 
-#include "stewart/widgets/help.h"
+#include "stewart/widgets/window/help.h"
 
 #include <QApplication>
 #include <QMessageBox>

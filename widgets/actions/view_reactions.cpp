@@ -1,9 +1,9 @@
 #include "stewart/widgets/actions/view_reactions.h"
 
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/format.h"
-#include "stewart/widgets/optimise_dialog.h"
-#include "stewart/widgets/platform_view.h"
+#include "stewart/widgets/optimise/optimise_dialog.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
+#include "stewart/widgets/render/platform_view.h"
 
 #include <QActionGroup>
 #include <QMenu>

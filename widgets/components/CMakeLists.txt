@@ -2,4 +2,4 @@
 # choosing one into it (the core's catalogue layer, docs/catalogue.md).
 target_sources(stewart_widgets PRIVATE
   components_panel.cpp
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/components_panel.h)
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/components/components_panel.h)

@@ -1,4 +1,4 @@
-#include "stewart/widgets/components_panel.h"
+#include "stewart/widgets/components/components_panel.h"
 
 #include "stewart/catalogue/choose.h"
 

@@ -5,9 +5,9 @@ target_sources(stewart_widgets PRIVATE
   file_controller.cpp
   undo_commands.cpp
   undo_commands.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/autosave.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/design_document.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/document_file_controller.h)
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/document/autosave.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/document/design_document.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/document/document_file_controller.h)
 # The source tree's example designs, found when running from the build tree.
 set_source_files_properties(design_document.cpp TARGET_DIRECTORY stewart_widgets PROPERTIES
   COMPILE_DEFINITIONS "STEWART_SHIPPED_DESIGNS_DIR=\"${PROJECT_SOURCE_DIR}/resources/designs\"")

@@ -1,4 +1,4 @@
-#include "stewart/widgets/autosave.h"
+#include "stewart/widgets/document/autosave.h"
 
 #include "stewart/model/parameters.h"
 

@@ -1,4 +1,4 @@
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include "undo_commands.h"
 

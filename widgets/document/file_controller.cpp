@@ -1,6 +1,6 @@
-#include "stewart/widgets/document_file_controller.h"
+#include "stewart/widgets/document/document_file_controller.h"
 
-#include "stewart/widgets/autosave.h"
+#include "stewart/widgets/document/autosave.h"
 
 #include "stewart/io/unknown_keys.h"
 

@@ -2,7 +2,7 @@
 //! Undo commands of the design document. Each stores the state before and after, so undo and redo are exact.
 //! Consecutive commands of one gesture (a slider drag) on the same target merge into one undo step.
 
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include <QUndoCommand>
 

@@ -1,7 +1,7 @@
-#include "stewart/widgets/dynamics_controller.h"
+#include "stewart/widgets/dynamics/dynamics_controller.h"
 
 #include "stewart/control/request_limits.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <algorithm>
 #include <atomic>

@@ -1,15 +1,15 @@
-#include "stewart/widgets/dynamics_panel.h"
+#include "stewart/widgets/dynamics/dynamics_panel.h"
 
 #include "stewart/control/trajectory_csv.h"
 #include "stewart/io/design_file.h"
-#include "stewart/widgets/design_panel.h"
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/dynamics_plots.h"
-#include "stewart/widgets/dynamics_reference_form.h"
-#include "stewart/widgets/dynamics_replay.h"
-#include "stewart/widgets/dynamics_summary.h"
-#include "stewart/widgets/format.h"
-#include "stewart/widgets/png_export.h"
+#include "stewart/widgets/dynamics/dynamics_plots.h"
+#include "stewart/widgets/dynamics/dynamics_reference_form.h"
+#include "stewart/widgets/dynamics/dynamics_replay.h"
+#include "stewart/widgets/dynamics/dynamics_summary.h"
+#include "stewart/widgets/panels/design_panel.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
+#include "stewart/widgets/panels/png_export.h"
 
 #include <QFile>
 #include <QFileDialog>

@@ -1,9 +1,9 @@
-#include "stewart/widgets/dynamics_plots.h"
+#include "stewart/widgets/dynamics/dynamics_plots.h"
 
-#include "stewart/widgets/dynamics_reference_form.h"
-#include "stewart/widgets/format.h"
-#include "stewart/widgets/plot_decimation.h"
-#include "stewart/widgets/png_export.h"
+#include "stewart/widgets/dynamics/dynamics_reference_form.h"
+#include "stewart/widgets/dynamics/plot_decimation.h"
+#include "stewart/widgets/panels/format.h"
+#include "stewart/widgets/panels/png_export.h"
 
 #include <QChart>
 #include <QChartView>

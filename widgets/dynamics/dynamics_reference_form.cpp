@@ -1,4 +1,4 @@
-#include "stewart/widgets/dynamics_reference_form.h"
+#include "stewart/widgets/dynamics/dynamics_reference_form.h"
 
 #include "stewart/control/request_limits.h"
 

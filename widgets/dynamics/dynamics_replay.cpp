@@ -1,7 +1,7 @@
-#include "stewart/widgets/dynamics_replay.h"
+#include "stewart/widgets/dynamics/dynamics_replay.h"
 
-#include "stewart/widgets/dynamics_reference_form.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/dynamics/dynamics_reference_form.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>

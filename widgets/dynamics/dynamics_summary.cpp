@@ -1,7 +1,7 @@
-#include "stewart/widgets/dynamics_summary.h"
+#include "stewart/widgets/dynamics/dynamics_summary.h"
 
-#include "stewart/widgets/dynamics_reference_form.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/dynamics/dynamics_reference_form.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QCoreApplication>
 #include <QStringList>

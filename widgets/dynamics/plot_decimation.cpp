@@ -1,4 +1,4 @@
-#include "stewart/widgets/plot_decimation.h"
+#include "stewart/widgets/dynamics/plot_decimation.h"
 
 #include <algorithm>
 

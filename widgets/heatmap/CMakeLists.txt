@@ -9,10 +9,10 @@ target_sources(stewart_widgets PRIVATE
   view.cpp
   view_paint.cpp
   view_support.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_colormap.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_controller.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_labels.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_panel.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap_view.h)
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap/colormap.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap/controller.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap/labels.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap/panel.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/heatmap/view.h)
 # The map's SVG export (QSvgGenerator).
 target_link_libraries(stewart_widgets PRIVATE Qt6::Svg)

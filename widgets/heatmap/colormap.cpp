@@ -1,4 +1,4 @@
-#include "stewart/widgets/heatmap_colormap.h"
+#include "stewart/widgets/heatmap/colormap.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
-#include "stewart/widgets/heatmap_controller.h"
+#include "stewart/widgets/heatmap/controller.h"
 
 #include "stewart/io/workspace_json.h"
-#include "stewart/widgets/heatmap_labels.h"
+#include "stewart/widgets/heatmap/labels.h"
 
 #include <QFile>
 #include <QMetaObject>

@@ -1,6 +1,6 @@
-#include "stewart/widgets/heatmap_labels.h"
+#include "stewart/widgets/heatmap/labels.h"
 
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include <QCoreApplication>
 

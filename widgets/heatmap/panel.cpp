@@ -1,9 +1,9 @@
-#include "stewart/widgets/heatmap_panel.h"
+#include "stewart/widgets/heatmap/panel.h"
 
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/heatmap_labels.h"
-#include "stewart/widgets/heatmap_view.h"
-#include "stewart/widgets/png_export.h"
+#include "stewart/widgets/heatmap/labels.h"
+#include "stewart/widgets/heatmap/view.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/png_export.h"
 
 #include <QAction>
 #include <QBuffer>

@@ -1,9 +1,9 @@
 // The heat-map panel's exports: the map as PNG and SVG (a view of its own at the export size) and CSV (the
 // controller's), and the dialogs that ask for them.
 #include "stewart/io/design_file.h"
-#include "stewart/widgets/heatmap_panel.h"
-#include "stewart/widgets/heatmap_view.h"
-#include "stewart/widgets/png_export.h"
+#include "stewart/widgets/heatmap/panel.h"
+#include "stewart/widgets/heatmap/view.h"
+#include "stewart/widgets/panels/png_export.h"
 
 #include <QBuffer>
 #include <QDir>

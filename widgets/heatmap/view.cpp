@@ -1,7 +1,7 @@
-#include "stewart/widgets/heatmap_view.h"
+#include "stewart/widgets/heatmap/view.h"
 
-#include "stewart/widgets/heatmap_colormap.h"
-#include "stewart/widgets/heatmap_labels.h"
+#include "stewart/widgets/heatmap/colormap.h"
+#include "stewart/widgets/heatmap/labels.h"
 #include "view_support.h"
 
 #include <QEvent>

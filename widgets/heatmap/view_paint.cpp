@@ -1,9 +1,9 @@
 // The heat-map view's painting: the cells, the axes with their ticks and titles, the colour bar, the legend
 // of unreachable reasons and the crosshair at the current pose.
-#include "stewart/widgets/heatmap_view.h"
+#include "stewart/widgets/heatmap/view.h"
 
-#include "stewart/widgets/heatmap_colormap.h"
-#include "stewart/widgets/heatmap_labels.h"
+#include "stewart/widgets/heatmap/colormap.h"
+#include "stewart/widgets/heatmap/labels.h"
 #include "view_support.h"
 
 #include <QPainter>

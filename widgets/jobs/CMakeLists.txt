@@ -2,4 +2,4 @@
 # runner, coalesced requests, results and progress delivered on the GUI thread).
 target_sources(stewart_widgets PRIVATE
   job_runner.cpp
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/job_runner.h)
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/jobs/job_runner.h)

@@ -1,4 +1,4 @@
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/jobs/job_runner.h"
 
 #include <QMetaObject>
 #include <QPointer>

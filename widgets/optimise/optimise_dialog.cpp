@@ -1,7 +1,7 @@
-#include "stewart/widgets/optimise_dialog.h"
+#include "stewart/widgets/optimise/optimise_dialog.h"
 
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QChart>
 #include <QChartView>

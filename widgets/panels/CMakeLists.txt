@@ -11,15 +11,15 @@ target_sources(stewart_widgets PRIVATE
   sizing_panel.cpp
   stroke_bar.cpp
   stroke_bar.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/analysis_panel.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/design_panel.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/display_units.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/format.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/joints_panel.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/leg_length_panel.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/pose_panel.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/readouts_panel.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/sizing_panel.h)
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/analysis_panel.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/design_panel.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/display_units.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/format.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/joints_panel.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/leg_length_panel.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/pose_panel.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/readouts_panel.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/sizing_panel.h)
 # The size and resolution of a PNG export, shared by the heat map and the Dynamics dock.
 target_sources(stewart_widgets PRIVATE png_export.cpp
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/png_export.h)
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/png_export.h)

@@ -1,7 +1,7 @@
-#include "stewart/widgets/analysis_panel.h"
+#include "stewart/widgets/panels/analysis_panel.h"
 
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
 
 #include "stewart/support/worker_pool.h"
 

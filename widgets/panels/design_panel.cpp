@@ -1,7 +1,7 @@
-#include "stewart/widgets/design_panel.h"
+#include "stewart/widgets/panels/design_panel.h"
 
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QCheckBox>
 #include <QComboBox>

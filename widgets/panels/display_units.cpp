@@ -1,4 +1,4 @@
-#include "stewart/widgets/display_units.h"
+#include "stewart/widgets/panels/display_units.h"
 
 namespace stewart::widgets {
 

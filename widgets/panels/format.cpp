@@ -1,4 +1,4 @@
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QCoreApplication>
 

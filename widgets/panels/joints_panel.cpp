@@ -1,7 +1,7 @@
-#include "stewart/widgets/joints_panel.h"
+#include "stewart/widgets/panels/joints_panel.h"
 
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

@@ -1,4 +1,4 @@
-#include "stewart/widgets/png_export.h"
+#include "stewart/widgets/panels/png_export.h"
 
 #include <QDialog>
 #include <QDialogButtonBox>

@@ -1,8 +1,8 @@
-#include "stewart/widgets/pose_panel.h"
+#include "stewart/widgets/panels/pose_panel.h"
 
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/format.h"
-#include "stewart/widgets/leg_length_panel.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
+#include "stewart/widgets/panels/leg_length_panel.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

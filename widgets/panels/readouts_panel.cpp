@@ -1,7 +1,7 @@
-#include "stewart/widgets/readouts_panel.h"
+#include "stewart/widgets/panels/readouts_panel.h"
 
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
 
 #include "stroke_bar.h"
 

@@ -1,7 +1,7 @@
-#include "stewart/widgets/sizing_panel.h"
+#include "stewart/widgets/panels/sizing_panel.h"
 
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
 
 #include "stewart/report/requirement_checks.h"
 

@@ -2,8 +2,8 @@
 # The public headers are listed so AUTOMOC sees PlatformView's Q_OBJECT; workspace_display.h says how the view
 # shows the workspace (the workspace part computes what it shows).
 target_sources(stewart_widgets PRIVATE
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/platform_view.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/workspace_display.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/render/platform_view.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/render/workspace_display.h
   platform_scene.h
   platform_scene.cpp
   workspace_actors.h

@@ -10,7 +10,7 @@
 
 #include "stewart/kinematics/limits.h"
 #include "stewart/model/design.h"
-#include "stewart/widgets/workspace_display.h"
+#include "stewart/widgets/render/workspace_display.h"
 #include "stewart/workspace/boundary.h"
 
 #include <Eigen/Core>

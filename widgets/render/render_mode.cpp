@@ -1,4 +1,4 @@
-#include "stewart/widgets/platform_view.h"
+#include "stewart/widgets/render/platform_view.h"
 
 #include "interactive_view.h"
 #include "offscreen_view.h"

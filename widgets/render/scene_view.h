@@ -3,7 +3,7 @@
 //! projection into the rendered image. Subclasses own the render window and decide when to render.
 
 #include "platform_scene.h"
-#include "stewart/widgets/platform_view.h"
+#include "stewart/widgets/render/platform_view.h"
 
 namespace stewart::widgets {
 

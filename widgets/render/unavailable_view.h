@@ -1,7 +1,7 @@
 #pragma once
 //! The view shown when VTK cannot render (no X display): a label saying why; the rest of the app works.
 
-#include "stewart/widgets/platform_view.h"
+#include "stewart/widgets/render/platform_view.h"
 
 class QLabel;
 

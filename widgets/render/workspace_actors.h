@@ -4,7 +4,7 @@
 //! (the zero level set of the limit margin, by VTK's flying-edges contour with linear interpolation between
 //! grid nodes) or as a point cloud of the reachable grid nodes. Qt-free; PlatformScene owns one.
 
-#include "stewart/widgets/workspace_display.h"
+#include "stewart/widgets/render/workspace_display.h"
 #include "stewart/workspace/boundary.h"
 
 #include <vtkNew.h>

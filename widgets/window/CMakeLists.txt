@@ -14,10 +14,10 @@ target_sources(stewart_widgets PRIVATE
   report_export.cpp
   view_sync.cpp
   view_sync.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/application.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/export_files.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/help.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/main_window.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/prompter.h
-  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/report_export.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/window/application.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/window/export_files.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/window/help.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/window/main_window.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/window/prompter.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/window/report_export.h
   ${PROJECT_SOURCE_DIR}/resources/icons/stewart_icons.qrc)

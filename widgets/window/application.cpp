@@ -1,15 +1,15 @@
-#include "stewart/widgets/application.h"
+#include "stewart/widgets/window/application.h"
 
 #include "measurement.h"
 
 #include "stewart/catalogue/catalogue.h"
 #include "stewart/support/version.h"
-#include "stewart/widgets/autosave.h"
-#include "stewart/widgets/document_file_controller.h"
-#include "stewart/widgets/leg_length_panel.h"
-#include "stewart/widgets/main_window.h"
-#include "stewart/widgets/platform_view.h"
-#include "stewart/widgets/pose_panel.h"
+#include "stewart/widgets/document/autosave.h"
+#include "stewart/widgets/document/document_file_controller.h"
+#include "stewart/widgets/panels/leg_length_panel.h"
+#include "stewart/widgets/panels/pose_panel.h"
+#include "stewart/widgets/render/platform_view.h"
+#include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
 #include <QApplication>

@@ -1,15 +1,15 @@
 #include "docks.h"
 
-#include "stewart/widgets/analysis_panel.h"
-#include "stewart/widgets/components_panel.h"
-#include "stewart/widgets/design_panel.h"
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/dynamics_panel.h"
-#include "stewart/widgets/heatmap_panel.h"
-#include "stewart/widgets/joints_panel.h"
-#include "stewart/widgets/pose_panel.h"
-#include "stewart/widgets/readouts_panel.h"
-#include "stewart/widgets/sizing_panel.h"
+#include "stewart/widgets/components/components_panel.h"
+#include "stewart/widgets/dynamics/dynamics_panel.h"
+#include "stewart/widgets/heatmap/panel.h"
+#include "stewart/widgets/panels/analysis_panel.h"
+#include "stewart/widgets/panels/design_panel.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/joints_panel.h"
+#include "stewart/widgets/panels/pose_panel.h"
+#include "stewart/widgets/panels/readouts_panel.h"
+#include "stewart/widgets/panels/sizing_panel.h"
 
 #include <QDockWidget>
 #include <QMainWindow>

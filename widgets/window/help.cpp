@@ -1,4 +1,4 @@
-#include "stewart/widgets/help.h"
+#include "stewart/widgets/window/help.h"
 
 #include <QAction>
 #include <QDialog>

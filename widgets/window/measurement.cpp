@@ -1,9 +1,9 @@
 #include "measurement.h"
 
-#include "stewart/widgets/design_panel.h"
-#include "stewart/widgets/main_window.h"
-#include "stewart/widgets/pose_panel.h"
-#include "stewart/widgets/workspace_shape_controller.h"
+#include "stewart/widgets/panels/design_panel.h"
+#include "stewart/widgets/panels/pose_panel.h"
+#include "stewart/widgets/window/main_window.h"
+#include "stewart/widgets/workspace/shape_controller.h"
 
 #include <QCoreApplication>
 #include <QEventLoop>

@@ -1,4 +1,4 @@
-#include "stewart/widgets/prompter.h"
+#include "stewart/widgets/window/prompter.h"
 
 #include <QFileDialog>
 #include <QLocale>

@@ -1,10 +1,10 @@
-#include "stewart/widgets/report_export.h"
+#include "stewart/widgets/window/report_export.h"
 
 #include "stewart/io/design_file.h"
 #include "stewart/pdf/report_pdf.h"
 #include "stewart/report/content_hash.h"
 #include "stewart/report/html.h"
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include <QBuffer>
 #include <QFile>

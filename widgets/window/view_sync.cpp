@@ -1,8 +1,8 @@
 #include "view_sync.h"
 
 #include "stewart/kinematics/inverse.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/platform_view.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/render/platform_view.h"
 
 #include <algorithm>
 

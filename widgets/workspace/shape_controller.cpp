@@ -1,7 +1,7 @@
-#include "stewart/widgets/workspace_shape_controller.h"
+#include "stewart/widgets/workspace/shape_controller.h"
 
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <algorithm>
 #include <string>

@@ -9,14 +9,14 @@
 #include "stewart/io/workspace_json.h"
 #include "stewart/test/gui_support.h"
 #include "stewart/test/map_oracle.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/display_units.h"
-#include "stewart/widgets/heatmap_colormap.h"
-#include "stewart/widgets/heatmap_controller.h"
-#include "stewart/widgets/heatmap_labels.h"
-#include "stewart/widgets/heatmap_panel.h"
-#include "stewart/widgets/heatmap_view.h"
-#include "stewart/widgets/main_window.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/heatmap/colormap.h"
+#include "stewart/widgets/heatmap/controller.h"
+#include "stewart/widgets/heatmap/labels.h"
+#include "stewart/widgets/heatmap/panel.h"
+#include "stewart/widgets/heatmap/view.h"
+#include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/window/main_window.h"
 
 #include <QComboBox>
 #include <QDockWidget>

@@ -2,7 +2,7 @@
 //! File > Export (the platform's mesh, the plates' sheets) and File > Export report.
 
 #include "stewart/widgets/actions/reaction.h"
-#include "stewart/widgets/export_files.h"
+#include "stewart/widgets/window/export_files.h"
 
 #include "stewart/model/validation.h"
 

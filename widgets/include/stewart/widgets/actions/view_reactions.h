@@ -2,7 +2,7 @@
 //! Edit and View menu reactions: Optimise geometry, the camera presets, View > Workspace, View > Units.
 
 #include "stewart/widgets/actions/reaction.h"
-#include "stewart/widgets/workspace_shape_controller.h"
+#include "stewart/widgets/workspace/shape_controller.h"
 
 #include "stewart/support/units.h"
 

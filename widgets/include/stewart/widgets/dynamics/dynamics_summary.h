@@ -4,7 +4,7 @@
 //! every number comes from the run.
 
 #include "stewart/support/units.h"
-#include "stewart/widgets/dynamics_controller.h"
+#include "stewart/widgets/dynamics/dynamics_controller.h"
 
 #include <QString>
 

@@ -10,7 +10,7 @@
 //! `Options::groups` picks the groups shown: the Design dock shows all but the dynamics groups, which the
 //! Dynamics dock shows (isDynamicsGroup).
 
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include "stewart/support/units.h"
 

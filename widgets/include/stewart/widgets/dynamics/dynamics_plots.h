@@ -5,8 +5,8 @@
 //! rescales the series without computing anything.
 
 #include "stewart/support/units.h"
-#include "stewart/widgets/dynamics_controller.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/dynamics/dynamics_controller.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QList>
 #include <QPointF>

@@ -6,8 +6,8 @@
 //! (Compute), coarse first (5 % relative error) and then to the chosen tolerance; Cancel keeps what was
 //! computed. A change of the design or the pose marks the figures as out of date.
 
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/jobs/job_runner.h"
 #include "stewart/workspace/dexterity.h"
 #include "stewart/workspace/reachable.h"
 

@@ -10,7 +10,7 @@
 //! platform follows the leg lengths through the forward kinematics, and every assembly mode is listed). The
 //! range control sets the leg sliders' span too.
 
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include <QWidget>
 

@@ -9,8 +9,8 @@
 //! unit table's in the system of the DisplayUnits the panel is given (it reformats when they change).
 
 #include "stewart/statics/sizing.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QWidget>
 

@@ -7,8 +7,8 @@
 //! It asks every question through its Prompter (tests install one that answers without a modal dialog) and
 //! says what happened through `statusMessage`, so it is tested without a MainWindow.
 
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/prompter.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/window/prompter.h"
 
 #include <QByteArray>
 #include <QObject>

@@ -12,8 +12,8 @@
 
 #include "stewart/catalogue/catalogue.h"
 #include "stewart/catalogue/verdicts.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/jobs/job_runner.h"
 
 #include <QWidget>
 

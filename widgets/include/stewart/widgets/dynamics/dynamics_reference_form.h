@@ -6,7 +6,7 @@
 #include "stewart/control/reference.h"
 #include "stewart/model/design.h"
 #include "stewart/support/units.h"
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QWidget>
 

@@ -16,8 +16,8 @@
 //! "Centre" moves them to the current lengths.
 
 #include "stewart/kinematics/assembly_modes.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/jobs/job_runner.h"
 
 #include <QWidget>
 

@@ -5,9 +5,9 @@
 //! one DisplayUnits every panel subscribes to. ViewSync keeps the 3D view in step with the document;
 //! the window keeps its layout in QSettings.
 
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/platform_view.h"
-#include "stewart/widgets/prompter.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/render/platform_view.h"
+#include "stewart/widgets/window/prompter.h"
 
 #include <QMainWindow>
 

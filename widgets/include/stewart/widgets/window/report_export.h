@@ -3,7 +3,7 @@
 //! HTML or PDF. The sections are computed off the GUI thread (a JobRunner); the PDF is drawn on the GUI
 //! thread (Qt's painter and fonts), and the file is written atomically.
 #include "stewart/report/sections.h"
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/jobs/job_runner.h"
 
 #include <QImage>
 #include <QObject>

@@ -4,7 +4,7 @@
 //! such), the singular values of J', reachability and every violated limit. A value that does not exist at a
 //! singular pose is said to be missing; nothing shows "nan" or "inf".
 
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include "stewart/support/units.h"
 

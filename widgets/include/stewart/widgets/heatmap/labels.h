@@ -8,7 +8,7 @@
 //! (workspace/cell.h), the units its unit table (support/units.h), in the `system` given (a DisplayUnits'
 //! system; the default, the transitional process-wide one, keeps old callers working).
 
-#include "stewart/widgets/format.h"
+#include "stewart/widgets/panels/format.h"
 #include "stewart/workspace/map.h"
 
 #include <QString>

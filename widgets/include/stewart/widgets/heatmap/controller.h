@@ -13,8 +13,8 @@
 //! A change the map does not depend on (moving the pose along a mapped pose axis, setting a mapped
 //! parameter) only moves the current-point marker (currentPointChanged), without recomputing.
 
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/jobs/job_runner.h"
 #include "stewart/workspace/map.h"
 
 #include <QObject>

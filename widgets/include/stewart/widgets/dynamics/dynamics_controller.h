@@ -9,8 +9,8 @@
 #include "stewart/control/closed_loop.h"
 #include "stewart/control/simulation.h"
 #include "stewart/control/tuning.h"
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/jobs/job_runner.h"
 
 #include <QObject>
 #include <QString>

@@ -16,9 +16,9 @@
 //!   step; the note says what the nonlinear simulation then achieves.
 //! This widget only assembles its parts; every number comes from the core.
 
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/dynamics_controller.h"
-#include "stewart/widgets/dynamics_replay.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/dynamics/dynamics_controller.h"
+#include "stewart/widgets/dynamics/dynamics_replay.h"
 
 #include <QSize>
 #include <QString>

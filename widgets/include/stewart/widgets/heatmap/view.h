@@ -9,8 +9,8 @@
 //! at the bottom (y increases upwards). While a map is being refined, cells not yet computed show the cell of
 //! the finished lattice that stands for them (MapResult::previewCell).
 
-#include "stewart/widgets/format.h"
-#include "stewart/widgets/heatmap_controller.h"
+#include "stewart/widgets/heatmap/controller.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QImage>
 #include <QStringList>

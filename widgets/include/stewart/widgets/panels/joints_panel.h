@@ -4,7 +4,7 @@
 //! follow from its parameters and the table is read-only; for a general design every cell is editable (one
 //! undo step per edit).
 
-#include "stewart/widgets/design_document.h"
+#include "stewart/widgets/document/design_document.h"
 
 #include <QAbstractTableModel>
 #include <QWidget>

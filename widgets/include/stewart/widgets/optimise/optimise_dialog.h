@@ -11,7 +11,7 @@
 //! - Apply replaces the document's design by the result as ONE undo step (DesignDocument::setDesign); the
 //!   table below shows the figures of merit before and after, and each constraint's margin.
 #include "stewart/optimisation/optimiser.h"
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/jobs/job_runner.h"
 
 #include <QDialog>
 

@@ -17,8 +17,8 @@
 //! - **Until**: the file is removed when the document is saved, discarded (replaced by New, Open, Revert)
 //!   or becomes unmodified (undo back to the saved state), and when the window closes normally.
 
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/job_runner.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/jobs/job_runner.h"
 
 #include <QDateTime>
 #include <QLockFile>

@@ -15,8 +15,8 @@
 //!     dock);
 //! A unit switch (DisplayUnits::changed) relabels the ranges and the map without computing it again.
 
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/heatmap_controller.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/heatmap/controller.h"
 
 #include <QSettings>
 #include <QWidget>

@@ -9,9 +9,9 @@
 //! newest request starts, so the surface follows a slider drag a computation behind and never freezes the
 //! interface. Nothing is computed while the display is Hidden.
 
-#include "stewart/widgets/design_document.h"
-#include "stewart/widgets/job_runner.h"
-#include "stewart/widgets/workspace_display.h"
+#include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/jobs/job_runner.h"
+#include "stewart/widgets/render/workspace_display.h"
 #include "stewart/workspace/boundary.h"
 
 #include <QObject>
