@@ -679,7 +679,6 @@ private slots:
         auto* units = window.findChild<DisplayUnits*>();
         QVERIFY(units != nullptr);
         for (const UnitSystem system : {UnitSystem::Engineering, UnitSystem::SI}) {
-            setUnitSystem(system); // the transitional global the design rows still read
             units->setSystem(system);
             QTRY_VERIFY(!seriesPoints(panel->chartView(0), QStringLiteral("pose")).isEmpty());
             QCoreApplication::processEvents();
@@ -692,7 +691,6 @@ private slots:
             QVERIFY(window.grab().save(path));
             qInfo("dock picture: %s", qPrintable(path));
         }
-        setUnitSystem(UnitSystem::Engineering);
     }
 
     // The dock's limits are the core's (control/request_limits.h).

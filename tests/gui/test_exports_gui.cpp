@@ -1,12 +1,12 @@
-//! File > Export (widgets/window/export_files.cpp): the menu's actions write through the prompter's path, the
-//! PDF sheet is one page of the SVG's size (1:1), an existing file is replaced only when asked, and a wrong
-//! suffix is a message, not a file.
+//! File > Export (widgets/actions/export_files.cpp): the menu's actions write through the prompter's path,
+//! the PDF sheet is one page of the SVG's size (1:1), an existing file is replaced only when asked, and a
+//! wrong suffix is a message, not a file.
 
 #include "stewart/io/design_file.h"
 #include "stewart/io/plate_sheet.h"
 #include "stewart/pdf/svg_pdf.h"
 #include "stewart/test/gui_support.h"
-#include "stewart/widgets/window/export_files.h"
+#include "stewart/widgets/actions/export_files.h"
 #include "stewart/widgets/window/main_window.h"
 
 #include <QAction>

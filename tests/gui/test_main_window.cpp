@@ -5,6 +5,7 @@
 #include "stewart/test/gui_support.h"
 
 #include "stewart/io/design_file.h"
+#include "stewart/widgets/actions/help.h"
 #include "stewart/widgets/document/document_file_controller.h"
 #include "stewart/widgets/heatmap/controller.h"
 #include "stewart/widgets/heatmap/panel.h"
@@ -16,7 +17,6 @@
 #include "stewart/widgets/panels/pose_panel.h"
 #include "stewart/widgets/panels/readouts_panel.h"
 #include "stewart/widgets/panels/sizing_panel.h"
-#include "stewart/widgets/window/help.h"
 #include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
@@ -60,7 +60,6 @@ private slots:
     }
 
     void cleanup() {
-        setUnitSystem(UnitSystem::Engineering); // global: back to the default for the next test
         m_prompter->save_choice = Prompter::SaveChoice::Discard;
         delete m_window;
         m_window = nullptr;
@@ -484,7 +483,6 @@ private slots:
                     .contains(QStringLiteral("[m]")));
         m_prompter->save_choice = Prompter::SaveChoice::Discard;
         QVERIFY(m_window->close());
-        setUnitSystem(UnitSystem::Engineering);
         MainWindow next; // reads the preference
         QCOMPARE(next.displayUnits()->system(), UnitSystem::SI);
         QVERIFY(next.findChild<QAction*>(QStringLiteral("actionUnits_si"))->isChecked());

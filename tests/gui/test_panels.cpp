@@ -499,7 +499,7 @@ private slots:
 
     // The Sizing panel is the study's Table 1, live, from the core's sizeActuators.
     void sizingPanelShowsTable1Live() {
-        SizingPanel sizing(m_doc);
+        SizingPanel sizing(m_doc, m_units);
         using F = SizingPanel::Figure;
         // The study's numbers (docs/design-study-notes.md): net force 100 π² N, torque 15 π² N m, ratio
         // 0.15 m, peak actuator force 0.88 kN (box model, force requirement).
@@ -514,7 +514,7 @@ private slots:
             const SizingReport expected = sizeActuators(m_doc->design(), m_doc->pose());
             for (int f = 0; f <= static_cast<int>(F::LegSpeedPeak); ++f) {
                 QCOMPARE(sizing.figureText(static_cast<F>(f)),
-                         SizingPanel::format(static_cast<F>(f), expected));
+                         SizingPanel::format(static_cast<F>(f), expected, UnitSystem::Engineering));
                 QVERIFY(!sizing.figureText(static_cast<F>(f)).contains(QStringLiteral("nan")));
             }
         };
@@ -538,7 +538,7 @@ private slots:
 
     // The requirements summary, pass/fail with the margin, against the core's leg stroke.
     void requirementsSummary() {
-        SizingPanel sizing(m_doc);
+        SizingPanel sizing(m_doc, m_units);
         const Design& d = m_doc->design();
         const Vector6 home = legLengths(d, d.homePose());
         const double homeMargin =
@@ -600,7 +600,7 @@ private slots:
 
     // A singular pose: the actuator forces do not exist, and the panel says so instead of showing a number.
     void sizingPanelAtASingularPose() {
-        SizingPanel sizing(m_doc);
+        SizingPanel sizing(m_doc, m_units);
         // Base and platform joints on one plane: z = 0 puts every leg in the base plane (singular).
         m_doc->setPoseCoordinate(2, -m_doc->design().home_height);
         QVERIFY(!sizing.report().actuator_force_peak.has_value());

@@ -1,4 +1,4 @@
-// File > Export report (widgets/window/report_export.cpp): the window's design written as HTML and as PDF
+// File > Export report (widgets/actions/report_export.cpp): the window's design written as HTML and as PDF
 // off the GUI thread, with the design file's SHA-256 (against Qt's) and, the 3D view being unavailable here
 // (STEWART_RENDER_MODE=unavailable), the sentence saying why there is no 3D image (under Xvfb without it,
 // the image); a cancelled dialog writes nothing.

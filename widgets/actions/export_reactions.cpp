@@ -1,8 +1,8 @@
 #include "stewart/widgets/actions/export_reactions.h"
 
+#include "stewart/widgets/actions/report_export.h"
 #include "stewart/widgets/document/document_file_controller.h"
 #include "stewart/widgets/render/platform_view.h"
-#include "stewart/widgets/window/report_export.h"
 
 #include <QDir>
 #include <QFileInfo>

@@ -1,6 +1,6 @@
 #include "stewart/widgets/actions/help_reactions.h"
 
-#include "stewart/widgets/window/help.h"
+#include "stewart/widgets/actions/help.h"
 
 #include <QApplication>
 #include <QMessageBox>

@@ -28,11 +28,13 @@ namespace stewart::widgets {
 
 namespace {
 
-DesignPanel* makeParameters(DesignDocument* document, QWidget* parent) {
+DesignPanel* makeParameters(DesignDocument* document, const DisplayUnits& units, QWidget* parent) {
     // The strut, sensor, controller and environment rows of the parameter table (undoable, saved in the
-    // design file), like every other value.
+    // design file), like every other value; they relabel themselves when the units change.
     auto* panel = new DesignPanel(
-        document, DesignPanel::Options{.groups = &DesignPanel::isDynamicsGroup, .show_name = false}, parent);
+        document,
+        DesignPanel::Options{.groups = &DesignPanel::isDynamicsGroup, .show_name = false, .units = &units},
+        parent);
     panel->setObjectName(QStringLiteral("dynamicsParameters"));
     return panel;
 }
@@ -43,7 +45,7 @@ DynamicsPanel::DynamicsPanel(DesignDocument* document, const DisplayUnits& units
     : QWidget(parent), m_document(document), m_units(&units),
       m_controller(new DynamicsController(document, this)) {
     auto* layout = new QVBoxLayout(this);
-    m_parameters = makeParameters(document, this);
+    m_parameters = makeParameters(document, units, this);
     layout->addWidget(m_parameters);
     m_form = new DynamicsReferenceForm(document->design(), units.system(), this);
     layout->addWidget(m_form);
@@ -251,11 +253,7 @@ void DynamicsPanel::showResults() {
 }
 
 void DynamicsPanel::unitsChanged() {
-    // The parameter rows carry their units in their controls: built again (the document is untouched).
-    DesignPanel* fresh = makeParameters(m_document, this);
-    delete layout()->replaceWidget(m_parameters, fresh);
-    delete m_parameters;
-    m_parameters = fresh;
+    // The parameter rows follow the DisplayUnits themselves (the document is untouched).
     m_form->setUnitSystem(m_units->system());
     showResults(); // the same run, relabelled: not re-run, not stale
 }

@@ -333,7 +333,7 @@ Problems HeatmapController::moveToCell(int column, int row) {
     Pose pose;
     if (!workspace::cellDesignAndPose(spec, column, row, design, pose))
         return {problem(tr("the design at this cell is not valid (%1)")
-                            .arg(reasonDescription(workspace::kInvalidDesign)))};
+                            .arg(reasonDescription(workspace::kInvalidDesign, nullptr, m_system)))};
 
     struct ParameterEdit {
         const ParameterSpec* spec;
@@ -359,7 +359,7 @@ Problems HeatmapController::moveToCell(int column, int row) {
     for (const MapAxis* axis : {&spec.x, &spec.y}) {
         const double value = axis == &spec.x ? spec.x.value(column) : spec.y.value(row);
         where += (where.isEmpty() ? QString() : QStringLiteral(", ")) + heatmapAxisLabel(*axis) +
-                 QStringLiteral(" = ") + formatQuantity(value, heatmapAxisUnit(*axis));
+                 QStringLiteral(" = ") + formatQuantity(value, heatmapAxisUnit(*axis, m_system));
     }
     const QString text = tr("Move to map cell %1").arg(where);
     QUndoStack* undo = m_document->undoStack();

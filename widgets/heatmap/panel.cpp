@@ -72,6 +72,7 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, const DisplayUnits& units, 
     layout->addLayout(layoutControls());
     m_view = new HeatmapView(m_controller, this);
     m_view->setUnitSystem(units.system());
+    m_controller->setUnitSystem(units.system());
     layout->addWidget(m_view, 1);
     layout->addLayout(buildStatusRow());
     m_progressTimer = new QTimer(this);
@@ -89,6 +90,7 @@ HeatmapPanel::HeatmapPanel(DesignDocument* document, const DisplayUnits& units, 
     connect(m_units, &DisplayUnits::changed, this, [this](UnitSystem system) {
         syncControls();
         m_view->setUnitSystem(system);
+        m_controller->setUnitSystem(system);
         updateMessage();
     });
     updateProgress();
@@ -349,7 +351,7 @@ void HeatmapPanel::syncControls() {
         const QSignalBlocker blockMin(row->minimum);
         const QSignalBlocker blockMax(row->maximum);
         row->box->setCurrentIndex(row->box->findData(axisName(*axis)));
-        const DisplayUnit unit = heatmapAxisUnit(*axis);
+        const DisplayUnit unit = heatmapAxisUnit(*axis, m_units->system());
         double lo = 0;
         double hi = 0;
         if (axis->kind == MapAxis::Kind::DesignParameter && axis->parameter != nullptr) {
@@ -400,7 +402,7 @@ void HeatmapPanel::rangeEdited(Qt::Orientation which) {
     AxisRow& row = which == Qt::Horizontal ? m_x : m_y;
     HeatmapSettings next = m_controller->settings();
     MapAxis& axis = which == Qt::Horizontal ? next.x : next.y;
-    const DisplayUnit unit = heatmapAxisUnit(axis);
+    const DisplayUnit unit = heatmapAxisUnit(axis, m_units->system());
     axis.minimum = row.minimum->value() / unit.scale;
     axis.maximum = row.maximum->value() / unit.scale;
     m_controller->setSettings(next);

@@ -217,7 +217,7 @@ std::optional<QPointF> HeatmapView::currentPointPosition(const QRectF& plot) con
 // --- ticks and labels -----------------------------------------------------------------------------------
 
 std::vector<HeatmapView::Tick> HeatmapView::axisTicks(const MapAxis& axis, double pixels) const {
-    const DisplayUnit unit = heatmapAxisUnit(axis);
+    const DisplayUnit unit = heatmapAxisUnit(axis, m_system);
     const auto [lo, hi] = axisEdges(axis);
     double step = 1;
     const int wanted = std::clamp(static_cast<int>(pixels / 70.0), 2, 10);
@@ -231,7 +231,7 @@ DisplayUnit HeatmapView::shownMetricUnit() const {
     const MapMetric metric = m_result ? m_result->spec().metric : m_controller->settings().metric;
     const double largest =
         m_range ? std::max(std::abs(m_range->first), std::abs(m_range->second)) : std::nan("");
-    return metricDisplayUnit(metric, largest);
+    return metricDisplayUnit(metric, largest, m_system);
 }
 
 std::vector<HeatmapView::Tick> HeatmapView::colourTicks(double pixels) const {
@@ -338,9 +338,9 @@ QString HeatmapView::cellText(int column, int row, bool multiline) const {
     const QString coordinates =
         QStringLiteral("%1 = %2,  %3 = %4")
             .arg(heatmapAxisLabel(spec.x),
-                 minusSign(formatQuantity(spec.x.value(column), heatmapAxisUnit(spec.x))),
+                 minusSign(formatQuantity(spec.x.value(column), heatmapAxisUnit(spec.x, m_system))),
                  heatmapAxisLabel(spec.y),
-                 minusSign(formatQuantity(spec.y.value(row), heatmapAxisUnit(spec.y))));
+                 minusSign(formatQuantity(spec.y.value(row), heatmapAxisUnit(spec.y, m_system))));
     const QString symbol = metricSymbol(spec.metric);
     const QString shown = formatMetricValue(value, shownMetricUnit(), QString());
     const QString metric = shown.isEmpty() ? tr("%1 does not exist here").arg(symbol)
@@ -349,13 +349,13 @@ QString HeatmapView::cellText(int column, int row, bool multiline) const {
     if (mask == workspace::kReachable) {
         state = tr("reachable");
     } else if (mask == workspace::kSingular) {
-        state = tr("singular: %1").arg(reasonDescription(workspace::kSingular, &cellDesign));
+        state = tr("singular: %1").arg(reasonDescription(workspace::kSingular, &cellDesign, m_system));
     } else {
         QStringList reasons;
         for (Reason r : workspace::kReasons)
             if ((mask & r) != 0)
-                reasons << (multiline ? QStringLiteral("%1 (%2)").arg(reasonLabel(r),
-                                                                      reasonDescription(r, &cellDesign))
+                reasons << (multiline ? QStringLiteral("%1 (%2)").arg(
+                                            reasonLabel(r), reasonDescription(r, &cellDesign, m_system))
                                       : reasonLabel(r));
         state = tr("not reachable: %1")
                     .arg(reasons.join(multiline ? QStringLiteral(";\n    ") : QStringLiteral(", ")));

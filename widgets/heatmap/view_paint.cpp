@@ -92,7 +92,7 @@ void HeatmapView::drawAxes(QPainter& painter, const Layout& layout) const {
     const MapAxis& ax = m_result->spec().x;
     const MapAxis& ay = m_result->spec().y;
     {
-        const DisplayUnit unit = heatmapAxisUnit(ax);
+        const DisplayUnit unit = heatmapAxisUnit(ax, m_system);
         const auto [lo, hi] = axisEdges(ax);
         for (const Tick& t : axisTicks(ax, plot.width())) {
             const double f = (t.value / unit.scale - lo) / (hi - lo);
@@ -101,13 +101,13 @@ void HeatmapView::drawAxes(QPainter& painter, const Layout& layout) const {
             const double w = fm.horizontalAdvance(t.label);
             painter.drawText(QPointF(x - w / 2, plot.bottom() + kTickLength + 2 + fm.ascent()), t.label);
         }
-        const QString title = heatmapAxisTitle(ax);
+        const QString title = heatmapAxisTitle(ax, m_system);
         painter.drawText(QPointF(plot.center().x() - fm.horizontalAdvance(title) / 2,
                                  plot.bottom() + kTickLength + 2 + fm.height() + 4 + fm.ascent()),
                          title);
     }
     {
-        const DisplayUnit unit = heatmapAxisUnit(ay);
+        const DisplayUnit unit = heatmapAxisUnit(ay, m_system);
         const auto [lo, hi] = axisEdges(ay);
         for (const Tick& t : axisTicks(ay, plot.height())) {
             const double f = (t.value / unit.scale - lo) / (hi - lo);
@@ -116,7 +116,7 @@ void HeatmapView::drawAxes(QPainter& painter, const Layout& layout) const {
             const double w = fm.horizontalAdvance(t.label);
             painter.drawText(QPointF(plot.left() - kTickLength - 3 - w, y + fm.ascent() / 2 - 1), t.label);
         }
-        const QString title = heatmapAxisTitle(ay);
+        const QString title = heatmapAxisTitle(ay, m_system);
         painter.save();
         painter.translate(layout.figureLeft + fm.ascent(),
                           plot.center().y() + fm.horizontalAdvance(title) / 2);

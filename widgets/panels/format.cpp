@@ -11,8 +11,6 @@ namespace stewart::widgets {
 
 namespace {
 
-UnitSystem g_unit_system = UnitSystem::Engineering;
-
 //! `dimension`'s unit from the core's unit table under `system`, with the decimals that keep the resolution
 //! of `decimals` in its engineering unit (mm with 3 → m with 6).
 DisplayUnit fromTable(Dimension dimension, UnitSystem system, int decimals) {
@@ -21,14 +19,6 @@ DisplayUnit fromTable(Dimension dimension, UnitSystem system, int decimals) {
 }
 
 } // namespace
-
-void setUnitSystem(UnitSystem system) {
-    g_unit_system = system;
-}
-
-UnitSystem unitSystem() {
-    return g_unit_system;
-}
 
 DisplayUnit millimetres(UnitSystem system, int decimals) {
     return fromTable(Dimension::Length, system, decimals);
@@ -56,22 +46,6 @@ DisplayUnit displayUnit(const ParameterSpec& spec, UnitSystem system) {
     const int extra =
         spec.display_scale > 1.0 ? static_cast<int>(std::ceil(std::log10(spec.display_scale) - 1e-9)) : 0;
     return {toQString(spec.si_unit), 1.0, spec.display_decimals + extra};
-}
-
-DisplayUnit millimetres(int decimals) {
-    return millimetres(g_unit_system, decimals);
-}
-DisplayUnit micrometres(int decimals) {
-    return micrometres(g_unit_system, decimals);
-}
-DisplayUnit degrees(int decimals) {
-    return degrees(g_unit_system, decimals);
-}
-DisplayUnit milliradians(int decimals) {
-    return milliradians(g_unit_system, decimals);
-}
-DisplayUnit displayUnit(const ParameterSpec& spec) {
-    return displayUnit(spec, g_unit_system);
 }
 
 QString toQString(std::string_view text) {
@@ -105,10 +79,6 @@ QString formatOptional(const std::optional<double>& value, const QString& missin
     if (!value || !std::isfinite(*value))
         return missing;
     return formatNumber(*value, significant);
-}
-
-QString describeViolation(const Violation& violation) {
-    return describeViolation(violation, g_unit_system);
 }
 
 QString describeViolation(const Violation& violation, UnitSystem system) {

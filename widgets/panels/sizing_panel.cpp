@@ -46,10 +46,6 @@ QString SizingPanel::format(Figure figure, const SizingReport& report, UnitSyste
     return value ? QStringLiteral("%1 %2").arg(number, unit.symbol) : number;
 }
 
-QString SizingPanel::format(Figure figure, const SizingReport& report) {
-    return format(figure, report, unitSystem());
-}
-
 std::vector<SizingPanel::Check> SizingPanel::requirementChecks(const Design& design, const Pose& pose,
                                                                const SizingReport& report,
                                                                UnitSystem system) {
@@ -107,12 +103,8 @@ SizingPanel::SizingPanel(DesignDocument* document, const DisplayUnits& units, QW
     connect(m_units, &DisplayUnits::changed, this, &SizingPanel::refresh);
 }
 
-SizingPanel::SizingPanel(DesignDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
-    build();
-}
-
 UnitSystem SizingPanel::system() const {
-    return m_units != nullptr ? m_units->system() : unitSystem();
+    return m_units->system();
 }
 
 void SizingPanel::build() {

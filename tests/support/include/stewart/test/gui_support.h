@@ -3,7 +3,7 @@
 //! from a script (no modal dialog ever blocks), settings kept in a temporary folder, showing a widget and
 //! waiting until it is exposed, and the one named idle period for tests that prove nothing happens.
 
-#include "stewart/widgets/window/prompter.h"
+#include "stewart/widgets/document/prompter.h"
 
 #include <QCoreApplication>
 #include <QFile>

@@ -1,8 +1,8 @@
 #pragma once
 //! File > Export (the platform's mesh, the plates' sheets) and File > Export report.
 
+#include "stewart/widgets/actions/export_files.h"
 #include "stewart/widgets/actions/reaction.h"
-#include "stewart/widgets/window/export_files.h"
 
 #include "stewart/model/validation.h"
 

@@ -8,7 +8,7 @@
 //! says what happened through `statusMessage`, so it is tested without a MainWindow.
 
 #include "stewart/widgets/document/design_document.h"
-#include "stewart/widgets/window/prompter.h"
+#include "stewart/widgets/document/prompter.h"
 
 #include <QByteArray>
 #include <QObject>

@@ -13,6 +13,7 @@
 //! A change the map does not depend on (moving the pose along a mapped pose axis, setting a mapped
 //! parameter) only moves the current-point marker (currentPointChanged), without recomputing.
 
+#include "stewart/support/units.h"
 #include "stewart/widgets/document/design_document.h"
 #include "stewart/widgets/jobs/job_runner.h"
 #include "stewart/workspace/map.h"
@@ -59,6 +60,10 @@ public:
     //! Stops the running computation and waits for it (the runner's destructor).
     ~HeatmapController() override;
     HeatmapController(const HeatmapController&) = delete;
+
+    //! The unit system of the texts the controller writes (the undo step of a move to a cell); the panel
+    //! keeps it in step with its DisplayUnits.
+    void setUnitSystem(UnitSystem system) { m_system = system; }
     HeatmapController& operator=(const HeatmapController&) = delete;
 
     [[nodiscard]] DesignDocument* document() const { return m_document; }
@@ -132,6 +137,7 @@ signals:
 
 private:
     using Clock = std::chrono::steady_clock;
+    UnitSystem m_system = UnitSystem::Engineering;
     struct Pass;
     struct Computed;
 

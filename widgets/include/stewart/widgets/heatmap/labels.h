@@ -36,11 +36,11 @@ double currentAxisValue(const workspace::MapAxis& axis, const DesignDocument& do
 
 //! Unit of an axis under `system`: mm (m) for x y z, deg (rad) for rx ry rz, the parameter table's display
 //! unit.
-DisplayUnit heatmapAxisUnit(const workspace::MapAxis& axis, UnitSystem system = unitSystem());
+DisplayUnit heatmapAxisUnit(const workspace::MapAxis& axis, UnitSystem system);
 //! "x", "rz", "Base radius r_b".
 QString heatmapAxisLabel(const workspace::MapAxis& axis);
 //! "x [mm]", "Base radius r_b [mm]".
-QString heatmapAxisTitle(const workspace::MapAxis& axis, UnitSystem system = unitSystem());
+QString heatmapAxisTitle(const workspace::MapAxis& axis, UnitSystem system);
 
 //! Short symbol of a metric: "1/κ₂", "1/κ_F", "|det J′|", "F_max (box)", "stroke used", "clearance".
 QString metricSymbol(workspace::MapMetric metric);
@@ -51,7 +51,7 @@ QString metricDescription(workspace::MapMetric metric);
 //! Unit of a metric for values up to `largest` in magnitude [SI], by its spec's dimension: no symbol for
 //! unitless ratios, % for fractions (stroke_used), the length unit of `system` (mm or m) for leg_clearance,
 //! N below 1 kN else kN for actuator forces (a force's size, not a unit system's choice).
-DisplayUnit metricDisplayUnit(workspace::MapMetric metric, double largest, UnitSystem system = unitSystem());
+DisplayUnit metricDisplayUnit(workspace::MapMetric metric, double largest, UnitSystem system);
 //! `value` [SI] in `unit` with 4 significant digits and the unit ("0.4321", "0.880 kN"), or `missing`
 //! when it does not exist.
 QString formatMetricValue(double value, const DisplayUnit& unit,
@@ -61,7 +61,6 @@ QString formatMetricValue(double value, const DisplayUnit& unit,
 QString reasonLabel(workspace::Reason reason);
 //! What the reason means, naming the limit (workspace::reasonLimit) from the parameter table, with its value
 //! in `design` when given ("a leg is longer than leg_length_max = 400.0 mm").
-QString reasonDescription(workspace::Reason reason, const Design* design = nullptr,
-                          UnitSystem system = unitSystem());
+QString reasonDescription(workspace::Reason reason, const Design* design, UnitSystem system);
 
 } // namespace stewart::widgets

@@ -31,16 +31,6 @@ DisplayUnit milliradians(UnitSystem system, int decimals = 3);
 //! The display unit of a parameter-table row.
 DisplayUnit displayUnit(const ParameterSpec& spec, UnitSystem system);
 
-//! TRANSITIONAL (removed when every caller passes its DisplayUnits' system): the process-wide unit system
-//! and the overloads that read it.
-void setUnitSystem(UnitSystem system);
-[[nodiscard]] UnitSystem unitSystem();
-DisplayUnit millimetres(int decimals = 3);
-DisplayUnit micrometres(int decimals = 2);
-DisplayUnit degrees(int decimals = 3);
-DisplayUnit milliradians(int decimals = 3);
-DisplayUnit displayUnit(const ParameterSpec& spec);
-
 //! UTF-8 string_view to QString.
 QString toQString(std::string_view text);
 
@@ -55,7 +45,5 @@ QString formatOptional(const std::optional<double>& value, const QString& missin
 //! "Leg 3: ℓ 362.161 mm > leg_length_max 355.0 mm by 7.161 mm": the leg, the limit (its design-file
 //! key) and by how much, in the parameter table's display units of `system`.
 QString describeViolation(const Violation& violation, UnitSystem system);
-//! TRANSITIONAL: the same in the process-wide unit system.
-QString describeViolation(const Violation& violation);
 
 } // namespace stewart::widgets

@@ -41,14 +41,11 @@ public:
     //! ±Δφ_pp/2 about the pose) within the leg-length limits, within the joint-angle limit, clear of leg
     //! interference (when legs have a diameter), and finite actuator forces (not singular).
     [[nodiscard]] static std::vector<Check> requirementChecks(const Design& design, const Pose& pose,
-                                                              const SizingReport& report,
-                                                              UnitSystem system = unitSystem());
+                                                              const SizingReport& report, UnitSystem system);
     [[nodiscard]] const std::vector<Check>& checks() const { return m_checks; }
 
     //! Figures in the system of `units`, reformatted when it changes (`units` must outlive the panel).
     SizingPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
-    //! TRANSITIONAL: figures in the process-wide unit system (format.h), read at each refresh.
-    explicit SizingPanel(DesignDocument* document, QWidget* parent = nullptr);
 
     //! The text shown for `figure` ("880.3 N", "—" when it does not exist).
     [[nodiscard]] QString figureText(Figure figure) const;
@@ -56,8 +53,6 @@ public:
     [[nodiscard]] const SizingReport& report() const { return m_report; }
     //! `figure` of `report` formatted as the panel shows it (tests compare against the core through it).
     [[nodiscard]] static QString format(Figure figure, const SizingReport& report, UnitSystem system);
-    //! TRANSITIONAL: the same in the process-wide unit system.
-    [[nodiscard]] static QString format(Figure figure, const SizingReport& report);
 
 private:
     void build();
@@ -65,7 +60,7 @@ private:
     [[nodiscard]] UnitSystem system() const;
 
     DesignDocument* m_document;
-    const DisplayUnits* m_units = nullptr; //!< nullptr: the process-wide unit system
+    const DisplayUnits* m_units;
     SizingReport m_report;
     std::vector<QLabel*> m_values; //!< one per Figure
     std::vector<Check> m_checks;

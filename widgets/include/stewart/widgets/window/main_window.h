@@ -6,8 +6,8 @@
 //! the window keeps its layout in QSettings.
 
 #include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/document/prompter.h"
 #include "stewart/widgets/render/platform_view.h"
-#include "stewart/widgets/window/prompter.h"
 
 #include <QMainWindow>
 

@@ -1,4 +1,4 @@
-#include "stewart/widgets/window/export_files.h"
+#include "stewart/widgets/actions/export_files.h"
 
 #include "stewart/io/design_file.h"
 #include "stewart/io/plate_sheet.h"

@@ -1,4 +1,4 @@
-#include "stewart/widgets/window/prompter.h"
+#include "stewart/widgets/document/prompter.h"
 
 #include <QFileDialog>
 #include <QLocale>

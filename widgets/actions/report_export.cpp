@@ -1,4 +1,4 @@
-#include "stewart/widgets/window/report_export.h"
+#include "stewart/widgets/actions/report_export.h"
 
 #include "stewart/io/design_file.h"
 #include "stewart/pdf/report_pdf.h"

@@ -1,4 +1,4 @@
-#include "stewart/widgets/window/help.h"
+#include "stewart/widgets/actions/help.h"
 
 #include <QAction>
 #include <QDialog>
