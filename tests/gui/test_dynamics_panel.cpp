@@ -212,10 +212,7 @@ private slots:
     }
 
     void replayShowsTheMagnifiedRun() {
-        m_panel->durationBox()->setValue(5.0);
-        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
-        m_panel->run();
-        QVERIFY(finished.wait(300000));
+        QVERIFY(runFor(5.0));
         const auto& samples = m_panel->lastRun()->simulation->samples;
         const Pose start = m_panel->lastRun()->reference.start;
         QCOMPARE(m_panel->replaySlider()->maximum(), static_cast<int>(samples.size()) - 1);
@@ -308,10 +305,7 @@ private slots:
     }
 
     void everyPlotExports() {
-        m_panel->durationBox()->setValue(3.0);
-        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
-        m_panel->run();
-        QVERIFY(finished.wait(300000));
+        QVERIFY(runFor(3.0));
         QTemporaryDir dir;
         const auto& samples = m_panel->lastRun()->simulation->samples;
         for (int index = 0; index < 4; ++index) {
@@ -394,10 +388,7 @@ private slots:
     }
 
     void aLongRunIsDrawnDecimatedAndExportsEverySample() {
-        m_panel->durationBox()->setValue(300.0); // ms: 3001 samples at 10 kHz
-        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
-        m_panel->run();
-        QVERIFY(finished.wait(300000));
+        QVERIFY(runFor(300.0)); // ms: 3001 samples at 10 kHz
         const auto& samples = m_panel->lastRun()->simulation->samples;
         QVERIFY(static_cast<qsizetype>(samples.size()) > kMaxPlotPoints);
         for (int leg = 0; leg < 6; ++leg) {
@@ -458,10 +449,7 @@ private slots:
     void refusedRunSaysWhy() {
         // A reference far outside the workspace is refused up front, naming the limit.
         m_panel->amplitudeBox()->setValue(1e5); // 100 mm up: the legs would need ~450 mm, beyond 400 mm
-        m_panel->durationBox()->setValue(2.0);
-        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
-        m_panel->run();
-        QVERIFY(finished.wait(300000));
+        QVERIFY(runFor(2.0));
         const DynamicsRun* run = m_panel->lastRun();
         QVERIFY(run != nullptr);
         QVERIFY(!run->simulation.has_value());
@@ -481,10 +469,7 @@ private slots:
         box.setScale(3.0);
         QCOMPARE(box.scale(), 3.0);
 
-        m_panel->durationBox()->setValue(3.0);
-        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
-        m_panel->run();
-        QVERIFY(finished.wait(300000));
+        QVERIFY(runFor(3.0));
         QTemporaryDir dir;
         QRect drawnAtOne;
         for (const double scale : {1.0, 2.0, 3.0}) {
@@ -543,10 +528,7 @@ private slots:
         QVERIFY(!m_panel->exportTrajectory(dir.filePath(QStringLiteral("none.csv"))).isEmpty()); // no run yet
         m_panel->kindBox()->setCurrentIndex(0);                                                  // step
         m_panel->axisBox()->setCurrentIndex(2);                                                  // z
-        m_panel->durationBox()->setValue(8.0);                                                   // ms
-        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
-        m_panel->run();
-        QVERIFY(finished.wait(300000));
+        QVERIFY(runFor(8.0));                                                   // ms
         QVERIFY(m_panel->lastRun() && m_panel->lastRun()->simulation);
         const QString gui = dir.filePath(QStringLiteral("gui.csv"));
         QCOMPARE(m_panel->exportTrajectory(gui), QString());
@@ -641,10 +623,7 @@ private slots:
         const ParameterSpec* ki = findParameter("control.ki");
         QVERIFY(ki != nullptr);
         QVERIFY(!m_doc->setParameter(*ki, 1e12).has_value());
-        m_panel->durationBox()->setValue(2.0);
-        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
-        m_panel->run();
-        QVERIFY(finished.wait(300000));
+        QVERIFY(runFor(2.0));
         const DynamicsRun* run = m_panel->lastRun();
         QVERIFY(run != nullptr);
         QVERIFY(!run->response.has_value());
@@ -751,6 +730,14 @@ private slots:
     }
 
 private:
+    //! Runs the dock for `milliseconds` of simulated time and waits until the run is shown.
+    [[nodiscard]] bool runFor(double milliseconds) {
+        m_panel->durationBox()->setValue(milliseconds);
+        QSignalSpy finished(m_panel, &DynamicsPanel::runFinished);
+        m_panel->run();
+        return finished.wait(300000) && m_panel->lastRun() != nullptr;
+    }
+
     DesignDocument* m_doc = nullptr;
     DisplayUnits* m_units = nullptr;
     DynamicsPanel* m_panel = nullptr;

@@ -5,6 +5,7 @@ target_sources(stewart_widgets PRIVATE
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/render/platform_view.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/render/workspace_display.h
   platform_scene.h
+  scene_style.cpp
   platform_scene.cpp
   workspace_actors.h
   workspace_actors.cpp

@@ -101,6 +101,8 @@ void InteractorAdapter::onDestroyTimer(vtkObject*, unsigned long, void*) {
     }
 }
 
+// One switch that maps each Qt input event onto VTK's interactor, a few lines per event type; longer than 80
+// lines on purpose: the whole translation table (positions in device pixels, y flipped) reads in one place.
 bool InteractorAdapter::eventFilter(QObject* watched, QEvent* event) {
     if (watched != widget_ || !interactor_->GetEnabled()) {
         return QObject::eventFilter(watched, event);
