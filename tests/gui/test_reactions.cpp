@@ -4,6 +4,7 @@
 #include "stewart/test/gui_support.h"
 
 #include "stewart/io/design_file.h"
+#include "stewart/model/parameters.h"
 #include "stewart/widgets/actions/export_reactions.h"
 #include "stewart/widgets/actions/file_reactions.h"
 #include "stewart/widgets/actions/view_reactions.h"
@@ -132,6 +133,22 @@ private slots:
         QVERIFY(!m_document->isModified());
         QVERIFY(!reactions->revertAction->isEnabled());
         QCOMPARE(reactions->templateActions.size(), std::size_t(3));
+    }
+
+    // Redo answers Ctrl+Y as well as the platform's key; both actions act on the document's stack.
+    void undoRedoReactionsActOnTheStack() {
+        auto* reaction = new UndoRedoReactions(m_document, m_window);
+        QVERIFY(reaction->redo()->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_Y)));
+        QVERIFY(reaction->redo()->shortcuts().contains(QKeySequence(QKeySequence::Redo)));
+        QCOMPARE(reaction->undo()->shortcut(), QKeySequence(QKeySequence::Undo));
+        const double radius = m_document->design().symmetric.base_radius;
+        QVERIFY(!m_document->setParameter(*findParameter("base_radius"), radius + 0.01).has_value());
+        QVERIFY(reaction->undo()->isEnabled());
+        reaction->undo()->trigger();
+        QCOMPARE(m_document->design().symmetric.base_radius, radius);
+        QVERIFY(reaction->redo()->isEnabled());
+        reaction->redo()->trigger();
+        QCOMPARE(m_document->design().symmetric.base_radius, radius + 0.01);
     }
 
     void optimiseReactionShowsOneDialog() {

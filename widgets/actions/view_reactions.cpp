@@ -1,5 +1,6 @@
 #include "stewart/widgets/actions/view_reactions.h"
 
+#include "stewart/widgets/document/design_document.h"
 #include "stewart/widgets/optimise/optimise_dialog.h"
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/format.h"
@@ -8,11 +9,29 @@
 #include <QActionGroup>
 #include <QMenu>
 #include <QSettings>
+#include <QStyle>
+#include <QUndoStack>
 #include <QWidget>
 
 #include <algorithm>
 
 namespace stewart::widgets {
+
+UndoRedoReactions::UndoRedoReactions(DesignDocument* document, QWidget* window)
+    : QObject(window), m_undo(document->undoStack()->createUndoAction(this, tr("&Undo"))),
+      m_redo(document->undoStack()->createRedoAction(this, tr("&Redo"))) {
+    m_undo->setObjectName(QStringLiteral("actionUndo"));
+    m_undo->setShortcut(QKeySequence::Undo);
+    m_undo->setIcon(
+        QIcon::fromTheme(QStringLiteral("edit-undo"), window->style()->standardIcon(QStyle::SP_ArrowBack)));
+    m_redo->setObjectName(QStringLiteral("actionRedo"));
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y)))
+        redoKeys.append(QKeySequence(Qt::CTRL | Qt::Key_Y));
+    m_redo->setShortcuts(redoKeys);
+    m_redo->setIcon(QIcon::fromTheme(QStringLiteral("edit-redo"),
+                                     window->style()->standardIcon(QStyle::SP_ArrowForward)));
+}
 
 OptimiseReaction::OptimiseReaction(DesignDocument* document, QWidget* window)
     : QObject(window), m_document(document), m_window(window),

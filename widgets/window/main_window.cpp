@@ -181,16 +181,8 @@ void MainWindow::createFileMenu() {
     file->addAction(fileActions->quitAction);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
-    undo->setObjectName(QStringLiteral("actionUndo"));
-    undo->setShortcut(QKeySequence::Undo);
-    undo->setIcon(QIcon::fromTheme(QStringLiteral("edit-undo"), style()->standardIcon(QStyle::SP_ArrowBack)));
-    QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setObjectName(QStringLiteral("actionRedo"));
-    redo->setShortcut(QKeySequence::Redo);
-    redo->setIcon(
-        QIcon::fromTheme(QStringLiteral("edit-redo"), style()->standardIcon(QStyle::SP_ArrowForward)));
-    edit->addActions({undo, redo});
+    auto* undoRedo = new UndoRedoReactions(m_document, this);
+    edit->addActions({undoRedo->undo(), undoRedo->redo()});
     edit->addSeparator();
     QAction* home = makeAction(this, tr("&Home pose"), QStringLiteral("actionHome"),
                                QKeySequence(tr("Ctrl+H")), tr("Return the platform to its home pose"));
@@ -202,7 +194,7 @@ void MainWindow::createFileMenu() {
     fileBar->setObjectName(QStringLiteral("fileToolBar"));
     fileBar->addActions({fileActions->newAction, fileActions->openAction, fileActions->saveAction});
     fileBar->addSeparator();
-    fileBar->addActions({undo, redo});
+    fileBar->addActions({undoRedo->undo(), undoRedo->redo()});
 }
 
 void MainWindow::createViewMenu() {

@@ -1,5 +1,6 @@
 #pragma once
-//! Edit and View menu reactions: Optimise geometry, the camera presets, View > Workspace, View > Units.
+//! Edit and View menu reactions: Undo and Redo, Optimise geometry, the camera presets, View > Workspace,
+//! View > Units.
 
 #include "stewart/widgets/actions/reaction.h"
 #include "stewart/widgets/workspace/shape_controller.h"
@@ -20,6 +21,20 @@ namespace stewart::widgets {
 class DesignDocument;
 class DisplayUnits;
 class PlatformView;
+
+//! Edit > Undo and Redo on the document's undo stack (their texts name the step). Redo answers both the
+//! platform's key (Ctrl+Shift+Z here) and Ctrl+Y, which users of other desktops type.
+class UndoRedoReactions : public QObject {
+    Q_OBJECT
+public:
+    UndoRedoReactions(DesignDocument* document, QWidget* window);
+    [[nodiscard]] QAction* undo() const { return m_undo; }
+    [[nodiscard]] QAction* redo() const { return m_redo; }
+
+private:
+    QAction* m_undo;
+    QAction* m_redo;
+};
 
 //! Edit > Optimise geometry: shows the one Optimise dialog of `window` (made at the first use).
 class OptimiseReaction : public QObject {
