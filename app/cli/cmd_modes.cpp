@@ -19,13 +19,10 @@ int run(const Invocation& in) {
     const auto pose = read.pose(design);
     if (!pose)
         return kExitInvalid;
-    dynamics::LinearModel model;
-    try {
-        model = dynamics::linearise(design, *pose);
-    } catch (const StewartError& e) {
-        in.err << in.design_path << ": --pose: " << e.what() << "\n";
+    const std::optional<dynamics::LinearModel> linear = linearModelAt(in, *pose);
+    if (!linear)
         return kExitInvalid;
-    }
+    const dynamics::LinearModel& model = *linear;
     const dynamics::Modes modes = dynamics::naturalModes(model);
     const auto poles = control::closedLoopPoles(design, model);
     if (in.args.flag("json")) {

@@ -56,13 +56,10 @@ int run(const Invocation& in) {
     const bool force = in.args.flag("force");
     if (csv && !mayOverwrite(in.args, in.err, "csv", *csv))
         return kExitInvalid;
-    dynamics::LinearModel model;
-    try {
-        model = dynamics::linearise(design, *pose);
-    } catch (const StewartError& e) {
-        in.err << in.design_path << ": --pose: " << e.what() << "\n";
+    const std::optional<dynamics::LinearModel> linear = linearModelAt(in, *pose);
+    if (!linear)
         return kExitInvalid;
-    }
+    const dynamics::LinearModel& model = *linear;
     if (auto p = control::checkClosedLoopStable(design, model)) {
         printOptionProblems(in.err, in.design_path, {*p}, "control");
         return kExitInvalid;

@@ -1,5 +1,6 @@
 #include "dynamics_output.h"
 
+#include "command.h"
 #include "output.h"
 
 #include <algorithm>
@@ -8,6 +9,15 @@
 namespace stewart::cli {
 
 using Json = nlohmann::ordered_json;
+
+std::optional<dynamics::LinearModel> linearModelAt(const Invocation& in, const Pose& pose) {
+    try {
+        return dynamics::linearise(in.file.design, pose);
+    } catch (const StewartError& e) {
+        in.err << in.design_path << ": --pose: " << e.what() << "\n";
+        return std::nullopt;
+    }
+}
 
 Json toJson(const Vector6& v) {
     Json a = Json::array();

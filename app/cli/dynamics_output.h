@@ -4,12 +4,20 @@
 
 #include "stewart/control/response.h"
 #include "stewart/control/tuning.h"
+#include "stewart/dynamics/modes.h"
 
 #include <nlohmann/json.hpp>
 
 #include <iosfwd>
+#include <optional>
 
 namespace stewart::cli {
+
+struct Invocation;
+
+//! The design's linear model at `pose`, or nullopt after writing "DESIGN: --pose: why" to the invocation's
+//! error stream (a singular pose).
+std::optional<dynamics::LinearModel> linearModelAt(const Invocation& in, const Pose& pose);
 
 nlohmann::ordered_json toJson(const Vector6& v);
 nlohmann::ordered_json toJson(const Matrix6& m);

@@ -143,6 +143,7 @@ private slots:
         m_files->checkFileOnDisk();
         QCOMPARE(m_prompter->reload_questions, 2);
         QCOMPARE(m_document->design().symmetric.base_radius, 0.28); // the file's version
+        QVERIFY(!m_document->isModified()); // the window holds what the file holds
     }
 
     void aShippedExampleOpensAsATemplate() {
