@@ -29,5 +29,5 @@ foreach(part jobs render document panels window heatmap workspace dynamics optim
   add_subdirectory(${part})
 endforeach()
 vtk_module_autoinit(TARGETS stewart_widgets MODULES ${VTK_LIBRARIES})
-# The PDF writers are a library of their own (pdf/, Qt Gui only), which stewart-cli links too.
+# The PDF writers are a library of their own (pdf/, Qt Gui and Qt Svg), which stewart-cli links too.
 target_link_libraries(stewart_widgets PUBLIC Stewart::pdf)

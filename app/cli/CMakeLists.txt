@@ -27,7 +27,7 @@ add_library(Stewart::cli ALIAS stewart_cli)
 target_include_directories(stewart_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stewart_cli PUBLIC Stewart::core)
 stewart_set_warnings(stewart_cli)
-# report --pdf draws through Qt (pdf/, Qt Gui only); a build without Qt writes HTML only.
+# report --pdf draws through Qt (pdf/, Qt Gui and Qt Svg); a build without Qt writes HTML only.
 if(TARGET stewart_pdf)
   target_link_libraries(stewart_cli PRIVATE Stewart::pdf)
   target_compile_definitions(stewart_cli PRIVATE STEWART_CLI_PDF=1)

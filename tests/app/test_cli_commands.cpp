@@ -72,8 +72,7 @@ private slots:
     }
 
     // The exact stderr and exit status of bad input ("{design}" stands for the shipped design's path): the
-    // texts of the shared option reader and runCli, byte for byte as stewart-cli printed them before the
-    // commands moved into the library.
+    // texts of the shared option reader and runCli, byte for byte.
     void errorTexts_data() {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<int>("status");

@@ -1,4 +1,4 @@
-// stewart-cli simulate, modes, response and tune, in process: the JSON keys the issue names, agreement with
+// stewart-cli simulate, modes, response and tune, in process: the keys of their JSON output, agreement with
 // the core, readable tables with units, and bad input (exit status 3, a message naming the field or line,
 // never NaN).
 #include "cli_runner.h"

@@ -1,4 +1,4 @@
-// Benchmarks of the dynamics issue (10). Not run by ctest:
+// Benchmarks of the dynamics: simulation, modes, closed-loop poles, a reference response. Not run by ctest:
 //   build/release/tests/benchmarks/stewart-benchmarks --benchmark_filter=Dynamics
 // - 1 s of the study's design with its piezo struts and 10 kHz digital PID (a 10 µm z step, sensor noise and
 //   quantisation on): simulate() against a straightforward implementation in the same run — dynamic Eigen

@@ -1,4 +1,4 @@
-// Benchmarks of one full pose evaluation on the shipped design (issue: core model). Not run by ctest:
+// Benchmarks of one full pose evaluation on the shipped design (the core model). Not run by ctest:
 //   build/release/tests/benchmarks/stewart-benchmarks --benchmark_filter=PoseEvaluation
 #include "stewart/kinematics/jacobian.h"
 #include "stewart/model/design.h"

@@ -161,7 +161,7 @@ private slots:
             qPrintable(text(m.angle)), m.tolerance, m.starts_agreeing, m.starts, int(m.converged),
             qPrintable(text(m.sample_maximum)), qPrintable(text(sampled)));
         QVERIFY2(m.angle >= sampled, qPrintable(text(m.angle - sampled)));
-        QVERIFY(m.angle >= 1.310); // the 200 000-sample maximum the last session measured
+        QVERIFY(m.angle >= 1.310); // at least the maximum over 200 000 random samples (1.310 rad)
         for (std::uint64_t seed : {2u, 7u}) {
             const JointAngleMaximum other = search(tabletopDesign(), WorkspaceKind::Full, seed);
             QVERIFY2(std::abs(other.angle - m.angle) < 1e-6, qPrintable(text(other.angle - m.angle)));

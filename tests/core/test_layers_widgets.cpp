@@ -196,8 +196,8 @@ void TestLayersWidgets::partsAreTheFolders() {
 }
 
 void TestLayersWidgets::publicHeadersAreInTheirPart() {
-    // widgets/include/stewart/widgets/ holds one folder per part and nothing else (the headers moved there by
-    // move_widget_headers.sh); each header is listed by its part's CMakeLists.txt.
+    // widgets/include/stewart/widgets/ holds one folder per part of the documented graph and nothing else
+    // (no header outside a part's folder); each header is listed by its part's CMakeLists.txt.
     const LayerGraph graph = documentedGraph(document(), "widgets");
     for (const auto& entry : fs::directory_iterator(kPublic)) {
         const std::string name = entry.path().filename().string();

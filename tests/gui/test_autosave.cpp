@@ -319,8 +319,7 @@ private slots:
 
     void recoveryTextCostOnTheGuiThread() {
         // What the GUI thread pays per autosave: taking the snapshot (the text is made and written on the
-        // worker). Reported, not asserted (speed belongs to the benchmarks); the figure goes in the issue's
-        // note.
+        // worker). Reported, not asserted (speed belongs to the benchmarks).
         DesignDocument document;
         QVERIFY(document.open(m_design).empty());
         Autosave autosave(&document, m_recovery);

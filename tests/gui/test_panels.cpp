@@ -117,7 +117,8 @@ private slots:
         }
     }
 
-    // Boolean, choice and optional rows of the parameter table (the dynamics issue's controller and struts).
+    // Boolean, choice and optional rows of the parameter table (the controller's and the struts' rows) each
+    // have their control, which edits the design and undoes.
     void typedRowsHaveTheirControls() {
         int booleans = 0, choices = 0, optionals = 0;
         for (const ParameterSpec& spec : designParameters()) {
@@ -383,8 +384,8 @@ private slots:
                     0.5 * (m_design->sliderValue(spec.name, 1) - m_design->sliderValue(spec.name, 0)) +
                         1e-15);
         }
-        // Platform radius 150 mm: the old slider took 35 px to 1045 mm. Three drags to the right end each
-        // go further; each drag is one undo step.
+        // Platform radius 150 mm: three drags to the right end each go further, by a fine step rather than
+        // a leap across the range; each drag is one undo step.
         QSlider* slider = m_design->slider("platform_radius");
         double last = m_doc->design().symmetric.platform_radius;
         for (int drag = 0; drag < 3; ++drag) {

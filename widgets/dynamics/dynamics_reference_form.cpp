@@ -1,6 +1,7 @@
 #include "stewart/widgets/dynamics/dynamics_reference_form.h"
 
 #include "stewart/control/request_limits.h"
+#include "stewart/control/simulation.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -36,19 +37,17 @@ QDoubleSpinBox* makeFrequencyBox(QWidget* parent, const QString& name, double va
 } // namespace
 
 DisplayUnit dynamicsAxisUnit(int axis, UnitSystem system) {
-    if (!kPoseCoordinates[static_cast<std::size_t>(axis)].angular)
-        return micrometres(system, 3);
-    if (system == UnitSystem::SI)
-        return milliradians(system, 6); // rad with the resolution of µrad with 3 decimals
-    return {QStringLiteral("µrad"), 1e6, 3};
+    return displayUnit(control::axisDimension(Dimension::SmallLength, axis), system, 3);
 }
 
 DisplayUnit dynamicsLengthUnit(UnitSystem system) {
-    return micrometres(system, 3);
+    return displayUnit(Dimension::SmallLength, system, 3);
 }
 
 DisplayUnit dynamicsTimeUnit() {
-    return {QStringLiteral("ms"), 1e3, 3};
+    // The duration box and the time axes read milliseconds in both unit systems: a run is set and read in
+    // ms (the summary's times follow the unit system).
+    return displayUnit(Dimension::Duration, UnitSystem::Engineering, 3);
 }
 
 DynamicsReferenceForm::DynamicsReferenceForm(const Design& design, UnitSystem system, QWidget* parent)

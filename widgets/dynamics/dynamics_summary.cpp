@@ -3,10 +3,14 @@
 #include "stewart/widgets/dynamics/dynamics_reference_form.h"
 #include "stewart/widgets/panels/format.h"
 
+#include "stewart/control/simulation.h"
+#include "stewart/support/units.h"
+
 #include <QCoreApplication>
 #include <QStringList>
 
 #include <limits>
+#include <optional>
 
 namespace stewart::widgets {
 
@@ -21,10 +25,24 @@ QString verdict(bool pass) {
                 : QStringLiteral("<b style='color:#b3261e'>FAIL</b>");
 }
 
-const DisplayUnit kHertz{QStringLiteral("Hz"), 1.0, 1};
-const DisplayUnit kNewtons{QStringLiteral("N"), 1.0, 2};
+using control::SimulationFigure;
 
-QString bandwidthLine(const DynamicsRun& r) {
+//! A figure's phrase from the core's table ("rise time (10-90 %)").
+QString phrase(SimulationFigure figure) {
+    return toQString(control::simulationFigureSpec(figure).phrase);
+}
+
+//! A figure's SI value in its dimension's unit under `system` (on `axis` for a per-axis figure).
+QString figureText(SimulationFigure figure, double si, UnitSystem system, int axis = 0) {
+    const control::SimulationFigureSpec& spec = control::simulationFigureSpec(figure);
+    const Dimension dimension = spec.per_axis ? control::axisDimension(spec.dimension, axis) : spec.dimension;
+    const DisplayUnit unit = displayUnit(dimension, system, unitSpec(dimension).decimals);
+    const QString text = formatQuantity(si, unit);
+    return unit.symbol.isEmpty() ? text.trimmed() : text;
+}
+
+QString bandwidthLine(const DynamicsRun& r, UnitSystem system) {
+    const DisplayUnit hertz = displayUnit(Dimension::Frequency, system, 1);
     const double top = control::kDefaultResponseRange.to;
     double lowest = std::numeric_limits<double>::infinity();
     int lowestAxis = 0;
@@ -37,42 +55,44 @@ QString bandwidthLine(const DynamicsRun& r) {
     }
     const bool beyond = !r.response->bandwidth[static_cast<std::size_t>(lowestAxis)].has_value();
     return tr("Bandwidth (−3 dB, linear model): lowest %1 on %2, required %3: %4")
-        .arg(beyond ? tr("above %1").arg(formatQuantity(top, kHertz)) : formatQuantity(lowest, kHertz),
+        .arg(beyond ? tr("above %1").arg(formatQuantity(top, hertz)) : formatQuantity(lowest, hertz),
              toQString(kPoseCoordinates[static_cast<std::size_t>(lowestAxis)].name),
-             formatQuantity(r.bandwidth_requirement, kHertz),
+             formatQuantity(r.bandwidth_requirement, hertz),
              verdict(r.response->meets_bandwidth_requirement));
 }
 
 QString stepLine(const control::SimulationSummary& m, UnitSystem system) {
-    const DisplayUnit unit = dynamicsAxisUnit(m.axis, system);
-    const DisplayUnit ms = dynamicsTimeUnit();
     QStringList step;
-    if (m.rise_time)
-        step << tr("rise time %1").arg(formatQuantity(*m.rise_time, ms));
-    if (m.settling_time)
-        step << tr("settling time (2 %) %1").arg(formatQuantity(*m.settling_time, ms));
-    if (m.overshoot)
-        step << tr("overshoot %1 %").arg(QString::number(100.0 * *m.overshoot, 'f', 1));
-    if (m.steady_state_error)
-        step << tr("steady-state error %1").arg(formatQuantity(*m.steady_state_error, unit));
-    step << tr("RMS tracking error on %1: %2")
-                .arg(toQString(kPoseCoordinates[static_cast<std::size_t>(m.axis)].name),
-                     formatQuantity(m.rms_tracking_error[m.axis], unit));
-    step << tr("peak stroke used %1").arg(formatQuantity(m.peak_stroke, dynamicsLengthUnit(system)));
+    const auto add = [&](SimulationFigure figure, const std::optional<double>& value) {
+        if (value)
+            step << QStringLiteral("%1 %2").arg(phrase(figure), figureText(figure, *value, system, m.axis));
+    };
+    add(SimulationFigure::RiseTime, m.rise_time);
+    add(SimulationFigure::SettlingTime, m.settling_time);
+    add(SimulationFigure::Overshoot, m.overshoot);
+    add(SimulationFigure::SteadyStateError, m.steady_state_error);
+    step << tr("%1 on %2: %3")
+                .arg(phrase(SimulationFigure::RmsTrackingError),
+                     toQString(kPoseCoordinates[static_cast<std::size_t>(m.axis)].name),
+                     figureText(SimulationFigure::RmsTrackingError, m.rms_tracking_error[m.axis], system,
+                                m.axis));
+    add(SimulationFigure::PeakStroke, m.peak_stroke);
     return step.join(QStringLiteral("; "));
 }
 
 void simulationLines(QStringList& lines, const control::SimulationResult& s, UnitSystem system) {
     const control::SimulationSummary& m = s.summary;
     const bool completed = s.status == control::SimulationStatus::Completed;
-    lines << tr("Run: %1 at t = %2 (integration step %3 µs)%4")
+    const DisplayUnit step = displayUnit(Dimension::ShortDuration, system, 3);
+    lines << tr("Run: %1 at t = %2 (integration step %3 %4)%5")
                  .arg(toQString(enumName(s.status)), formatQuantity(s.stop_time, dynamicsTimeUnit()),
-                      QString::number(s.integration_step * 1e6, 'g', 3),
+                      QString::number(s.integration_step * step.scale, 'g', 3), step.symbol,
                       s.message.empty() || completed
                           ? QString()
                           : QStringLiteral(": ") + toQString(s.message).toHtmlEscaped());
     lines << tr("Peak actuator force %1 of %2 (struts.force_max), %3 saturated samples: %4")
-                 .arg(formatQuantity(m.peak_actuator_force, kNewtons), formatQuantity(m.force_max, kNewtons),
+                 .arg(figureText(SimulationFigure::PeakActuatorForce, m.peak_actuator_force, system),
+                      figureText(SimulationFigure::ForceMax, m.force_max, system),
                       QString::number(m.saturated_samples),
                       verdict(m.peak_actuator_force <= m.force_max && completed));
     lines << stepLine(m, system);
@@ -88,7 +108,7 @@ QString dynamicsSummaryHtml(const DynamicsRun* run, bool stale, const QString& t
         for (const Problem& problem : run->problems)
             lines << tr("Not computed: %1").arg(toQString(formatProblem(problem)).toHtmlEscaped());
         if (run->response)
-            lines << bandwidthLine(*run);
+            lines << bandwidthLine(*run, system);
         if (run->simulation)
             simulationLines(lines, *run->simulation, system);
     }

@@ -242,11 +242,11 @@ void AnalysisPanel::show(const Figures& f, bool final) {
             lines << tr("%1: —").arg(tr(title));
             return;
         }
-        const bool si = m_units.system() == UnitSystem::SI;
-        lines << tr("%1: %2").arg(
-            tr(title), position
-                           ? plusMinus(v->volume, v->volume_error, si ? 1.0 : 1e6, si ? tr("m³") : tr("cm³"))
-                           : plusMinus(v->volume, v->volume_error, 1.0, tr("rad³")));
+        const DisplayUnit cubic = displayUnit(Dimension::Volume, m_units.system(), 3);
+        // The orientation workspace's volume is in rad³ in both systems (no engineering unit for it).
+        lines << tr("%1: %2").arg(tr(title),
+                                  position ? plusMinus(v->volume, v->volume_error, cubic.scale, cubic.symbol)
+                                           : plusMinus(v->volume, v->volume_error, 1.0, tr("rad³")));
         const auto coords = workspace::workspaceCoordinates(v->kind);
         for (size_t k = 0; k < coords.size(); ++k) {
             const DisplayUnit unit =

@@ -9,25 +9,19 @@
 
 namespace stewart::widgets {
 
-namespace {
-
-//! `dimension`'s unit from the core's unit table under `system`, with the decimals that keep the resolution
-//! of `decimals` in its engineering unit (mm with 3 → m with 6).
-DisplayUnit fromTable(Dimension dimension, UnitSystem system, int decimals) {
+DisplayUnit displayUnit(Dimension dimension, UnitSystem system, int decimals) {
     const ShownUnit unit = shownUnit(dimension, system);
     return {toQString(unit.symbol), unit.scale, shownDecimals(dimension, system, decimals)};
 }
 
-} // namespace
-
 DisplayUnit millimetres(UnitSystem system, int decimals) {
-    return fromTable(Dimension::Length, system, decimals);
+    return displayUnit(Dimension::Length, system, decimals);
 }
 DisplayUnit micrometres(UnitSystem system, int decimals) {
-    return fromTable(Dimension::SmallLength, system, decimals);
+    return displayUnit(Dimension::SmallLength, system, decimals);
 }
 DisplayUnit degrees(UnitSystem system, int decimals) {
-    return fromTable(Dimension::Angle, system, decimals);
+    return displayUnit(Dimension::Angle, system, decimals);
 }
 DisplayUnit milliradians(UnitSystem system, int decimals) {
     // mrad is no dimension's engineering unit (angles are shown in deg); under SI it is the angle's rad with

@@ -11,13 +11,10 @@
 #include "stewart/widgets/document/document_file_controller.h"
 #include "stewart/widgets/dynamics/dynamics_panel.h"
 #include "stewart/widgets/heatmap/panel.h"
-#include "stewart/widgets/panels/analysis_panel.h"
 #include "stewart/widgets/panels/design_panel.h"
 #include "stewart/widgets/panels/display_units.h"
-#include "stewart/widgets/panels/format.h"
 #include "stewart/widgets/panels/joints_panel.h"
 #include "stewart/widgets/panels/pose_panel.h"
-#include "stewart/widgets/panels/sizing_panel.h"
 #include "stewart/widgets/workspace/shape_controller.h"
 
 #include <QCloseEvent>
@@ -27,11 +24,9 @@
 #include <QPainter>
 #include <QSettings>
 #include <QStatusBar>
-#include <QStyle>
 #include <QTabWidget>
 #include <QToolBar>
 #include <QToolButton>
-#include <QUndoStack>
 
 namespace stewart::widgets {
 

@@ -27,7 +27,7 @@ Result<workspace::WorkspaceGrid> computeGrid(const Design& design, const Pose& p
     Result<workspace::WorkspaceGrid> fallback =
         workspace::sampleWorkspaceGrid(design, home, options, stop, pool);
     if (!fallback.ok() && !fallback.problems.empty() && fallback.problems.front().path == "pose") {
-        constexpr double deg = 180.0 / 3.14159265358979323846;
+        const double deg = unitSpec(Dimension::Angle).scale; // the message is in engineering units
         fallback.problems.front().message =
             "the home position at orientation (rx, ry, rz) = (" + formatValue(pose.rx * deg) + ", " +
             formatValue(pose.ry * deg) + ", " + formatValue(pose.rz * deg) +
@@ -130,11 +130,12 @@ QString WorkspaceShapeController::summary() const {
     const workspace::WorkspaceGrid& g = *m_grid;
     const UnitSystem system = m_units != nullptr ? m_units->system() : UnitSystem::Engineering;
     const DisplayUnit deg = degrees(system, 2);
-    return tr("Workspace at rx %1, ry %2, rz %3: %4 reachable nodes, ≈ %5 cm³ (grid %6 × %7 × %8, "
+    const DisplayUnit volume = displayUnit(Dimension::Volume, system, 3);
+    return tr("Workspace at rx %1, ry %2, rz %3: %4 reachable nodes, ≈ %5 (grid %6 × %7 × %8, "
               "spacing %9)%10")
         .arg(formatQuantity(g.pose.rx, deg), formatQuantity(g.pose.ry, deg), formatQuantity(g.pose.rz, deg))
         .arg(g.reachable_nodes)
-        .arg(formatNumber(g.nodeVolume() * 1e6, 3))
+        .arg(formatNumber(g.nodeVolume() * volume.scale, 3) + QLatin1Char(' ') + volume.symbol)
         .arg(g.counts[0])
         .arg(g.counts[1])
         .arg(g.counts[2])

@@ -43,21 +43,29 @@ Block stepBlock(const Design& design, const ReportOptions& o, double duration) {
     const auto& r = *run.value;
     PlotSeries z{.label = "z − h", .colour = kAxisColours[2]};
     PlotSeries ref{.label = "reference", .colour = {120, 120, 120}};
+    // The plot in the engineering units of the unit table, as every figure of the report.
+    const UnitSpec& time = unitSpec(Dimension::Duration);
+    const UnitSpec& step = unitSpec(Dimension::SmallLength);
     for (const auto& s : r.samples) {
-        z.x.push_back(s.time * 1e3);
-        z.y.push_back((s.pose.z - design.home_height) * 1e6);
-        ref.x.push_back(s.time * 1e3);
-        ref.y.push_back((s.pose_reference.z - design.home_height) * 1e6);
+        z.x.push_back(s.time * time.scale);
+        z.y.push_back((s.pose.z - design.home_height) * step.scale);
+        ref.x.push_back(s.time * time.scale);
+        ref.y.push_back((s.pose_reference.z - design.home_height) * step.scale);
     }
-    LinePlot plot{.x_label = "time [ms]", .y_label = "z − h [µm]", .series = {ref, z}};
-    std::string caption =
-        "Step of " + quantity(o.step_amplitude, Dimension::SmallLength) + " on z from home, simulated for " +
-        quantity(duration, Dimension::Duration, 3) + " (" + std::string(enumName(r.status)) +
-        "): rise time " +
-        formatNumber(r.summary.rise_time ? std::optional(*r.summary.rise_time * 1e3) : std::nullopt) +
-        " ms, overshoot " +
-        formatNumber(r.summary.overshoot ? std::optional(*r.summary.overshoot * 100) : std::nullopt, 3) +
-        " %, peak actuator force " + quantity(r.summary.peak_actuator_force, Dimension::Force, 4) + ".";
+    LinePlot plot{.x_label = "time [" + std::string(time.engineering_unit) + "]",
+                  .y_label = "z − h [" + std::string(step.engineering_unit) + "]",
+                  .series = {ref, z}};
+    using control::SimulationFigure;
+    const auto figure = [](SimulationFigure f, std::optional<double> value, int digits) {
+        const control::SimulationFigureSpec& spec = control::simulationFigureSpec(f);
+        return std::string(spec.phrase) + " " + quantity(value, spec.dimension, digits);
+    };
+    std::string caption = "Step of " + quantity(o.step_amplitude, Dimension::SmallLength) +
+                          " on z from home, simulated for " + quantity(duration, Dimension::Duration, 3) +
+                          " (" + std::string(enumName(r.status)) +
+                          "): " + figure(SimulationFigure::RiseTime, r.summary.rise_time, 6) + ", " +
+                          figure(SimulationFigure::Overshoot, r.summary.overshoot, 3) + ", " +
+                          figure(SimulationFigure::PeakActuatorForce, r.summary.peak_actuator_force, 4) + ".";
     return linePlotFigure(plot, 440, 260, caption);
 }
 
@@ -102,7 +110,10 @@ Section dynamicsSection(const ReportInput& input) {
                        .log_x = true,
                        .y_markers = {-3.0},
                        .x_markers = {design.requirements.bandwidth}};
-    LinePlot phase{.x_label = "frequency [Hz]", .y_label = "arg T_kk [deg]", .log_x = true};
+    const UnitSpec& angle = unitSpec(Dimension::Angle);
+    LinePlot phase{.x_label = "frequency [Hz]",
+                   .y_label = "arg T_kk [" + std::string(angle.engineering_unit) + "]",
+                   .log_x = true};
     for (int a = 0; a < 6; ++a) {
         PlotSeries mag{.label = std::string(kPoseCoordinates[static_cast<size_t>(a)].name),
                        .colour = kAxisColours[a]};
@@ -111,7 +122,7 @@ Section dynamicsSection(const ReportInput& input) {
             mag.x.push_back(r.frequency[i]);
             mag.y.push_back(20 * std::log10(r.magnitude[i][a]));
             ph.x.push_back(r.frequency[i]);
-            ph.y.push_back(r.phase[i][a] * 180 / std::numbers::pi);
+            ph.y.push_back(r.phase[i][a] * angle.scale);
         }
         magnitude.series.push_back(std::move(mag));
         phase.series.push_back(std::move(ph));
@@ -127,11 +138,13 @@ Section dynamicsSection(const ReportInput& input) {
              .caption = "Bandwidth of the linearised closed loop against requirements.bandwidth"};
     for (int a = 0; a < 6; ++a) {
         const auto& b = r.bandwidth[static_cast<size_t>(a)];
-        const bool pass = !b || *b >= design.requirements.bandwidth; // none in range: above kDefaultResponseRange.to
-        bw.rows.push_back(
-            {textCell(std::string(kPoseCoordinates[static_cast<size_t>(a)].name)),
-             b ? numberCell(*b, Dimension::Frequency, 5) : textCell("> " + formatNumber(control::kDefaultResponseRange.to) + " Hz"),
-             numberCell(design.requirements.bandwidth, Dimension::Frequency), verdictCell(pass)});
+        const bool pass =
+            !b || *b >= design.requirements.bandwidth; // none in range: above kDefaultResponseRange.to
+        bw.rows.push_back({textCell(std::string(kPoseCoordinates[static_cast<size_t>(a)].name)),
+                           b ? numberCell(*b, Dimension::Frequency, 5)
+                             : textCell("> " + formatNumber(control::kDefaultResponseRange.to) + " Hz"),
+                           numberCell(design.requirements.bandwidth, Dimension::Frequency),
+                           verdictCell(pass)});
     }
     section.blocks.push_back(std::move(bw));
     return section;

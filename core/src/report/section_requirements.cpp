@@ -50,7 +50,8 @@ Section requirementsSection(const ReportInput& input) {
                       numberCell(home_margin, Dimension::Dimensionless, 4), verdictCell(home_margin >= 0)});
     const double inverse_kappa = e.inverse_condition_number_frobenius;
     t.rows.push_back({checkCell(RequirementCheck::HomeNotSingular),
-                      numberCell(inverse_kappa, Dimension::Dimensionless), textCell("> 1e-10"),
+                      numberCell(inverse_kappa, Dimension::Dimensionless),
+                      textCell("> " + formatNumber(kSingularReciprocalCondition)),
                       numberCell(inverse_kappa - kSingularReciprocalCondition, Dimension::Dimensionless, 4),
                       verdictCell(!e.singular)});
     const double box_margin = travelBoxMargin(design);
@@ -65,7 +66,7 @@ Section requirementsSection(const ReportInput& input) {
                           numberCell(need, Dimension::Force), numberCell(force_max, Dimension::Force),
                           numberCell(force_max - need, Dimension::Force), verdictCell(need <= force_max)});
     } else {
-        t.rows.push_back({textCell("peak actuator force ≤ struts.force_max"),
+        t.rows.push_back({checkCell(RequirementCheck::ActuatorForceWithinMax),
                           textCell("n/a (singular home pose)"), numberCell(force_max, Dimension::Force),
                           textCell("n/a"), verdictCell(false)});
     }
@@ -89,7 +90,7 @@ Section requirementsSection(const ReportInput& input) {
                           smallest ? numberCell(*smallest - f, Dimension::Frequency, 5) : textCell("n/a"),
                           verdictCell(pass)});
     } else {
-        t.rows.push_back({textCell("−3 dB bandwidth ≥ requirements.bandwidth"), textCell("n/a"),
+        t.rows.push_back({checkCell(RequirementCheck::BandwidthMet), textCell("n/a"),
                           numberCell(f, Dimension::Frequency), textCell("n/a"),
                           verdictCell(false, "not shown")});
         section.blocks.push_back(std::move(t));

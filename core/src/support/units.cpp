@@ -11,7 +11,7 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 } // namespace
 
-// One row per Dimension, in enum order (checked by test_units).
+// One row per Dimension, in enum order (checked by test_result_specs).
 const std::array<UnitSpec, std::size(kDimensionNames)> kUnitSpecs{{
     {.dimension = Dimension::Dimensionless,
      .si_unit = "",

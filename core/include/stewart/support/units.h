@@ -6,7 +6,7 @@
 //!
 //! Every figure a face prints has a Dimension; `kUnitSpecs` gives, per dimension, its SI unit, its
 //! engineering unit and scale, and the digits it is printed with. The CLI and the report format through
-//! `formatQuantity`; the GUI builds its DisplayUnit values from the same rows (widgets/format.h).
+//! `formatQuantity`; the GUI builds its DisplayUnit values from the same rows (widgets/panels/format.h).
 
 #include "stewart/support/enum_names.h"
 

@@ -5,8 +5,8 @@
 //! deg, kN, % and words. Nothing here prints "nan" or "inf".
 //!
 //! The metrics' symbols, titles, descriptions and dimensions are the core's kMapMetricSpecs
-//! (workspace/cell.h), the units its unit table (support/units.h), in the `system` given (a DisplayUnits'
-//! system; the default, the transitional process-wide one, keeps old callers working).
+//! (workspace/cell.h), the units its unit table (support/units.h), in the `system` every function is given
+//! (a DisplayUnits' system).
 
 #include "stewart/widgets/panels/format.h"
 #include "stewart/workspace/map.h"

@@ -1,6 +1,7 @@
 #pragma once
-//! How numbers reach the screen: engineering units with the unit always printed, and never "nan" or "inf"
-//! (a value that does not exist is shown as such). Units of design parameters come from the core's parameter
+//! How numbers reach the screen: in the unit system given (engineering or SI, as DisplayUnits says), with the
+//! unit always printed, and never "nan" or "inf" (a value that does not exist is shown as such). Units of
+//! figures come from the core's unit table (support/units.h), those of design parameters from its parameter
 //! table (display_unit, display_scale, display_decimals).
 
 #include "stewart/kinematics/limits.h"
@@ -28,6 +29,9 @@ DisplayUnit millimetres(UnitSystem system, int decimals = 3);
 DisplayUnit micrometres(UnitSystem system, int decimals = 2);
 DisplayUnit degrees(UnitSystem system, int decimals = 3);
 DisplayUnit milliradians(UnitSystem system, int decimals = 3);
+//! `dimension`'s unit from the core's unit table (support/units.h) under `system`, with the decimals that
+//! keep the resolution of `decimals` in its engineering unit (mm with 3 → m with 6).
+DisplayUnit displayUnit(Dimension dimension, UnitSystem system, int decimals);
 //! The display unit of a parameter-table row.
 DisplayUnit displayUnit(const ParameterSpec& spec, UnitSystem system);
 

@@ -1,6 +1,6 @@
 #pragma once
 //! The sizing panel: the study's Table 1, live. The peak net force and torque the payload requires, their
-//! ratio (the study's first guess for w), the peak force of one actuator for the force requirement, the
+//! ratio (labelled "suggested w"), the peak force of one actuator for the force requirement, the
 //! torque requirement and both at once (box and ball wrench models), the platform radius the torque needs,
 //! the leg stroke over the travel box and the peak leg speed: the core's sizeActuators at the document's
 //! current pose, recomputed whenever the design or the pose changes. Every figure carries its unit and a

@@ -89,7 +89,6 @@ private:
     void createMenus();
     void createFileMenu();
     void createViewMenu();
-    //! The Sizing, Heat map and Dynamics docks still read the process-wide unit system: keep it in step.
     void showStatus(const QString& text, int timeoutMs);
     void readSettings();
     void writeSettings() const;
