@@ -9,6 +9,7 @@
 #include "stewart/widgets/document/design_document.h"
 #include "stewart/widgets/heatmap/controller.h"
 #include "stewart/widgets/heatmap/panel.h"
+#include "stewart/widgets/panels/display_units.h"
 
 #include <benchmark/benchmark.h>
 
@@ -45,6 +46,7 @@ double maximum(const std::vector<double>& v) {
 //! inverse_condition_number_2) complete.
 struct Shown {
     DesignDocument doc;
+    DisplayUnits units; // engineering units
     std::unique_ptr<HeatmapPanel> panel;
     HeatmapController* c = nullptr;
 
@@ -53,7 +55,7 @@ struct Shown {
             doc.open(QStringLiteral(STEWART_SOURCE_DIR "/resources/designs/tabletop-sos.stewart.json"));
         if (!problems.empty())
             state.SkipWithError("resources/designs/tabletop-sos.stewart.json does not open");
-        panel = std::make_unique<HeatmapPanel>(&doc);
+        panel = std::make_unique<HeatmapPanel>(&doc, units);
         c = panel->controller();
         if (!testing::showExposed(*panel, QSize(900, 720)) || !waitIdle())
             state.SkipWithError("the panel did not show its first map");

@@ -36,7 +36,7 @@ template <class Begin> Latency measure(QApplication& app, Begin begin) {
     qint64 last = 0;
     QObject::connect(&timer, &QTimer::timeout, [&] {
         const qint64 now = clock.nsecsElapsed();
-        out.late_ms.push_back(std::max(0.0, (now - last) * 1e-6 - 1.0));
+        out.late_ms.push_back(std::max(0.0, static_cast<double>(now - last) * 1e-6 - 1.0));
         last = now;
     });
     clock.start();
@@ -44,14 +44,16 @@ template <class Begin> Latency measure(QApplication& app, Begin begin) {
     begin();
     app.exec();
     timer.stop();
-    out.wall_s = clock.nsecsElapsed() * 1e-9;
+    out.wall_s = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
     return out;
 }
 
 void report(const char* what, Latency l) {
     std::sort(l.late_ms.begin(), l.late_ms.end());
     const auto at = [&](double q) {
-        return l.late_ms.empty() ? 0.0 : l.late_ms[static_cast<std::size_t>(q * (l.late_ms.size() - 1))];
+        return l.late_ms.empty()
+                   ? 0.0
+                   : l.late_ms[static_cast<std::size_t>(q * static_cast<double>(l.late_ms.size() - 1))];
     };
     std::printf("%-34s %6zu ticks in %.2f s: lateness median %.3f ms, p99 %.3f ms, max %.3f ms\n", what,
                 l.late_ms.size(), l.wall_s, at(0.5), at(0.99), l.late_ms.empty() ? 0.0 : l.late_ms.back());

@@ -9,6 +9,7 @@
 #include "stewart/widgets/components/components_panel.h"
 #include "stewart/widgets/document/design_document.h"
 #include "stewart/widgets/dynamics/dynamics_panel.h"
+#include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/window/main_window.h"
 
 #include <QCheckBox>
@@ -60,7 +61,8 @@ private slots:
     void choosingAnActuatorChangesTheStrutsAndTheDynamics() {
         DesignDocument doc;
         ComponentsPanel panel(&doc);
-        DynamicsPanel dynamics(&doc);
+        DisplayUnits units;
+        DynamicsPanel dynamics(&doc, units);
         dynamics.durationBox()->setValue(2.0); // ms
         QSignalSpy finished(&dynamics, &DynamicsPanel::runFinished);
         dynamics.runButton()->click();

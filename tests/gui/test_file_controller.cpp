@@ -29,7 +29,8 @@ private slots:
         m_design = writeDesign(QStringLiteral("tabletop.stewart.json"), 0.30);
         m_document = new DesignDocument;
         m_window = new QWidget;
-        m_files = new DocumentFileController(m_document, m_window, {.use_settings = true});
+        m_files =
+            new DocumentFileController(m_document, m_window, {.use_settings = true, .recovery_folder = {}});
         auto prompter = std::make_unique<ScriptedPrompter>();
         m_prompter = prompter.get();
         m_files->setPrompter(std::move(prompter));
@@ -120,7 +121,7 @@ private slots:
         QVERIFY(!recent.contains(paths[0])); // the oldest fell off
         // Remembered: a second controller reads the same list.
         DesignDocument other;
-        DocumentFileController again(&other, nullptr, {.use_settings = true});
+        DocumentFileController again(&other, nullptr, {.use_settings = true, .recovery_folder = {}});
         QCOMPARE(again.recentFiles(), recent);
         QSignalSpy changed(m_files, &DocumentFileController::recentFilesChanged);
         m_files->clearRecentFiles();
@@ -143,7 +144,7 @@ private slots:
         m_files->checkFileOnDisk();
         QCOMPARE(m_prompter->reload_questions, 2);
         QCOMPARE(m_document->design().symmetric.base_radius, 0.28); // the file's version
-        QVERIFY(!m_document->isModified()); // the window holds what the file holds
+        QVERIFY(!m_document->isModified());                         // the window holds what the file holds
     }
 
     void aShippedExampleOpensAsATemplate() {

@@ -39,7 +39,8 @@ private slots:
         QSettings().clear();
         m_document = new DesignDocument;
         m_window = new QWidget;
-        m_files = new DocumentFileController(m_document, m_window, {.use_settings = false});
+        m_files =
+            new DocumentFileController(m_document, m_window, {.use_settings = false, .recovery_folder = {}});
         auto prompter = std::make_unique<ScriptedPrompter>();
         m_prompter = prompter.get();
         m_files->setPrompter(std::move(prompter));
@@ -54,6 +55,7 @@ private slots:
     void unitsReactionOnlySetsTheUnitsAndRemembersThem() {
         DisplayUnits units;
         auto* reaction = new UnitsReaction(&units, true, m_window);
+        QVERIFY(reaction->menu() != nullptr);
         QSignalSpy changed(&units, &DisplayUnits::changed);
         auto* si = m_window->findChild<QAction*>(QStringLiteral("actionUnits_si"));
         auto* engineering = m_window->findChild<QAction*>(QStringLiteral("actionUnits_engineering"));

@@ -51,9 +51,6 @@ struct Range {
     }
 };
 
-constexpr Colour kSeriesColours[]{{31, 119, 180}, {255, 127, 14},  {44, 160, 44},
-                                  {214, 39, 40},  {148, 103, 189}, {140, 86, 75}};
-
 } // namespace
 
 Colour heatColour(double t) {

@@ -186,8 +186,9 @@ void TestHeatmap::defaultsAndAxisChoices() {
     const auto z = defaultHeatmapAxis("z", doc, 16);
     QVERIFY(z);
     QCOMPARE(0.5 * (z->minimum + z->maximum), doc.design().home_height);
-    QCOMPARE(heatmapAxisTitle(*defaultHeatmapAxis("rx", doc, 8)), QStringLiteral("rx [deg]"));
-    QCOMPARE(heatmapAxisTitle(*defaultHeatmapAxis("base_radius", doc, 8)),
+    QCOMPARE(heatmapAxisTitle(*defaultHeatmapAxis("rx", doc, 8), UnitSystem::Engineering),
+             QStringLiteral("rx [deg]"));
+    QCOMPARE(heatmapAxisTitle(*defaultHeatmapAxis("base_radius", doc, 8), UnitSystem::Engineering),
              QStringLiteral("Base radius r_b [mm]"));
     QVERIFY(!defaultHeatmapAxis("no_such_axis", doc, 8));
 }
