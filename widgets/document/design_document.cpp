@@ -282,6 +282,9 @@ void DesignDocument::updateModified() {
 
 void DesignDocument::replace(DesignFile file, const QString& path) {
     m_undo.clear();
+    // A replaced document is clean. QUndoStack::clear() of an empty stack returns early and would keep a
+    // clean index that markModified() reset, leaving a reloaded file marked modified.
+    m_undo.setClean();
     m_design = std::move(file.design);
     m_kept = std::make_shared<const nlohmann::ordered_json>(std::move(file.document));
     m_offset = Pose{};
