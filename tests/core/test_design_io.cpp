@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <QtTest/QtTest>
 
+#include <cmath>
 #include <charconv>
 #include <csignal>
 #include <filesystem>
@@ -707,6 +708,23 @@ void TestDesignIo::inertiaIsADiagonalOrAFullMatrix() {
     }
     const auto r = readDesignFile(dataDir() / "bad" / "inertia-not-symmetric.stewart.json");
     QVERIFY2(describe(r.problems).contains("got 0.001"), qPrintable(describe(r.problems)));
+    // A matrix computed in a script is symmetric only to rounding: one ulp apart is accepted and read from
+    // the upper triangle; a relative 1e-9 apart is refused, with the difference.
+    const double xy = -0.007355408201;
+    Json rounded = vector;
+    rounded["payload"]["inertia"] =
+        Json::array({Json::array({0.02, xy, 0.0}), Json::array({std::nextafter(xy, 0.0), 0.03, 0.0}),
+                     Json::array({0.0, 0.0, 0.025})});
+    const auto near = parseDesign(rounded.dump(), "<rounded>");
+    QVERIFY2(near.ok(), qPrintable(describe(near.problems)));
+    QCOMPARE(near.value->design.payload.inertia(0, 1), xy);
+    QCOMPARE(near.value->design.payload.inertia(1, 0), xy);
+    rounded["payload"]["inertia"][1][0] = xy * (1 + 1e-9);
+    const auto far = parseDesign(rounded.dump(), "<far>");
+    QVERIFY(!far.ok());
+    const Problem* apart = problemAt(far.problems, "payload.inertia[1][0]");
+    QVERIFY2(apart && apart->message.find("differs by") != std::string::npos,
+             qPrintable(describe(far.problems)));
     const auto t = readDesignFile(dataDir() / "bad" / "inertia-triangle.stewart.json");
     QVERIFY2(describe(t.problems).contains("0.05"), qPrintable(describe(t.problems)));
 }

@@ -475,7 +475,10 @@ Result<DesignFile> parseDesign(std::string_view text, const std::string& source)
     }
 
     // A symmetric matrix (`payload.inertia`) is read as its whole n×n form: a vector of n numbers is its
-    // diagonal; a whole matrix must be symmetric. A wrong one is reported once and read as the defaults.
+    // diagonal; a whole matrix must be symmetric to a relative kSymmetryTolerance (a matrix computed in a
+    // script, R·diag·Rᵀ, is symmetric only to rounding) and is read from its upper triangle. A wrong one is
+    // reported once and read as the defaults.
+    constexpr double kSymmetryTolerance = 1e-12;
     std::vector<std::string> bad_arrays, matrices;
     Json rows = root;
     for (const ParameterSpec& spec : designParameters()) {
@@ -511,11 +514,13 @@ Result<DesignFile> parseDesign(std::string_view text, const std::string& source)
                 entry(vector ? (*node)[i] : (*node)[i][j], vector ? at(i) : at2(i, j));
         for (size_t i = 0; ok && whole && i < n; ++i)
             for (size_t j = i + 1; j < n; ++j)
-                if ((*node)[i][j].get<double>() != (*node)[j][i].get<double>()) {
-                    r.problem(at2(j, i), "must equal " + at2(i, j) + " (" +
-                                             formatValue((*node)[i][j].get<double>()) +
-                                             "): the matrix is symmetric, got " +
-                                             formatValue((*node)[j][i].get<double>()));
+                if (const double upper = (*node)[i][j].get<double>(), lower = (*node)[j][i].get<double>();
+                    !(std::abs(upper - lower) <=
+                      kSymmetryTolerance * std::max(std::abs(upper), std::abs(lower)))) {
+                    r.problem(at2(j, i), "must equal " + at2(i, j) + " (" + formatValue(upper) +
+                                             "): the matrix is symmetric (to a relative 1e-12), got " +
+                                             formatValue(lower) + ", which differs by " +
+                                             formatValue(lower - upper));
                     ok = false;
                 }
         if (!ok) {
