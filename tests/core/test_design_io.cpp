@@ -11,8 +11,8 @@
 #include <Eigen/Geometry>
 #include <QtTest/QtTest>
 
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
