@@ -46,6 +46,7 @@ int run(const Invocation& in) {
             bw.push_back(toJson(b));
         j["linear_bandwidth"] = bw;
         j["minimum_damping_ratio"] = t.minimum_damping_ratio;
+        j["damping_margin"] = t.damping_margin;
         j["limited_by_damping"] = t.limited_by_damping;
         j["simulated_amplitude_ratio"] = toJson(t.simulated_amplitude_ratio);
         j["simulation_meets_target"] = t.simulation_meets_target;
@@ -55,7 +56,10 @@ int run(const Invocation& in) {
         in.out << "design: " << design.name
                << "\ntarget bandwidth: " << human(bandwidth, Dimension::Frequency, units) << "\n";
         in.out << "rule: kp = 0; kd for modal damping 0.5 of the lowest mode; largest ki keeping every "
-                  "closed-loop damping ratio >= 0.2 and the linear bandwidth <= the target\n\n";
+                  "closed-loop damping ratio >= the damping margin and the linear bandwidth <= the target\n"
+               << "damping margin: " << plain(t.damping_margin, 3) << " (the smaller of "
+               << plain(control::kDampingRatioCap, 3)
+               << " and half the least-damped open-loop mode's damping ratio)\n\n";
         in.out << "kp: " << human(t.controller.kp, Dimension::Stiffness, units)
                << "\nki: " << human(t.controller.ki, Dimension::IntegralGain, units)
                << "\nkd: " << human(t.controller.kd, Dimension::Damping, units) << "\n";
@@ -76,9 +80,9 @@ int run(const Invocation& in) {
 
 constexpr const char* kDetails =
     R"(output (--json keys): target_bandwidth [Hz], kp [N/m], ki [N/(m s)], kd [N s/m], linear_bandwidth (-3 dB
-per axis of the linear model [Hz]), minimum_damping_ratio, limited_by_damping, simulated_amplitude_ratio
-(per axis, nonlinear simulation of a sine at the target), simulation_meets_target (every ratio >= 1/sqrt 2),
-note. --write NEW.stewart.json: the design with the proposed gains (never over an existing file unless
+per axis of the linear model [Hz]), minimum_damping_ratio, damping_margin (the damping ratio every
+closed-loop pole must keep), limited_by_damping, simulated_amplitude_ratio (per axis, nonlinear simulation
+of a sine at the target), simulation_meets_target (every ratio >= 1/sqrt 2), note. --write NEW.stewart.json: the design with the proposed gains (never over an existing file unless
 --force).
 
 exit status: 0 success; 2 bad usage; 3 invalid design file or --bandwidth.

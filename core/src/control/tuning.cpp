@@ -12,7 +12,6 @@ namespace stewart::control {
 
 namespace {
 
-constexpr double kDampingCap = 0.2;
 constexpr double kModalDamping = 0.5;
 //! The linear bandwidth aimed at, over the target, so the simulation at the target clears −3 dB.
 constexpr double kBandwidthMargin = 1.1;
@@ -85,7 +84,7 @@ Result<TuningResult> tune(const Design& design, double bandwidth) {
     const double omega1 = 2 * std::numbers::pi * modes.frequencies[0];
     const double jj = (model.jacobian * phi).squaredNorm();
     // The damping margin: the smaller of 0.2 and half the least-damped open-loop mode's ratio.
-    const double margin = std::min(kDampingCap, 0.5 * modes.damping_ratios.minCoeff());
+    const double margin = std::min(kDampingRatioCap, 0.5 * modes.damping_ratios.minCoeff());
     d.control.kp = 0.0;
     d.control.ki = 0.0;
     const double kd_modal =
@@ -137,6 +136,7 @@ Result<TuningResult> tune(const Design& design, double bandwidth) {
         frequencyResponse(d, model, ResponseKind::Reference, bandwidth / 100, bandwidth * 20, 400);
     t.linear_bandwidth = fr.bandwidth;
     t.minimum_damping_ratio = smallestDamping(d, model);
+    t.damping_margin = margin;
     double lowest = std::numeric_limits<double>::infinity();
     for (const auto& b : fr.bandwidth)
         lowest = std::min(lowest, b.value_or(0.0));

@@ -14,12 +14,18 @@
 
 namespace stewart::control {
 
+//! The largest damping margin the tuning asks for [unitless].
+inline constexpr double kDampingRatioCap = 0.2;
+
 struct TuningResult {
     Controller controller;       //!< the proposed gains (other fields as in the design)
     double target_bandwidth = 0; //!< [Hz]
     std::array<std::optional<double>, 6> linear_bandwidth{}; //!< −3 dB per axis of the linear model [Hz]
     double minimum_damping_ratio = 0; //!< smallest closed-loop damping ratio [unitless]
-    bool limited_by_damping = false;  //!< ki stopped by the damping margin before the target
+    //! The damping ratio every closed-loop pole must keep: min(kDampingRatioCap, half the least-damped
+    //! open-loop mode's ratio) [unitless].
+    double damping_margin = 0;
+    bool limited_by_damping = false; //!< ki stopped by the damping margin before the target
     Vector6 simulated_amplitude_ratio = Vector6::Zero(); //!< nonlinear |q|/|q_ref| at the target, per axis
     bool simulation_meets_target = false;                //!< every ratio ≥ 1/√2 and every run completed
     std::string note; //!< for people: what limited the tuning, or the run status
