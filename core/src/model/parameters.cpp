@@ -367,7 +367,7 @@ const std::array kParameters{
         .display_decimals = 4,
         .default_value = 0.0,
         .tooltip = "Off-diagonal entry I_xy of the payload's inertia matrix about its centre of mass, P's axes.",
-        .note = "entry of the symmetric matrix (I_xy = −∫xy dm); a 3×3 in the file must be symmetric",
+        .note = "entry of the symmetric matrix (I_xy = −∫xy dm); a 3×3 in the file must be symmetric to a relative 1e-12 (its upper triangle is read)",
         .get = [](const Design& d) { return d.payload.inertia(0, 1); },
         .set = [](Design& d, double v) { d.payload.inertia(0, 1) = d.payload.inertia(1, 0) = v; },
     },
