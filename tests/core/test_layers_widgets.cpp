@@ -238,9 +238,9 @@ void TestLayersWidgets::librariesFollowTheGraph() {
 }
 
 void TestLayersWidgets::namespacesFollowTheScheme() {
-    // docs/architecture.md, "Namespaces": pdf/ in stewart::report, widgets/ in stewart::widgets (or inside it),
-    // app/cli/ in stewart::cli, each with its ::detail; every header opens its namespace. (A block of forward
-    // declarations does not count as opening a namespace.)
+    // docs/architecture.md, "Namespaces": pdf/ in stewart::report, widgets/ in stewart::widgets (or inside
+    // it), app/cli/ in stewart::cli, each with its ::detail; every header opens its namespace. (A block of
+    // forward declarations does not count as opening a namespace.)
     struct Rule {
         fs::path root;
         std::string expected;

@@ -528,7 +528,7 @@ private slots:
         QVERIFY(!m_panel->exportTrajectory(dir.filePath(QStringLiteral("none.csv"))).isEmpty()); // no run yet
         m_panel->kindBox()->setCurrentIndex(0);                                                  // step
         m_panel->axisBox()->setCurrentIndex(2);                                                  // z
-        QVERIFY(runFor(8.0));                                                   // ms
+        QVERIFY(runFor(8.0));                                                                    // ms
         QVERIFY(m_panel->lastRun() && m_panel->lastRun()->simulation);
         const QString gui = dir.filePath(QStringLiteral("gui.csv"));
         QCOMPARE(m_panel->exportTrajectory(gui), QString());
