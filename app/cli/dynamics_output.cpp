@@ -72,8 +72,7 @@ std::string label(SimulationFigure figure) {
 
 //! `value` of `figure` on pose axis `axis` (0..5) for people.
 std::string figure(SimulationFigure figure, std::optional<double> value, UnitSystem units, int axis = 0) {
-    const auto& spec = control::simulationFigureSpec(figure);
-    return human(value, spec.per_axis ? control::axisDimension(spec.dimension, axis) : spec.dimension, units);
+    return human(value, control::figureDimension(figure, axis), units);
 }
 
 } // namespace

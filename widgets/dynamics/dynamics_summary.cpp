@@ -34,11 +34,9 @@ QString phrase(SimulationFigure figure) {
 
 //! A figure's SI value in its dimension's unit under `system` (on `axis` for a per-axis figure).
 QString figureText(SimulationFigure figure, double si, UnitSystem system, int axis = 0) {
-    const control::SimulationFigureSpec& spec = control::simulationFigureSpec(figure);
-    const Dimension dimension = spec.per_axis ? control::axisDimension(spec.dimension, axis) : spec.dimension;
+    const Dimension dimension = control::figureDimension(figure, axis);
     const DisplayUnit unit = displayUnit(dimension, system, unitSpec(dimension).decimals);
-    const QString text = formatQuantity(si, unit);
-    return unit.symbol.isEmpty() ? text.trimmed() : text;
+    return formatQuantity(si, unit);
 }
 
 QString bandwidthLine(const DynamicsRun& r, UnitSystem system) {

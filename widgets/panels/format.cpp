@@ -53,7 +53,8 @@ QString formatQuantity(double si_value, const DisplayUnit& unit) {
     // Avoid "-0.000".
     const double rounding = 0.5 * std::pow(10.0, -unit.decimals);
     const double value = std::abs(shown) < rounding ? 0.0 : shown;
-    return QStringLiteral("%1 %2").arg(QString::number(value, 'f', unit.decimals), unit.symbol);
+    const QString number = QString::number(value, 'f', unit.decimals);
+    return unit.symbol.isEmpty() ? number : QStringLiteral("%1 %2").arg(number, unit.symbol);
 }
 
 QString formatNumber(double value, int significant) {

@@ -461,6 +461,11 @@ const SimulationFigureSpec& simulationFigureSpec(SimulationFigure figure) {
     return kSimulationFigures[static_cast<size_t>(figure)];
 }
 
+Dimension figureDimension(SimulationFigure figure, int axis) {
+    const SimulationFigureSpec& spec = simulationFigureSpec(figure);
+    return spec.per_axis ? axisDimension(spec.dimension, axis) : spec.dimension;
+}
+
 Dimension axisDimension(Dimension linear, int axis) {
     if (axis < 3)
         return linear;

@@ -113,6 +113,8 @@ const SimulationFigureSpec& simulationFigureSpec(SimulationFigure figure);
 //! The dimension of a per-axis figure on `axis` (0..5, x y z rx ry rz): `linear` for x y z, its angular
 //! counterpart (Length: Angle, SmallLength: SmallAngle) for rx ry rz.
 Dimension axisDimension(Dimension linear, int axis);
+//! The dimension of `figure` on pose axis `axis` (0..5; ignored unless the figure is per axis).
+Dimension figureDimension(SimulationFigure figure, int axis = 0);
 
 struct SimulationResult {
     SimulationStatus status = SimulationStatus::Completed;

@@ -38,7 +38,7 @@ DisplayUnit displayUnit(const ParameterSpec& spec, UnitSystem system);
 //! UTF-8 string_view to QString.
 QString toQString(std::string_view text);
 
-//! "12.345 mm"; "—" when `si_value` is not finite (never "nan"/"inf").
+//! "12.345 mm" ("0.123" for a unit without a symbol); "—" when `si_value` is not finite (never "nan"/"inf").
 QString formatQuantity(double si_value, const DisplayUnit& unit);
 //! A unitless number with `significant` significant digits, trailing zeros kept ("1.260"); scientific below
 //! 1e-3 and from 1e6 ("1.234e-05"); "—" when not finite.
