@@ -304,8 +304,8 @@ Command optimizeCommand() {
             "DESIGN --vary NAME[:MIN:MAX],... --objective NAME[*W],... [--constraint NAME[:VALUE],...] "
             "[--budget S] [--evaluations N] [--seed N] [--symmetric] [--json] [--write NEW.stewart.json "
             "[--force]]",
-        .summary =
-            "Optimise the geometry: NLopt's ISRES then COBYLA over chosen parameters under constraints.",
+        .summary = "Optimise the geometry: NLopt's ISRES, then COBYLA under constraints or BOBYQA without, "
+                   "over chosen parameters.",
         .details = kDetails,
         .options = {{"vary", "NAME[:MIN:MAX],...", "the variables and their bounds [SI]", true},
                     {"objective", "NAME[*W],...", "the objective, or a weighted sum", true},

@@ -187,6 +187,7 @@ private slots:
     void allModesContainTheKnownPose();
     void dietmaierFortyRealPostures();
     void planarDesignsGiveMirrorPairs();
+    void assemblyModeOrderIsOneKey();
     void threeThreePlatform();
     void architectureSingularDesign();
     void continuationFollowsOneMode();
@@ -440,6 +441,59 @@ void TestForward::impossibleLengths() {
           "0 real, %d complex, %d at infinity",
           std::string(enumName(r.status)).c_str(), r.iterations, r.residual, all.complex_count,
           all.at_infinity_count);
+}
+
+// The one order of assembly modes (assemblyModeBefore): the GUI's table and `fk --all` number the modes by
+// it. The study's symmetric design at lengths with mirror-image modes (the same z to rounding): the order
+// must not depend on the last bits of the lengths (the GUI's come from the inverse kinematics of its pose,
+// the CLI's as typed) nor on the order the solver found the modes in.
+void TestForward::assemblyModeOrderIsOneKey() {
+    const Design d = tabletopDesign();
+    const double scale =
+        std::max({legLengths(d, d.homePose()).maxCoeff(), d.base_joints.colwise().norm().maxCoeff(),
+                  d.platform_joints.colwise().norm().maxCoeff()});
+    int mirrorPairs = 0;
+    for (const Vector6& typed : {Vector6(Vector6::Constant(0.36216)),
+                                 (Vector6() << 0.37, 0.36, 0.36, 0.37, 0.35, 0.35).finished()}) {
+        const AssemblyModesResult r = assemblyModes(d, typed);
+        QCOMPARE(r.status, AssemblyModesStatus::Complete);
+        QVERIFY(r.solutions.size() >= 2);
+        for (std::size_t k = 1; k < r.solutions.size(); ++k) {
+            const AssemblyMode& a = r.solutions[k - 1];
+            const AssemblyMode& b = r.solutions[k];
+            QVERIFY2(!assemblyModeBefore(b, a, scale),
+                     qPrintable(QString("modes %1 and %2").arg(k).arg(k + 1)));
+            QVERIFY(a.det_jacobian_sign >= b.det_jacobian_sign);
+            if (a.det_jacobian_sign == b.det_jacobian_sign && std::abs(a.pose.z - b.pose.z) < 1e-12) {
+                ++mirrorPairs; // equal z: the larger y first
+                QVERIFY2(a.pose.y > b.pose.y, qPrintable(QString("modes %1 and %2: y %3 then %4")
+                                                             .arg(k)
+                                                             .arg(k + 1)
+                                                             .arg(a.pose.y)
+                                                             .arg(b.pose.y)));
+            }
+        }
+        // The same lengths through the inverse kinematics of each mode (last bits differ): the same order.
+        for (const AssemblyMode& m : r.solutions) {
+            const Vector6 again = legLengths(d, m.pose);
+            const AssemblyModesResult s = assemblyModes(d, again);
+            QCOMPARE(s.solutions.size(), r.solutions.size());
+            for (std::size_t k = 0; k < r.solutions.size(); ++k)
+                QVERIFY2(poseDistance(s.solutions[k].pose, r.solutions[k].pose) < 1e-8,
+                         qPrintable(QString("mode %1 moved to another number").arg(k + 1)));
+        }
+        // Any order in: the same order out.
+        std::vector<AssemblyMode> shuffled = r.solutions;
+        std::mt19937_64 rng(22);
+        for (int trial = 0; trial < 20; ++trial) {
+            std::shuffle(shuffled.begin(), shuffled.end(), rng);
+            sortAssemblyModes(shuffled, scale);
+            for (std::size_t k = 0; k < r.solutions.size(); ++k)
+                QCOMPARE(shuffled[k].pose, r.solutions[k].pose);
+        }
+    }
+    QVERIFY2(mirrorPairs >= 2, "the lengths were chosen to have mirror-image modes");
+    qInfo("assembly-mode order: %d mirror pairs (equal z) ordered by y", mirrorPairs);
 }
 
 void TestForward::allModesContainTheKnownPose() {

@@ -50,5 +50,7 @@ stewart_add_test(NAME test_gui_exports SOURCES test_exports_gui.cpp
 # The Components dock (catalogue verdicts, choosing an entry).
 stewart_add_test(NAME test_gui_components SOURCES test_components_panel.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
-# test_gui_dynamics compares the Dynamics dock's trajectory CSV with the one stewart-cli writes.
+# test_gui_dynamics compares the Dynamics dock's trajectory CSV with the one stewart-cli writes;
+# test_gui_leg_lengths the assembly modes' order with `stewart-cli fk --all`.
 add_dependencies(test_gui_dynamics stewart-cli)
+add_dependencies(test_gui_leg_lengths stewart-cli)

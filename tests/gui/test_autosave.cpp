@@ -31,6 +31,22 @@ using namespace stewart::widgets::testing;
 
 namespace {
 
+//! The scripted answers, with the title of the window each question was asked over.
+struct TitleRecordingPrompter : ScriptedPrompter {
+    explicit TitleRecordingPrompter(const QWidget* window) : window(window) {}
+    const QWidget* window;
+    QStringList titles; //!< the window's title at each question, in order
+    SaveChoice askToSaveChanges(QWidget* parent, const QString& name) override {
+        titles << window->windowTitle();
+        return ScriptedPrompter::askToSaveChanges(parent, name);
+    }
+    RecoveryChoice askToRecover(QWidget* parent, const QString& name, const QDateTime& savedAt,
+                                const QStringList& differences) override {
+        titles << window->windowTitle();
+        return ScriptedPrompter::askToRecover(parent, name, savedAt, differences);
+    }
+};
+
 const ParameterSpec& baseRadius() {
     return *findParameter("base_radius");
 }
@@ -139,6 +155,52 @@ private slots:
         QVERIFY(written.wait());
         QTRY_VERIFY(!QFile::exists(orphan));
         QVERIFY(QFile::exists(window.autosave()->recoveryPath()));
+    }
+
+    // The start with FILE on the command line and work left by a crash (application.cpp: openAtStart):
+    // recovered work is what the user is left with, no "save the changes?" question comes between the
+    // recovery and FILE, and the window's title names the open document at every question.
+    void recoveryAtStartAsksNothingMoreAndKeepsTheTitle() {
+        const ParameterSpec& mass = *findParameter("payload_mass");
+        const QString other = m_dir->filePath(QStringLiteral("other.stewart.json"));
+        QVERIFY(QFile::copy(m_design, other));
+        // FILE is the recovered document's own file (a restart with the same file), then another one.
+        for (const QString& file : {m_design, other}) {
+            const QString orphan = leaveOrphanOf(m_design, mass, 7.5);
+            QVERIFY(QFile::exists(orphan));
+            DesignDocument document;
+            document.reset(tabletopDesignFile()); // the start-up document, as the application makes it
+            QWidget window;
+            DocumentFileController files(&document, &window,
+                                         {.use_settings = false, .recovery_folder = m_recovery});
+            auto prompter = std::make_unique<TitleRecordingPrompter>(&window);
+            TitleRecordingPrompter* answers = prompter.get();
+            answers->recovery_choice = Prompter::RecoveryChoice::Recover;
+            answers->save_choice = Prompter::SaveChoice::Discard;
+            files.setPrompter(std::move(prompter));
+
+            QVERIFY(files.openAtStart(file));
+            QCOMPARE(answers->recovery_questions.size(), 1);
+            QVERIFY2(answers->recovery_questions.front().contains(
+                         QStringLiteral("payload.mass: 5 kg on disk, 7.5 kg recovered")),
+                     qPrintable(answers->recovery_questions.front()));
+            QCOMPARE(answers->save_questions, 0);
+            QVERIFY2(answers->problems.isEmpty(), qPrintable(answers->problems.join(QLatin1Char('\n'))));
+            // The recovered document is the one open: its mass, its file, unsaved.
+            QCOMPARE(document.design().payload.mass, 7.5);
+            QCOMPARE(document.filePath(), QFileInfo(m_design).absoluteFilePath());
+            QVERIFY(document.isModified());
+            QVERIFY(window.isWindowModified());
+            QCOMPARE(window.windowTitle(), files.title());
+            QVERIFY2(window.windowTitle().startsWith(QStringLiteral("design.stewart.json[*] — ")),
+                     qPrintable(window.windowTitle()));
+            // While the recovery question was up the title named the file opened from the command line.
+            QCOMPARE(answers->titles.size(), 1);
+            QVERIFY2(
+                answers->titles.front().startsWith(QFileInfo(file).fileName() + QStringLiteral("[*] — ")),
+                qPrintable(answers->titles.front()));
+            QTRY_VERIFY(!QFile::exists(orphan)); // this instance's own copy replaced it
+        }
     }
 
     void discardedRecoveryIsRemoved() {
@@ -340,9 +402,12 @@ private slots:
 
 private:
     //! A recovery file as a dead instance leaves it: `radius` [m] and a pose offset x = 5 mm on m_design.
-    QString leaveOrphan(double radius) {
+    QString leaveOrphan(double radius) { return leaveOrphanOf(m_design, baseRadius(), radius); }
+
+    //! A dead instance's recovery file of `design` with `spec` set to `value`.
+    QString leaveOrphanOf(const QString& design, const ParameterSpec& spec, double value) {
         DesignDocument document;
-        if (!document.open(m_design).empty())
+        if (!document.open(design).empty())
             return {};
         QString kept;
         {
@@ -350,7 +415,7 @@ private:
             autosave.setDelayMs(0);
             QSignalSpy written(&autosave, &Autosave::written);
             document.setPoseCoordinate(0, 0.005);
-            document.setParameter(baseRadius(), radius);
+            document.setParameter(spec, value);
             if (!written.wait())
                 return {};
             kept = QDir(m_recovery).filePath(QStringLiteral("dead-instance.recovery.json"));

@@ -12,7 +12,11 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
+#include <QProcess>
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSlider>
@@ -189,6 +193,63 @@ private slots:
         m_doc->undoStack()->undo();
         QVERIFY(poseDifference(m_doc->pose(), current) < 1e-12);
         QCOMPARE(m_legs->currentModeRow(), row);
+    }
+
+    // The GUI's table and `stewart-cli fk --all` number the assembly modes alike (the core's one order,
+    // docs/forward-kinematics.md): at the home lengths the modes come in mirror pairs with the same z, which
+    // the GUI (lengths from the inverse kinematics of its pose) and the CLI (lengths as typed) numbered
+    // oppositely. Both the GUI's exact lengths and the lengths as its spin boxes show them (what a user
+    // types).
+    void guiAndCliNumberTheModesAlike() {
+        QSignalSpy updated(m_legs, &LegLengthPanel::modesUpdated);
+        m_legs->refreshModes();
+        if (m_legs->modesPending())
+            QVERIFY(updated.wait(120000));
+        const std::vector<AssemblyMode>& modes = m_legs->modes();
+        QVERIFY(modes.size() >= 2);
+        const Vector6 exact = lengthsAt(*m_doc);
+        Vector6 shown;
+        for (int leg = 0; leg < 6; ++leg)
+            shown[leg] = m_legs->spinBox(leg)->value() * 1e-3;
+        int mirrorPairs = 0;
+        for (std::size_t k = 1; k < modes.size(); ++k)
+            mirrorPairs += std::abs(modes[k].pose.z - modes[k - 1].pose.z) < 1e-9 &&
+                           modes[k].det_jacobian_sign == modes[k - 1].det_jacobian_sign;
+        QVERIFY2(mirrorPairs >= 1, "the home lengths have mirror-image modes");
+        for (const auto& [lengths, tolerance] : {std::pair{exact, 1e-9}, std::pair{shown, 1e-4}}) {
+            QStringList values;
+            for (int leg = 0; leg < 6; ++leg)
+                values << QString::number(lengths[leg], 'g', 17);
+            QProcess cli;
+            cli.start(QStringLiteral(STEWART_BINARY_DIR "/app/stewart-cli"),
+                      {QStringLiteral("fk"),
+                       QStringLiteral(STEWART_SOURCE_DIR "/resources/designs/tabletop-sos.stewart.json"),
+                       QStringLiteral("--lengths"), values.join(QLatin1Char(',')), QStringLiteral("--all"),
+                       QStringLiteral("--json")});
+            QVERIFY(cli.waitForFinished(120000));
+            QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+            const QJsonArray solutions = QJsonDocument::fromJson(cli.readAllStandardOutput())
+                                             .object()
+                                             .value(QStringLiteral("solutions"))
+                                             .toArray();
+            QCOMPARE(solutions.size(), static_cast<qsizetype>(modes.size()));
+            for (std::size_t k = 0; k < modes.size(); ++k) {
+                const QJsonArray pose =
+                    solutions[static_cast<qsizetype>(k)].toObject().value(QStringLiteral("pose")).toArray();
+                QCOMPARE(pose.size(), 6);
+                for (int c = 0; c < 6; ++c)
+                    QVERIFY2(std::abs(pose[c].toDouble() - modes[k].pose[c]) < tolerance,
+                             qPrintable(QStringLiteral("mode %1, coordinate %2: GUI %3, CLI %4")
+                                            .arg(k + 1)
+                                            .arg(c)
+                                            .arg(modes[k].pose[c])
+                                            .arg(pose[c].toDouble())));
+            }
+        }
+        // The table shows them in that order: mode 1's y is the larger of its mirror pair.
+        QTableWidget* table = m_legs->modesTable();
+        QCOMPARE(table->rowCount(), static_cast<int>(modes.size()));
+        QCOMPARE(table->item(0, 2)->text(), QString::number(modes[0].pose.y * 1e3, 'f', 2));
     }
 
     void driveStopsBeforeASingularityAndSaysSo() {

@@ -9,6 +9,7 @@
 #include "stewart/optimisation/optimiser.h"
 #include "stewart/widgets/document/design_document.h"
 #include "stewart/widgets/optimise/optimise_dialog.h"
+#include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
@@ -20,6 +21,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+#include <numbers>
+
 using namespace stewart;
 using namespace stewart::optimisation;
 using namespace stewart::widgets;
@@ -29,7 +33,8 @@ class TestOptimiseDialog : public QObject {
 private slots:
     void init() {
         m_doc = new DesignDocument;
-        m_dialog = new OptimiseDialog(m_doc);
+        m_units.setSystem(UnitSystem::Engineering);
+        m_dialog = new OptimiseDialog(m_doc, m_units);
     }
     void cleanup() {
         delete m_dialog;
@@ -43,6 +48,66 @@ private slots:
         QCOMPARE(table->rowCount(), int(names.size()));
         QCOMPARE(table->item(0, 0)->text().toStdString(), names.front());
         QVERIFY(!m_dialog->setVariable(QStringLiteral("no_such_parameter"), true));
+    }
+
+    // Every value the dialog shows is in the window's units and follows View > Units while it is open; the
+    // bounds reach the core in SI, exactly as they were set (a switch to SI and back rounds nothing).
+    void valuesFollowTheDisplayUnits() {
+        auto* table = m_dialog->findChild<QTableWidget*>(QStringLiteral("optimiseVariables"));
+        auto* constraints = m_dialog->findChild<QTableWidget*>(QStringLiteral("optimiseConstraints"));
+        QVERIFY(table && constraints);
+        auto rowOf = [table](const QString& name) {
+            for (int row = 0; row < table->rowCount(); ++row)
+                if (table->item(row, 0)->text() == name)
+                    return row;
+            return -1;
+        };
+        const int radius = rowOf(QStringLiteral("base_radius"));
+        const int angle = rowOf(QStringLiteral("base_half_angle"));
+        QVERIFY(radius >= 0 && angle >= 0);
+        QVERIFY(m_dialog->setVariable(QStringLiteral("base_radius"), true, 0.25, 0.35));
+        QVERIFY(m_dialog->setVariable(QStringLiteral("base_half_angle"), true, -0.1, 0.2));
+        m_dialog->setObjective(ObjectiveKind::DetWeightedJacobian, 1.0);
+        m_dialog->setConstraint(ConstraintKind::JointSpacing, true, 0.012);
+        // Engineering: mm and deg, the joint spacing in mm.
+        QCOMPARE(table->item(radius, 1)->text(), QStringLiteral("250"));
+        QCOMPARE(table->item(radius, 2)->text(), QStringLiteral("350"));
+        QCOMPARE(table->item(radius, 3)->text(), QStringLiteral("mm"));
+        QCOMPARE(table->item(angle, 3)->text(), QStringLiteral("deg"));
+        QVERIFY(std::abs(table->item(angle, 2)->text().toDouble() - 0.2 * 180.0 / std::numbers::pi) < 1e-9);
+        const int spacing = static_cast<int>(ConstraintKind::JointSpacing);
+        QCOMPARE(constraints->item(spacing, 1)->text(), QStringLiteral("12"));
+        QVERIFY(constraints->item(spacing, 2)->text().contains(QStringLiteral("[mm]")));
+        const auto engineering = m_dialog->problem();
+        QVERIFY(engineering.ok());
+
+        // SI, live: m and rad.
+        m_units.setSystem(UnitSystem::SI);
+        QCOMPARE(table->item(radius, 1)->text(), QStringLiteral("0.25"));
+        QCOMPARE(table->item(radius, 3)->text(), QStringLiteral("m"));
+        QCOMPARE(table->item(angle, 2)->text(), QStringLiteral("0.2"));
+        QCOMPARE(table->item(angle, 3)->text(), QStringLiteral("rad"));
+        QCOMPARE(constraints->item(spacing, 1)->text(), QStringLiteral("0.012"));
+        QVERIFY(constraints->item(spacing, 2)->text().contains(QStringLiteral("[m]")));
+        const auto si = m_dialog->problem();
+        QVERIFY(si.ok());
+        for (std::size_t k = 0; k < engineering.value->variables.size(); ++k) {
+            QCOMPARE(si.value->variables[k].minimum, engineering.value->variables[k].minimum);
+            QCOMPARE(si.value->variables[k].maximum, engineering.value->variables[k].maximum);
+        }
+        QCOMPARE(si.value->constraints.front().parameter, 0.012);
+
+        // A bound typed in the units shown is read in them.
+        table->item(radius, 2)->setText(QStringLiteral("0.4"));
+        m_units.setSystem(UnitSystem::Engineering);
+        QCOMPARE(table->item(radius, 2)->text(), QStringLiteral("400"));
+        table->item(radius, 1)->setText(QStringLiteral("260"));
+        const auto typed = m_dialog->problem();
+        QVERIFY(typed.ok());
+        QCOMPARE(typed.value->variables.front().name, std::string("base_radius"));
+        QCOMPARE(typed.value->variables.front().minimum, 0.26);
+        QCOMPARE(typed.value->variables.front().maximum, 0.4);
+        QCOMPARE(typed.value->variables[1].maximum, 0.2); // untouched: exactly as set
     }
 
     void badBoundsAreRefusedNamingThem() {
@@ -83,6 +148,16 @@ private slots:
         QVERIFY(shown.feasible);
         QVERIFY(m_dialog->plottedPoints() > 1);
         QVERIFY(m_dialog->comparisonTable()->rowCount() >= int(std::size(kObjectiveKindNames)));
+        // The before/after table is in the display units, and follows a switch.
+        QTableWidget* comparison = m_dialog->comparisonTable();
+        QCOMPARE(comparison->item(0, 0)->text(), QStringLiteral("base_radius"));
+        QVERIFY2(comparison->item(0, 1)->text() == QStringLiteral("300.000 mm"),
+                 qPrintable(comparison->item(0, 1)->text()));
+        QVERIFY(comparison->item(1, 1)->text().endsWith(QStringLiteral(" deg")));
+        m_units.setSystem(UnitSystem::SI);
+        QCOMPARE(comparison->item(0, 1)->text(), QStringLiteral("0.300000 m"));
+        QVERIFY(comparison->item(1, 1)->text().endsWith(QStringLiteral(" rad")));
+        m_units.setSystem(UnitSystem::Engineering);
         QVERIFY(m_dialog->applyButton()->isEnabled());
         QCOMPARE(m_doc->undoStack()->count(), 0);
         m_dialog->applyButton()->click();
@@ -147,6 +222,7 @@ private slots:
     }
 
 private:
+    DisplayUnits m_units;
     DesignDocument* m_doc = nullptr;
     OptimiseDialog* m_dialog = nullptr;
 };

@@ -4,7 +4,9 @@
 
 #include "stewart/io/design_file.h"
 #include "stewart/test/gui_support.h"
+#include "stewart/widgets/actions/help.h"
 #include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/heatmap/panel.h"
 #include "stewart/widgets/panels/analysis_panel.h"
 #include "stewart/widgets/panels/design_panel.h"
 #include "stewart/widgets/panels/display_units.h"
@@ -19,11 +21,13 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMenu>
 #include <QPointer>
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTableView>
+#include <QToolButton>
 #include <QtTest>
 
 #include <cmath>
@@ -80,7 +84,7 @@ class TestPanels : public QObject {
 private slots:
     void init() {
         m_doc = new DesignDocument;
-        m_design = new DesignPanel(m_doc);
+        m_design = new DesignPanel(m_doc, {.groups = {}, .show_name = true, .units = &m_units});
         m_pose = new PosePanel(m_doc, m_units);
         m_readouts = new ReadoutsPanel(m_doc, m_units);
         m_joints = new JointsPanel(m_doc, m_units);
@@ -646,6 +650,104 @@ private slots:
         QVERIFY(model->setData(a1x, model->data(model->index(7, 0), Qt::EditRole)));
         QVERIFY(!model->setData(a1y, model->data(model->index(7, 1), Qt::EditRole)));
         QCOMPARE(problems.count(), 1);
+    }
+
+    // View > Units > SI: the range presets say their ranges in the units the spin boxes then show (m, rad),
+    // as the user guide says, and go back with the units; the preset chosen is kept.
+    void rangePresetsFollowTheUnits() {
+        QComboBox* range = m_pose->rangeBox();
+        QCOMPARE(range->count(), int(PosePanel::rangePresets().size()));
+        QCOMPARE(range->itemText(0), QStringLiteral("±20 µm, ±1.5 mrad (study travel)"));
+        QCOMPARE(range->itemText(PosePanel::kDefaultRangePreset), QStringLiteral("±50 mm, ±10 deg"));
+        m_pose->setRangePreset(0);
+        m_units.setSystem(UnitSystem::SI);
+        QCOMPARE(range->itemText(0), QStringLiteral("±2e-05 m, ±0.0015 rad (study travel)"));
+        QCOMPARE(range->itemText(1), QStringLiteral("±0.0002 m, ±0.015 rad"));
+        QCOMPARE(range->itemText(PosePanel::kDefaultRangePreset), QStringLiteral("±0.05 m, ±0.174533 rad"));
+        const QRegularExpression engineering(QStringLiteral("µm|mm|mrad|deg"));
+        for (int k = 0; k < range->count(); ++k)
+            QVERIFY2(!range->itemText(k).contains(engineering), qPrintable(range->itemText(k)));
+        // Each label says the range the sliders span, in the spin boxes' unit.
+        for (int k = 0; k < range->count(); ++k) {
+            m_pose->setRangePreset(k);
+            const PosePanel::RangePreset& preset = PosePanel::rangePresets()[static_cast<std::size_t>(k)];
+            QVERIFY(m_pose->spinBox(0)->suffix().endsWith(QStringLiteral(" m")));
+            QVERIFY(m_pose->spinBox(3)->suffix().endsWith(QStringLiteral(" rad")));
+            QVERIFY(range->itemText(k).startsWith(
+                QStringLiteral("±%1 m").arg(QString::number(preset.linear_range, 'g', 6))));
+        }
+        m_pose->setRangePreset(0);
+        QCOMPARE(m_pose->rangePreset(), 0);
+        m_units.setSystem(UnitSystem::Engineering);
+        QCOMPARE(range->itemText(0), QStringLiteral("±20 µm, ±1.5 mrad (study travel)"));
+        QCOMPARE(m_pose->rangePreset(), 0);
+        QCOMPARE(m_pose->spinBox(0)->suffix(), QStringLiteral(" µm"));
+        m_pose->setRangePreset(PosePanel::kDefaultRangePreset);
+    }
+
+    // A general design has no r_b, r_a, α_b, α_a: their disabled fields show "—", not the values of the
+    // symmetric design it was made from; back to symmetric, they show the design's values again.
+    void generalDesignShowsNoSymmetricValues() {
+        const std::vector<std::string> symmetricOnly{"base_radius", "platform_radius", "base_half_angle",
+                                                     "platform_half_angle"};
+        for (const std::string& name : symmetricOnly) {
+            QVERIFY(findParameter(name)->symmetric_only);
+            QVERIFY(m_design->spinBox(name)->text() != QStringLiteral("—"));
+        }
+        m_joints->kindBox()->setCurrentIndex(1);
+        emit m_joints->kindBox()->activated(1);
+        QCOMPARE(m_doc->design().kind, GeometryKind::General);
+        const double radius = m_doc->design().symmetric.base_radius;
+        const int steps = m_doc->undoStack()->count();
+        for (const std::string& name : symmetricOnly) {
+            QDoubleSpinBox* spin = m_design->spinBox(name);
+            QVERIFY(!spin->isEnabled());
+            QCOMPARE(spin->text(), QStringLiteral("—"));
+            QVERIFY2(spin->toolTip().contains(QStringLiteral("general design")), qPrintable(spin->toolTip()));
+        }
+        QVERIFY(m_design->spinBox("home_height")->isEnabled());
+        QVERIFY(m_design->spinBox("home_height")->text() != QStringLiteral("—"));
+        // Blank is only shown: nothing was written into the design, and a unit switch keeps it blank.
+        QCOMPARE(m_doc->design().symmetric.base_radius, radius);
+        m_units.setSystem(UnitSystem::SI);
+        QCOMPARE(m_design->spinBox("base_radius")->text(), QStringLiteral("—"));
+        m_units.setSystem(UnitSystem::Engineering);
+        QCOMPARE(m_doc->undoStack()->count(), steps);
+        while (m_doc->undoStack()->canUndo())
+            m_doc->undoStack()->undo();
+        QCOMPARE(m_doc->design().kind, GeometryKind::Symmetric);
+        QVERIFY(m_design->spinBox("base_radius")->isEnabled());
+        QCOMPARE(m_design->spinBox("base_radius")->value(), radius * 1e3);
+        QVERIFY(m_design->spinBox("base_radius")->text().startsWith(QStringLiteral("300")));
+    }
+
+    // The user guide (F1) names the formats the workspace map's Export menu offers, all of them and no other.
+    void guideNamesTheMapsExportFormats() {
+        HeatmapPanel map(m_doc, m_units);
+        auto* button = map.findChild<QToolButton*>(QStringLiteral("heatmapExport"));
+        QVERIFY(button && button->menu());
+        const QStringList known{QStringLiteral("PNG"), QStringLiteral("CSV"), QStringLiteral("SVG"),
+                                QStringLiteral("PDF"), QStringLiteral("DXF"), QStringLiteral("JSON")};
+        QStringList offered;
+        for (const QAction* action : button->menu()->actions())
+            if (!action->isSeparator())
+                offered << action->text().section(QLatin1Char(' '), 0, 0);
+        QVERIFY(offered.size() >= 1);
+        for (const QString& format : offered)
+            QVERIFY2(known.contains(format), qPrintable(format));
+        const QString guide = userGuideMarkdown();
+        QVERIFY(!guide.isEmpty());
+        const qsizetype start = guide.indexOf(QStringLiteral("- **Workspace map**"));
+        QVERIFY(start >= 0);
+        const qsizetype end = guide.indexOf(QStringLiteral("\n- **"), start + 1);
+        const QString paragraph = guide.mid(start, end < 0 ? -1 : end - start);
+        for (const QString& format : known)
+            QVERIFY2(paragraph.contains(format) == offered.contains(format),
+                     qPrintable(QStringLiteral("%1: offered %2, in the guide's paragraph %3\n%4")
+                                    .arg(format)
+                                    .arg(offered.contains(format))
+                                    .arg(paragraph.contains(format))
+                                    .arg(paragraph)));
     }
 
 private:

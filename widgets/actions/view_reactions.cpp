@@ -33,8 +33,8 @@ UndoRedoReactions::UndoRedoReactions(DesignDocument* document, QWidget* window)
                                      window->style()->standardIcon(QStyle::SP_ArrowForward)));
 }
 
-OptimiseReaction::OptimiseReaction(DesignDocument* document, QWidget* window)
-    : QObject(window), m_document(document), m_window(window),
+OptimiseReaction::OptimiseReaction(DesignDocument* document, const DisplayUnits& units, QWidget* window)
+    : QObject(window), m_document(document), m_units(units), m_window(window),
       m_action(
           makeAction(this, tr("&Optimise geometry…"), QStringLiteral("actionOptimise"), QKeySequence(),
                      tr("Optimise chosen design parameters for an objective under constraints (NLopt)"))) {
@@ -44,7 +44,7 @@ OptimiseReaction::OptimiseReaction(DesignDocument* document, QWidget* window)
 void OptimiseReaction::trigger() {
     auto* dialog = m_window->findChild<OptimiseDialog*>();
     if (dialog == nullptr)
-        dialog = new OptimiseDialog(m_document, m_window);
+        dialog = new OptimiseDialog(m_document, m_units, m_window);
     dialog->show();
     dialog->raise();
 }

@@ -285,6 +285,8 @@ bool DocumentFileController::offerRecovery() {
         const QString name = r.display_name.isEmpty() ? QFileInfo(r.source_path).fileName() : r.display_name;
         switch (m_prompter->askToRecover(m_window, name, r.saved_at, recoveryDifferences(r))) {
         case Prompter::RecoveryChoice::Recover: {
+            if (!maybeSave())
+                return false;
             m_document->restore(r.file, r.source_path, r.pose_offset);
             // The other instance's file goes once this instance's own copy is on disk.
             const QString old = r.recovery_path;
@@ -312,6 +314,19 @@ bool DocumentFileController::offerRecovery() {
                                .arg(QString::fromStdString(problems.front().file)),
                            10000);
     return false;
+}
+
+bool DocumentFileController::openAtStart(const QString& file) {
+    const bool opened = !file.isEmpty() && openFile(file, false);
+    const QString openedPath = m_document->filePath();
+    if (!offerRecovery())
+        return false;
+    if (opened && m_document->filePath() != openedPath)
+        emit statusMessage(tr("Recovered unsaved work on %1; %2, opened first, is closed (File > Open "
+                              "Recent opens it again).")
+                               .arg(m_document->displayName(), QFileInfo(file).fileName()),
+                           15000);
+    return true;
 }
 
 void DocumentFileController::clearRecentFiles() {

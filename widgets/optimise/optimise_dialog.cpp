@@ -1,6 +1,7 @@
 #include "stewart/widgets/optimise/optimise_dialog.h"
 
 #include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/format.h"
 
 #include <QChart>
@@ -58,6 +59,47 @@ std::optional<double> cellNumber(const QTableWidgetItem* item) {
     return v;
 }
 
+//! An editable cell holding `si_value` shown in `unit`; the SI value is kept with it, so a cell the user
+//! leaves alone gives back exactly what was put in (a bound at the edge of a row's range stays inside it).
+void setQuantityCell(QTableWidgetItem* item, double si_value, const DisplayUnit& unit) {
+    item->setText(exact(si_value * unit.scale));
+    item->setData(Qt::UserRole, si_value);
+}
+
+//! The SI value of a cell written in `unit`: the kept value while its text is unchanged, else the text
+//! read in `unit`; nullopt when the text is not a finite number.
+std::optional<double> cellQuantity(const QTableWidgetItem* item, const DisplayUnit& unit) {
+    if (!item)
+        return std::nullopt;
+    const QVariant kept = item->data(Qt::UserRole);
+    if (kept.isValid() && item->text() == exact(kept.toDouble() * unit.scale))
+        return kept.toDouble();
+    const auto shown = cellNumber(item);
+    if (!shown)
+        return std::nullopt;
+    return *shown / unit.scale;
+}
+
+//! The unit a figure stored in `si_unit` is shown in under `system` (a unit the table does not have as is).
+DisplayUnit shownUnitOf(std::string_view si_unit, UnitSystem system) {
+    if (const auto dimension = dimensionOfSiUnit(si_unit))
+        return displayUnit(*dimension, system, unitSpec(*dimension).decimals);
+    return {toQString(si_unit), 1.0, 3};
+}
+
+//! "12.3456 mm": six significant digits in `unit` (a before/after comparison shows small changes).
+QString figureText(double si_value, const DisplayUnit& unit) {
+    const QString number = formatNumber(si_value * unit.scale, 6);
+    return unit.symbol.isEmpty() ? number : QStringLiteral("%1 %2").arg(number, unit.symbol);
+}
+
+//! The unit of a constraint's parameter: a length for the joint spacing, else a ratio.
+DisplayUnit constraintUnit(ConstraintKind kind, UnitSystem system) {
+    if (kind == ConstraintKind::JointSpacing)
+        return millimetres(system, 3);
+    return {QString(), 1.0, 3};
+}
+
 QTableWidget* makeTable(const QStringList& headers, QWidget* parent) {
     auto* t = new QTableWidget(0, static_cast<int>(headers.size()), parent);
     t->setHorizontalHeaderLabels(headers);
@@ -69,14 +111,15 @@ QTableWidget* makeTable(const QStringList& headers, QWidget* parent) {
 
 } // namespace
 
-OptimiseDialog::OptimiseDialog(DesignDocument* document, QWidget* parent)
-    : QDialog(parent), m_document(document), m_runner(JobRunner::WhenSuperseded::Finish) {
+OptimiseDialog::OptimiseDialog(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
+    : QDialog(parent), m_document(document), m_units(units), m_cellSystem(units.system()),
+      m_runner(JobRunner::WhenSuperseded::Finish) {
     setObjectName(QStringLiteral("optimiseDialog"));
     setWindowTitle(tr("Optimise geometry"));
     auto* layout = new QVBoxLayout(this);
 
     auto* tables = new QHBoxLayout;
-    auto* vars = new QGroupBox(tr("Variables (bounds in SI units)"), this);
+    auto* vars = new QGroupBox(tr("Variables (bounds in the units shown, View > Units)"), this);
     auto* varsLayout = new QVBoxLayout(vars);
     m_variables = makeTable({tr("Vary"), tr("Minimum"), tr("Maximum"), tr("Unit")}, vars);
     m_variables->setObjectName(QStringLiteral("optimiseVariables"));
@@ -119,6 +162,7 @@ OptimiseDialog::OptimiseDialog(DesignDocument* document, QWidget* parent)
     connect(m_apply, &QPushButton::clicked, this, &OptimiseDialog::apply);
     connect(m_document, &DesignDocument::documentReplaced, this, &OptimiseDialog::buildTables);
     connect(m_document, &DesignDocument::designChanged, this, [this] { ++m_designGeneration; });
+    connect(&m_units, &DisplayUnits::changed, this, &OptimiseDialog::unitsChanged);
     buildTables();
     setBusy(false);
     resize(1000, 760);
@@ -187,17 +231,24 @@ OptimiseDialog::~OptimiseDialog() = default;
 void OptimiseDialog::buildTables() {
     const Design& d = m_document->design();
     const auto names = variableNames(d, false);
+    m_cellSystem = m_units.system();
     m_variables->setRowCount(0);
+    m_variableSpecs.clear();
     for (const std::string& name : names) {
         const auto v = makeVariable(d, name, std::nullopt, std::nullopt, false);
         if (!v.ok())
             continue; // a value outside its own range cannot be a variable
         const int row = m_variables->rowCount();
+        m_variableSpecs.push_back(v.value->parameter);
+        const DisplayUnit unit = variableUnit(row, m_cellSystem);
         m_variables->insertRow(row);
         m_variables->setItem(row, kVaryColumn, checkItem(toQString(name), false));
-        m_variables->setItem(row, kMinimumColumn, new QTableWidgetItem(exact(v.value->minimum)));
-        m_variables->setItem(row, kMaximumColumn, new QTableWidgetItem(exact(v.value->maximum)));
-        m_variables->setItem(row, kUnitColumn, readOnly(toQString(v.value->unit())));
+        for (const int column : {kMinimumColumn, kMaximumColumn}) {
+            auto* item = new QTableWidgetItem;
+            setQuantityCell(item, column == kMinimumColumn ? v.value->minimum : v.value->maximum, unit);
+            m_variables->setItem(row, column, item);
+        }
+        m_variables->setItem(row, kUnitColumn, readOnly(unit.symbol));
     }
     m_variables->resizeColumnsToContents();
     m_objectives->setRowCount(0);
@@ -209,22 +260,65 @@ void OptimiseDialog::buildTables() {
         m_objectives->setItem(row, 2, readOnly(maximised(kind) ? tr("maximise") : tr("minimise")));
     }
     m_objectives->resizeColumnsToContents();
-    static const char* meanings[] = {
-        QT_TR_NOOP("travel box inside every limit by this margin (fraction of each range)"),
-        QT_TR_NOOP("closest two joints on a plate at least this far apart [m]"),
-        QT_TR_NOOP("peak actuator force ≤ struts.force_max (no parameter)"),
-        QT_TR_NOOP("lowest natural frequency ≥ this multiple of the bandwidth"),
-    };
     m_constraints->setRowCount(0);
     for (const auto& row_name : kConstraintKindNames) {
         const int row = m_constraints->rowCount();
         m_constraints->insertRow(row);
         m_constraints->setItem(row, 0, checkItem(toQString(row_name.name), false));
-        m_constraints->setItem(row, 1,
-                               new QTableWidgetItem(exact(defaultConstraintParameter(row_name.value))));
-        m_constraints->setItem(row, 2, readOnly(tr(meanings[row])));
+        auto* parameter = new QTableWidgetItem;
+        setQuantityCell(parameter, defaultConstraintParameter(row_name.value),
+                        constraintUnit(row_name.value, m_cellSystem));
+        m_constraints->setItem(row, 1, parameter);
+        m_constraints->setItem(row, 2, readOnly(constraintMeaning(row_name.value)));
     }
     m_constraints->resizeColumnsToContents();
+}
+
+DisplayUnit OptimiseDialog::variableUnit(int row, UnitSystem system) const {
+    const ParameterSpec* spec = m_variableSpecs[static_cast<std::size_t>(row)];
+    return spec != nullptr ? displayUnit(*spec, system) : millimetres(system, 3); // a joint coordinate
+}
+
+QString OptimiseDialog::constraintMeaning(ConstraintKind kind) const {
+    switch (kind) {
+    case ConstraintKind::Travel:
+        return tr("travel box inside every limit by this margin (fraction of each range)");
+    case ConstraintKind::JointSpacing:
+        return tr("closest two joints on a plate at least this far apart [%1]")
+            .arg(constraintUnit(kind, m_cellSystem).symbol);
+    case ConstraintKind::ActuatorForce:
+        return tr("peak actuator force ≤ struts.force_max (no parameter)");
+    case ConstraintKind::LowestMode:
+        return tr("lowest natural frequency ≥ this multiple of the bandwidth");
+    }
+    return {};
+}
+
+void OptimiseDialog::unitsChanged() {
+    // The cells say the same bounds in the new units (a text the user typed is read in the old ones first).
+    const UnitSystem now = m_units.system();
+    auto convert = [](QTableWidgetItem* item, const DisplayUnit& from, const DisplayUnit& to) {
+        if (const auto si = cellQuantity(item, from))
+            setQuantityCell(item, *si, to);
+    };
+    for (int row = 0; row < m_variables->rowCount(); ++row) {
+        const DisplayUnit from = variableUnit(row, m_cellSystem), to = variableUnit(row, now);
+        convert(m_variables->item(row, kMinimumColumn), from, to);
+        convert(m_variables->item(row, kMaximumColumn), from, to);
+        m_variables->item(row, kUnitColumn)->setText(to.symbol);
+    }
+    for (int row = 0; row < m_constraints->rowCount(); ++row) {
+        const ConstraintKind kind = kConstraintKindNames[static_cast<std::size_t>(row)].value;
+        convert(m_constraints->item(row, 1), constraintUnit(kind, m_cellSystem), constraintUnit(kind, now));
+    }
+    m_cellSystem = now;
+    for (int row = 0; row < m_constraints->rowCount(); ++row)
+        m_constraints->item(row, 2)->setText(
+            constraintMeaning(kConstraintKindNames[static_cast<std::size_t>(row)].value));
+    m_variables->resizeColumnsToContents();
+    m_constraints->resizeColumnsToContents();
+    if (m_result)
+        showComparison();
 }
 
 bool OptimiseDialog::setVariable(const QString& name, bool vary, std::optional<double> minimum,
@@ -233,10 +327,11 @@ bool OptimiseDialog::setVariable(const QString& name, bool vary, std::optional<d
         if (m_variables->item(row, kVaryColumn)->text() != name)
             continue;
         m_variables->item(row, kVaryColumn)->setCheckState(vary ? Qt::Checked : Qt::Unchecked);
+        const DisplayUnit unit = variableUnit(row, m_cellSystem);
         if (minimum)
-            m_variables->item(row, kMinimumColumn)->setText(exact(*minimum));
+            setQuantityCell(m_variables->item(row, kMinimumColumn), *minimum, unit);
         if (maximum)
-            m_variables->item(row, kMaximumColumn)->setText(exact(*maximum));
+            setQuantityCell(m_variables->item(row, kMaximumColumn), *maximum, unit);
         return true;
     }
     return false;
@@ -253,7 +348,7 @@ void OptimiseDialog::setConstraint(ConstraintKind kind, bool use, std::optional<
     const int row = static_cast<int>(kind);
     m_constraints->item(row, 0)->setCheckState(use ? Qt::Checked : Qt::Unchecked);
     if (parameter)
-        m_constraints->item(row, 1)->setText(exact(*parameter));
+        setQuantityCell(m_constraints->item(row, 1), *parameter, constraintUnit(kind, m_cellSystem));
 }
 
 Result<OptimisationProblem> OptimiseDialog::problem() const {
@@ -264,8 +359,9 @@ Result<OptimisationProblem> OptimiseDialog::problem() const {
         if (m_variables->item(row, kVaryColumn)->checkState() != Qt::Checked)
             continue;
         const std::string name = m_variables->item(row, kVaryColumn)->text().toStdString();
-        const auto lo = cellNumber(m_variables->item(row, kMinimumColumn));
-        const auto hi = cellNumber(m_variables->item(row, kMaximumColumn));
+        const DisplayUnit unit = variableUnit(row, m_cellSystem);
+        const auto lo = cellQuantity(m_variables->item(row, kMinimumColumn), unit);
+        const auto hi = cellQuantity(m_variables->item(row, kMaximumColumn), unit);
         if (!lo || !hi) {
             r.problems.push_back({"", name,
                                   "bounds must be numbers, got '" +
@@ -289,8 +385,9 @@ Result<OptimisationProblem> OptimiseDialog::problem() const {
     for (int row = 0; row < m_constraints->rowCount(); ++row) {
         if (m_constraints->item(row, 0)->checkState() != Qt::Checked)
             continue;
-        const auto v = cellNumber(m_constraints->item(row, 1));
-        p.constraints.push_back({kConstraintKindNames[static_cast<size_t>(row)].value, v.value_or(NAN)});
+        const ConstraintKind kind = kConstraintKindNames[static_cast<size_t>(row)].value;
+        const auto v = cellQuantity(m_constraints->item(row, 1), constraintUnit(kind, m_cellSystem));
+        p.constraints.push_back({kind, v.value_or(NAN)});
     }
     for (Problem& q : validateProblem(p))
         r.problems.push_back(std::move(q));
@@ -397,7 +494,12 @@ void OptimiseDialog::showResult() {
                 .arg(formatNumber(r.seconds, 3))
                 .arg(r.cancelled ? tr(" — cancelled, best so far kept") : QString());
     m_status->setText(text);
+    showComparison();
+}
 
+void OptimiseDialog::showComparison() {
+    const OptimisationResult& r = *m_result;
+    const UnitSystem system = m_units.system();
     // Before/after: every figure of merit the optimiser knows, the variables, the constraints' margins.
     std::vector<ObjectiveTerm> all;
     for (const ObjectiveKind kind : kObjectiveKinds)
@@ -412,19 +514,18 @@ void OptimiseDialog::showResult() {
         m_comparison->setItem(row, 1, readOnly(b));
         m_comparison->setItem(row, 2, readOnly(a));
     };
-    auto figure = [](const CandidateEvaluation& e, size_t k, std::string_view unit) {
-        if (!e.valid)
-            return tr("n/a");
-        return formatNumber(e.objectives[k], 6) +
-               (unit.empty() ? QString() : QStringLiteral(" ") + toQString(unit));
+    auto figure = [](const CandidateEvaluation& e, size_t k, const DisplayUnit& unit) {
+        return e.valid ? figureText(e.objectives[k], unit) : tr("n/a");
     };
-    for (const VariableResult& v : r.variables)
-        add(toQString(v.variable.name) + QStringLiteral(" [") + toQString(v.variable.unit()) +
-                QStringLiteral("]"),
-            formatNumber(v.initial, 6), formatNumber(v.final, 6));
-    for (size_t k = 0; k < all.size(); ++k)
-        add(toQString(enumName(all[k].kind)), figure(before, k, objectiveUnit(all[k].kind)),
-            figure(after, k, objectiveUnit(all[k].kind)));
+    for (const VariableResult& v : r.variables) {
+        const DisplayUnit unit = v.variable.parameter != nullptr ? displayUnit(*v.variable.parameter, system)
+                                                                 : millimetres(system, 3);
+        add(toQString(v.variable.name), figureText(v.initial, unit), figureText(v.final, unit));
+    }
+    for (size_t k = 0; k < all.size(); ++k) {
+        const DisplayUnit unit = shownUnitOf(objectiveUnit(all[k].kind), system);
+        add(toQString(enumName(all[k].kind)), figure(before, k, unit), figure(after, k, unit));
+    }
     for (const ConstraintResult& c : r.constraints)
         add(tr("margin of %1").arg(toQString(c.final.name)), formatNumber(c.initial.margin, 4),
             formatNumber(c.final.margin, 4) + (!c.met     ? tr(" (violated)")

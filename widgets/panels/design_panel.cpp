@@ -65,6 +65,12 @@ public:
     }
     //! The user typed since the last call (typing, not arrows or setValue); resets the record.
     [[nodiscard]] bool takeTyped() { return std::exchange(m_typed, false); }
+    //! Show "—" instead of a value (a row the design does not have); the caller blocks valueChanged.
+    void setBlank(bool blank) {
+        setSpecialValueText(blank ? QStringLiteral("—") : QString());
+        if (blank)
+            setValue(minimum()); // the special text is shown at the minimum
+    }
 
 private:
     int m_shown;
@@ -439,6 +445,9 @@ void DesignPanel::refresh() {
             const QSignalBlocker block(r->combo);
             r->combo->setCurrentIndex(static_cast<int>(value));
         }
+        // A general design has no r_b, r_a, α_b, α_a (its joints are set one by one, Joints tab): its
+        // symmetric-only rows show "—", not the values a symmetric design it once was had.
+        const bool enabled = symmetric || !r->spec->symmetric_only;
         if (r->slider != nullptr) {
             const QSignalBlocker blockSlider(r->slider);
             const QSignalBlocker blockSpin(r->spin);
@@ -446,9 +455,14 @@ void DesignPanel::refresh() {
                 r->centreOn(value);
             else
                 r->slider->setValue(r->positionOf(value));
-            r->spin->setValue(value * r->unit.scale);
+            r->spin->setBlank(!enabled);
+            if (enabled)
+                r->spin->setValue(value * r->unit.scale);
+            r->spin->setToolTip(enabled ? r->label->toolTip()
+                                        : tr("A general design has no %1: its joints are set one by one "
+                                             "(Joints tab).")
+                                              .arg(toQString(r->spec->label)));
         }
-        const bool enabled = symmetric || !r->spec->symmetric_only;
         r->label->setEnabled(enabled);
         for (QWidget* control : {static_cast<QWidget*>(r->slider), static_cast<QWidget*>(r->spin),
                                  static_cast<QWidget*>(r->check), static_cast<QWidget*>(r->combo)})

@@ -35,15 +35,37 @@ constexpr double kAngularLimit = std::numbers::pi;
 
 const std::array<PosePanel::RangePreset, 5>& PosePanel::rangePresets() {
     static const std::array<RangePreset, 5> presets{{
-        {QT_TRANSLATE_NOOP("PosePanel", "±20 µm, ±1.5 mrad (study travel)"), 20e-6, true, 1.5e-3, true},
-        {QT_TRANSLATE_NOOP("PosePanel", "±200 µm, ±15 mrad"), 200e-6, true, 15e-3, true},
-        {QT_TRANSLATE_NOOP("PosePanel", "±5 mm, ±1 deg"), 5e-3, false, std::numbers::pi / 180.0, false},
-        {QT_TRANSLATE_NOOP("PosePanel", "±50 mm, ±10 deg"), 50e-3, false, 10.0 * std::numbers::pi / 180.0,
-         false},
-        {QT_TRANSLATE_NOOP("PosePanel", "±100 mm, ±30 deg"), 100e-3, false, 30.0 * std::numbers::pi / 180.0,
-         false},
+        {QT_TRANSLATE_NOOP("PosePanel", "study travel"), 20e-6, true, 1.5e-3, true},
+        {nullptr, 200e-6, true, 15e-3, true},
+        {nullptr, 5e-3, false, std::numbers::pi / 180.0, false},
+        {nullptr, 50e-3, false, 10.0 * std::numbers::pi / 180.0, false},
+        {nullptr, 100e-3, false, 30.0 * std::numbers::pi / 180.0, false},
     }};
     return presets;
+}
+
+namespace {
+
+//! The units the spin boxes show with `preset` under `system`: µm or mm, mrad or deg (m and rad under SI).
+DisplayUnit linearUnit(const PosePanel::RangePreset& preset, UnitSystem system) {
+    return preset.micrometres ? micrometres(system, 2) : millimetres(system, 3);
+}
+DisplayUnit angularUnit(const PosePanel::RangePreset& preset, UnitSystem system) {
+    return preset.milliradians ? milliradians(system, 4) : degrees(system, 3);
+}
+
+//! "±20 µm": a range with the few digits it is defined with.
+QString plusMinus(double si_value, const DisplayUnit& unit) {
+    return QStringLiteral("±%1 %2").arg(QString::number(si_value * unit.scale, 'g', 6), unit.symbol);
+}
+
+} // namespace
+
+QString PosePanel::presetLabel(const RangePreset& preset, UnitSystem system) {
+    const QString ranges =
+        QStringLiteral("%1, %2").arg(plusMinus(preset.linear_range, linearUnit(preset, system)),
+                                     plusMinus(preset.angular_range, angularUnit(preset, system)));
+    return preset.note != nullptr ? QStringLiteral("%1 (%2)").arg(ranges, tr(preset.note)) : ranges;
 }
 
 PosePanel::PosePanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
@@ -71,6 +93,7 @@ PosePanel::PosePanel(DesignDocument* document, const DisplayUnits& units, QWidge
     });
     connect(m_document, &DesignDocument::poseChanged, this, &PosePanel::refresh);
     connect(&m_units, &DisplayUnits::changed, this, [this] {
+        relabelPresets();
         applyUnits();
         refresh();
     });
@@ -107,7 +130,7 @@ QHBoxLayout* PosePanel::buildTopBar() {
     m_range->setMinimumContentsLength(4);
     m_range->setToolTip(tr("What each slider spans around its centre. The spin boxes accept any value."));
     for (const RangePreset& preset : rangePresets())
-        m_range->addItem(tr(preset.label));
+        m_range->addItem(presetLabel(preset, m_units.system()));
     m_range->setCurrentIndex(kDefaultRangePreset);
     top->addWidget(m_range);
     m_home = new QPushButton(tr("Home"), this);
@@ -195,9 +218,12 @@ double PosePanel::range(int coordinate) const {
 double PosePanel::scale(int coordinate) const {
     const UnitSystem system = m_units.system();
     const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, rangePreset()))];
-    if (isLinear(coordinate))
-        return preset.micrometres ? micrometres(system).scale : millimetres(system).scale;
-    return preset.milliradians ? milliradians(system).scale : degrees(system).scale;
+    return isLinear(coordinate) ? linearUnit(preset, system).scale : angularUnit(preset, system).scale;
+}
+
+void PosePanel::relabelPresets() {
+    for (int k = 0; k < m_range->count(); ++k)
+        m_range->setItemText(k, presetLabel(rangePresets()[static_cast<std::size_t>(k)], m_units.system()));
 }
 
 double PosePanel::sliderValue(int coordinate, int position) const {
@@ -211,9 +237,7 @@ void PosePanel::applyUnits() {
     for (int k = 0; k < 6; ++k) {
         Row& row = m_rows[static_cast<std::size_t>(k)];
         const bool linear = isLinear(k);
-        const DisplayUnit unit = linear
-                                     ? (preset.micrometres ? micrometres(system, 2) : millimetres(system, 3))
-                                     : (preset.milliradians ? milliradians(system, 4) : degrees(system, 3));
+        const DisplayUnit unit = linear ? linearUnit(preset, system) : angularUnit(preset, system);
         const double limit = (linear ? kLinearLimit : kAngularLimit) * unit.scale;
         const QSignalBlocker block(row.spin);
         row.spin->setDecimals(unit.decimals);

@@ -232,18 +232,14 @@ int runScripted(MainWindow& window, const CommandLine& command, const QElapsedTi
     return writeScreenshot(window, command.screenshot, shownFrom);
 }
 
-//! The window shown; then the recovery offer and FILE, so that the questions and a bad file are reported
-//! over it (the tabletop design stays open). Work recovered from a crash is not replaced by FILE without
-//! asking.
+//! The window shown; then FILE and the recovery offer (DocumentFileController::openAtStart), so that the
+//! questions and a bad file are reported over it (the tabletop design stays open). Work recovered from a
+//! crash is what the user is left with: FILE is opened first, not over it.
 int runInteractive(MainWindow& window, const CommandLine& command) {
     applyViewOptions(window, command);
     window.show();
     const QString file = command.files.isEmpty() ? QString() : command.files.front();
-    QTimer::singleShot(0, &window, [&window, file] {
-        const bool recovered = window.files()->offerRecovery();
-        if (!file.isEmpty())
-            window.files()->openFile(file, recovered);
-    });
+    QTimer::singleShot(0, &window, [&window, file] { window.files()->openAtStart(file); });
     return QApplication::exec();
 }
 

@@ -183,7 +183,7 @@ void MainWindow::createFileMenu() {
                                QKeySequence(tr("Ctrl+H")), tr("Return the platform to its home pose"));
     connect(home, &QAction::triggered, m_posePanel, &PosePanel::goHome);
     edit->addAction(home);
-    edit->addAction((new OptimiseReaction(m_document, this))->action());
+    edit->addAction((new OptimiseReaction(m_document, *m_units, this))->action());
 
     QToolBar* fileBar = addToolBar(tr("File"));
     fileBar->setObjectName(QStringLiteral("fileToolBar"));

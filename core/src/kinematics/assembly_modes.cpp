@@ -550,17 +550,40 @@ AssemblyModesResult assemblyModes(const Design& design, const Vector6& lengths,
         }
         result.solutions.push_back(describeAssemblyMode(design, fk.pose, fk.residual, evaluation));
     }
-    std::sort(result.solutions.begin(), result.solutions.end(),
-              [](const AssemblyMode& a, const AssemblyMode& b) {
-                  if (a.det_jacobian_sign != b.det_jacobian_sign)
-                      return a.det_jacobian_sign > b.det_jacobian_sign;
-                  return a.pose.z > b.pose.z;
-              });
+    sortAssemblyModes(result.solutions, scale);
     result.status = result.failed_path_count == 0 && result.duplicate_count == 0 &&
                             result.unrefined_count == 0 && result.path_count == kGeneralAssemblyModeCount
                         ? AssemblyModesStatus::Complete
                         : AssemblyModesStatus::Incomplete;
     return result;
+}
+
+bool assemblyModeBefore(const AssemblyMode& a, const AssemblyMode& b, double length_scale) {
+    if (a.det_jacobian_sign != b.det_jacobian_sign)
+        return a.det_jacobian_sign > b.det_jacobian_sign;
+    // Each coordinate on a grid of kAssemblyModeOrderResolution (translations times the length scale), so
+    // that coordinates equal to rounding compare equal and the next key decides: a strict weak order.
+    const double metres = kAssemblyModeOrderResolution * std::max(length_scale, 1e-300);
+    const std::array<double, 6> steps{metres,
+                                      metres,
+                                      metres,
+                                      kAssemblyModeOrderResolution,
+                                      kAssemblyModeOrderResolution,
+                                      kAssemblyModeOrderResolution};
+    for (const int k : {2, 1, 0, 5, 4, 3}) { // z, y, x, rz, ry, rx
+        const double step = steps[static_cast<std::size_t>(k)];
+        const double ka = std::round(a.pose[k] / step), kb = std::round(b.pose[k] / step);
+        if (ka != kb)
+            return ka > kb;
+    }
+    return false;
+}
+
+void sortAssemblyModes(std::vector<AssemblyMode>& modes, double length_scale) {
+    std::stable_sort(modes.begin(), modes.end(),
+                     [length_scale](const AssemblyMode& a, const AssemblyMode& b) {
+                         return assemblyModeBefore(a, b, length_scale);
+                     });
 }
 
 AssemblyMode describeAssemblyMode(const Design& design, const Pose& pose, double residual,

@@ -161,14 +161,25 @@ int shownDecimals(Dimension dimension, UnitSystem system, int engineering_decima
     return engineering_decimals + static_cast<int>(std::lround(std::log10(row.scale)));
 }
 
+double zeroBelow(Dimension dimension, int significant) {
+    const UnitSpec& row = unitSpec(dimension);
+    if (row.si_unit.empty() || row.dimension == Dimension::Fraction)
+        return 0.0; // a ratio has no scale that its rounding noise is small against
+    const int digits = significant > 0 ? significant : row.significant;
+    return 0.5 * std::pow(10.0, -row.decimals - digits) / row.scale;
+}
+
 std::string formatValue(std::optional<double> si_value, Dimension dimension, UnitSystem system,
                         int significant) {
     if (!si_value || !std::isfinite(*si_value))
         return "n/a";
     const ShownUnit unit = shownUnit(dimension, system);
     const int digits = significant > 0 ? significant : unitSpec(dimension).significant;
+    double shown = *si_value * unit.scale;
+    if (std::abs(*si_value) < zeroBelow(dimension, digits) || shown == 0.0)
+        shown = 0.0; // rounding noise ("8.337284e-15 mm") and -0 print as 0
     char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, *si_value * unit.scale);
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, shown);
     return buffer;
 }
 

@@ -92,7 +92,7 @@ struct AssemblyModesOptions {
 //! Every assembly mode for `lengths` (leg 1..6) [m].
 struct AssemblyModesResult {
     AssemblyModesStatus status = AssemblyModesStatus::Incomplete;
-    std::vector<AssemblyMode> solutions; //!< the real poses, distinct, ordered by det J sign then z
+    std::vector<AssemblyMode> solutions; //!< the real poses, distinct, in assemblyModeBefore's order
     int complex_count = 0;               //!< distinct non-real solutions (conjugate pairs count twice)
     int at_infinity_count = 0;           //!< paths ending at infinity (|e| → 0): fewer finite solutions
     int failed_path_count = 0;           //!< paths that did not reach s = 0
@@ -126,6 +126,22 @@ AssemblyModesResult assemblyModes(const Design& design, const Vector6& lengths,
 //! the given residual [m]. `evaluation` is scratch memory.
 AssemblyMode describeAssemblyMode(const Design& design, const Pose& pose, double residual,
                                   PoseEvaluation& evaluation);
+
+//! The resolution of the assembly-mode order: translations are compared to this times the length scale,
+//! angles to this [rad] [unitless].
+inline constexpr double kAssemblyModeOrderResolution = 1e-9;
+
+//! The one order of assembly modes, numbered 1, 2, ... by the CLI's `fk --all` and the GUI's table
+//! (docs/forward-kinematics.md): det J > 0 first, then < 0, then singular; within a sign by z descending,
+//! then y, x, rz, ry, rx descending. Each coordinate is compared on a grid of kAssemblyModeOrderResolution
+//! (times `length_scale` [m] for x, y, z), so coordinates equal to rounding (the mirror images of a
+//! symmetric design have the same z to the last bit or two) compare equal and the next coordinate decides,
+//! whatever the order the solver found them in and whatever the last bits of the lengths. A strict weak
+//! order.
+bool assemblyModeBefore(const AssemblyMode& a, const AssemblyMode& b, double length_scale);
+//! Sort `modes` by assemblyModeBefore with `length_scale` [m] (assemblyModes uses the largest of the leg
+//! lengths and joint radii).
+void sortAssemblyModes(std::vector<AssemblyMode>& modes, double length_scale);
 
 //! The start system's solution count (40 when the monodromy solve found all; solves it on first use).
 int assemblyModesStartSolutionCount();

@@ -116,9 +116,18 @@ ShownUnit shownUnit(Dimension dimension, UnitSystem system);
 //! (mm with 3 → m with 6, deg with 3 → rad with 5).
 int shownDecimals(Dimension dimension, UnitSystem system, int engineering_decimals);
 
+//! The magnitude [SI unit of `dimension`] below which formatValue prints 0: half a unit in the last place
+//! of the GUI's fixed notation (the row's `decimals` in its engineering unit), `significant` digits (0: the
+//! row's) further down: what is left of a zero after rounding, far below anything the figure can resolve
+//! (a length at 7 digits: 5e-11 mm, so a pose coordinate of 8.3e-15 mm prints as 0 mm). 0 for a ratio
+//! (Dimensionless, Fraction): its size has no scale to be noise against (|det J'| = 1e-15 is a figure).
+//! The same in either unit system.
+double zeroBelow(Dimension dimension, int significant = 0);
+
 //! `si_value` shown in `dimension`'s unit under `system` with `significant` significant digits (0: the
-//! row's), like printf's %g, then a space and the unit when it has one: "362.161 mm", "0.362161 m". "n/a"
-//! when absent or not finite.
+//! row's), like printf's %g, then a space and the unit when it has one: "362.161 mm", "0.362161 m". A
+//! value smaller in magnitude than zeroBelow(dimension, significant), and −0, print as "0". "n/a" when
+//! absent or not finite.
 std::string formatQuantity(std::optional<double> si_value, Dimension dimension, UnitSystem system,
                            int significant = 0);
 

@@ -40,12 +40,14 @@ private:
 class OptimiseReaction : public QObject {
     Q_OBJECT
 public:
-    OptimiseReaction(DesignDocument* document, QWidget* window);
+    //! The dialog shows its values in `units` (which must outlive it).
+    OptimiseReaction(DesignDocument* document, const DisplayUnits& units, QWidget* window);
     [[nodiscard]] QAction* action() const { return m_action; }
     void trigger();
 
 private:
     DesignDocument* m_document;
+    const DisplayUnits& m_units;
     QWidget* m_window;
     QAction* m_action;
 };

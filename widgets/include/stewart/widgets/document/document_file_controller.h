@@ -80,8 +80,16 @@ public slots:
     bool maybeSave();
     //! Offer the work other instances left unsaved in the recovery folder (a crash, a kill), one question
     //! each with its name, time and differences from the file on disk; stops at the first one recovered
-    //! (the window holds one document: the others are offered at the next start). True when one was.
+    //! (the window holds one document: the others are offered at the next start). Recovered work replaces
+    //! the document (after asking about its unsaved changes, if it has any). True when one was.
     bool offerRecovery();
+    //! The start of an interactive session: `file` (empty: none) opened first, without a question (the
+    //! document is the unmodified start-up one), then offerRecovery. Work recovered then replaces the
+    //! file's unmodified document, so no "save the changes?" question comes between them, the window's
+    //! title names the document that is open at every question, and the user is left with what was
+    //! recovered. A file that cannot be opened is reported and the recovery is still offered. True when
+    //! work was recovered.
+    bool openAtStart(const QString& file);
     //! The open file changed on disk (the watcher calls this): when its bytes differ from what was last
     //! read or written, ask to reload it or keep the window's version (then marked modified).
     void checkFileOnDisk();

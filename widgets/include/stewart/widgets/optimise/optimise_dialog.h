@@ -3,8 +3,10 @@
 //! open document's design.
 //!
 //! - Variables: one row per name the core accepts (the real rows of the parameter table that apply, and for
-//!   a general design the joint coordinates), a check box to vary it and its bounds in SI units (default:
-//!   the core's, from the row's slider range).
+//!   a general design the joint coordinates), a check box to vary it and its bounds in the window's
+//!   display units (DisplayUnits: mm and deg, or m and rad; default: the core's, from the row's slider
+//!   range). Every value the dialog shows (bounds, the joint-spacing constraint, the before/after table)
+//!   is in those units and follows View > Units while the dialog is open; the core gets SI.
 //! - Objectives: a check box and a weight per objective; constraints: a check box and a parameter each.
 //! - Run starts it on the JobRunner (off the GUI thread) with progress (evaluations, best score) and a live
 //!   Qt Charts plot of the best score; Cancel stops it and keeps the best design found so far.
@@ -12,6 +14,7 @@
 //!   table below shows the figures of merit before and after, and each constraint's margin.
 #include "stewart/optimisation/optimiser.h"
 #include "stewart/widgets/jobs/job_runner.h"
+#include "stewart/widgets/panels/format.h"
 
 #include <QDialog>
 
@@ -29,15 +32,17 @@ class QTableWidget;
 namespace stewart::widgets {
 
 class DesignDocument;
+class DisplayUnits;
 
 class OptimiseDialog : public QDialog {
     Q_OBJECT
 public:
-    explicit OptimiseDialog(DesignDocument* document, QWidget* parent = nullptr);
+    //! The dialog over `document`, its values shown in `units` (which must outlive it).
+    OptimiseDialog(DesignDocument* document, const DisplayUnits& units, QWidget* parent = nullptr);
     ~OptimiseDialog() override;
 
-    //! Vary the variable `name` (or stop varying it); bounds in SI, nullopt = the core's default. False when
-    //! the name is not a row of the table.
+    //! Vary the variable `name` (or stop varying it); bounds in SI (shown in the display units), nullopt =
+    //! the core's default. False when the name is not a row of the table.
     bool setVariable(const QString& name, bool vary, std::optional<double> minimum = std::nullopt,
                      std::optional<double> maximum = std::nullopt);
     //! Use objective `kind` with `weight` (weight 0 = not used).
@@ -78,9 +83,20 @@ private:
     QChartView* buildChart();
     void buildTables();
     void showResult();
+    //! The before/after table of the last result, in the current units.
+    void showComparison();
+    //! The cells and the table again in the new units (the bounds are kept, not rounded).
+    void unitsChanged();
+    //! The display unit of variable row `row` under `system`.
+    [[nodiscard]] DisplayUnit variableUnit(int row, UnitSystem system) const;
+    //! What constraint `kind`'s parameter means, with its unit.
+    [[nodiscard]] QString constraintMeaning(optimisation::ConstraintKind kind) const;
     void setBusy(bool busy);
 
     DesignDocument* m_document;
+    const DisplayUnits& m_units;
+    UnitSystem m_cellSystem;                           //!< the system the editable cells are written in
+    std::vector<const ParameterSpec*> m_variableSpecs; //!< per variable row; nullptr: a joint coordinate [m]
     QTableWidget* m_variables = nullptr;
     QTableWidget* m_objectives = nullptr;
     QTableWidget* m_constraints = nullptr;

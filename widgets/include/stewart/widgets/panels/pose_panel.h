@@ -10,6 +10,7 @@
 //! platform follows the leg lengths through the forward kinematics, and every assembly mode is listed). The
 //! range control sets the leg sliders' span too.
 
+#include "stewart/support/units.h"
 #include "stewart/widgets/document/design_document.h"
 
 #include <QWidget>
@@ -33,15 +34,19 @@ class LegLengthPanel;
 class PosePanel : public QWidget {
     Q_OBJECT
 public:
-    //! One choice of the range control.
+    //! One choice of the range control. It is shown as its two ranges in the units the spin boxes use with
+    //! it, under the window's unit system ("±20 µm, ±1.5 mrad", under SI "±2e-05 m, ±0.0015 rad"), and
+    //! its note.
     struct RangePreset {
-        const char* label;    //!< as shown
+        const char* note;     //!< after the ranges ("study travel"), or nullptr
         double linear_range;  //!< half-span of the x, y, z sliders [m]
         bool micrometres;     //!< show x, y, z in µm (else mm)
         double angular_range; //!< half-span of the rx, ry, rz sliders [rad]
         bool milliradians;    //!< show rx, ry, rz in mrad (else deg)
     };
     static const std::array<RangePreset, 5>& rangePresets();
+    //! `preset` as the range control shows it under `system`.
+    static QString presetLabel(const RangePreset& preset, UnitSystem system);
     //! Index of the preset used by default (±50 mm / ±10 deg).
     static constexpr int kDefaultRangePreset = 3;
     //! Slider positions on each side of the centre.
@@ -93,6 +98,8 @@ private:
     //! The six pose rows: translations on the left, rotations on the right.
     QWidget* buildPosePage();
     void applyUnits();
+    //! The range control's texts in the current unit system.
+    void relabelPresets();
     void refresh();
 
     DesignDocument* m_document;
