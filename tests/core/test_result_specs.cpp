@@ -25,6 +25,7 @@ private slots:
     void unitTableHasOneRowPerDimension();
     void siIsScaleOneAndEngineeringRoundTrips();
     void formatterPrintsTheShownUnit();
+    void zeroToRoundingPrintsAsZero();
     void dimensionOfSiUnit();
     void metricSpecsMatchTheEnum();
     void sizingFiguresMatchTheEnum();
@@ -151,6 +152,32 @@ void TestResultSpecs::formatterPrintsTheShownUnit() {
     QCOMPARE(formatQuantity(std::nullopt, Dimension::Length, UnitSystem::Engineering), std::string("n/a"));
     QCOMPARE(formatQuantity(std::nan(""), Dimension::Length, UnitSystem::SI), std::string("n/a"));
     QCOMPARE(formatQuantity(INFINITY, Dimension::Force, UnitSystem::SI), std::string("n/a"));
+}
+
+// A value that is zero to rounding at the printed precision prints as 0 (fk printed "8.337284e-15 mm" for the
+// x of the home pose), in both unit systems; a small value that is a figure still prints; a ratio is never
+// snapped (|det J'| at a singular pose is a figure).
+void TestResultSpecs::zeroToRoundingPrintsAsZero() {
+    for (const UnitSystem system : {UnitSystem::Engineering, UnitSystem::SI}) {
+        const std::string m = system == UnitSystem::SI ? " m" : " mm";
+        const std::string rad = system == UnitSystem::SI ? " rad" : " deg";
+        QCOMPARE(formatQuantity(8.337284e-18, Dimension::Length, system, 7), "0" + m);
+        QCOMPARE(formatQuantity(-2.3e-17, Dimension::Length, system), "0" + m);
+        QCOMPARE(formatQuantity(-0.0, Dimension::Length, system), "0" + m);
+        QCOMPARE(formatQuantity(1.5e-16, Dimension::Angle, system, 7), "0" + rad);
+        QCOMPARE(formatValue(5.55e-17, Dimension::TinyLength, system, 3), std::string("0"));
+        // Figures, however small, are not noise: 1 nm as a length, 1 µrad, a 0.316 pm residual.
+        QCOMPARE(formatQuantity(1e-9, Dimension::Length, system),
+                 system == UnitSystem::SI ? std::string("1e-09 m") : std::string("1e-06 mm"));
+        QVERIFY(formatQuantity(1e-6, Dimension::Angle, system) != "0" + rad);
+        QVERIFY(formatValue(3.16e-13, Dimension::TinyLength, system, 3) != "0");
+        QCOMPARE(formatQuantity(1.1e-15, Dimension::Dimensionless, system), std::string("1.1e-15"));
+        QCOMPARE(formatQuantity(-0.0, Dimension::Dimensionless, system), std::string("0"));
+    }
+    // The threshold: half a unit in the GUI's last decimal, `significant` digits further down, in SI.
+    QCOMPARE(zeroBelow(Dimension::Length, 7), 0.5e-10 * 1e-3);
+    QCOMPARE(zeroBelow(Dimension::Fraction), 0.0);
+    QCOMPARE(zeroBelow(Dimension::Dimensionless), 0.0);
 }
 
 void TestResultSpecs::dimensionOfSiUnit() {

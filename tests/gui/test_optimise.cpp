@@ -8,11 +8,13 @@
 #include "stewart/model/parameters.h"
 #include "stewart/optimisation/optimiser.h"
 #include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/document/document_file_controller.h"
 #include "stewart/widgets/optimise/optimise_dialog.h"
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
+#include <QDir>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -219,6 +221,38 @@ private slots:
         QVERIFY(dialog && dialog->isVisible());
         action->trigger();
         QCOMPARE(window.findChildren<OptimiseDialog*>().size(), 1); // the same dialog again
+    }
+
+    // Pictures to look at, not checked: the window at 1280 × 720 with a general design under SI (Design and
+    // Pose docks) and the Optimise dialog over it, engineering and SI.
+    void picturesAtCommonSize() {
+        QTemporaryDir settings;
+        stewart::widgets::testing::useTemporarySettings(settings);
+        MainWindow window;
+        window.setPrompter(std::make_unique<stewart::widgets::testing::ScriptedPrompter>());
+        QVERIFY(window.files()->openFile(
+            QStringLiteral(STEWART_SOURCE_DIR "/tests/data/designs/general.stewart.json"), false));
+        QVERIFY(stewart::widgets::testing::showExposed(window, QSize(1280, 720)));
+        window.posePanel()->setRangePreset(0);
+        auto* action = window.findChild<QAction*>(QStringLiteral("actionOptimise"));
+        for (const UnitSystem system : {UnitSystem::Engineering, UnitSystem::SI}) {
+            window.displayUnits()->setSystem(system);
+            QCoreApplication::processEvents();
+            const QString name = toQString(enumName(system));
+            const QString windowPath =
+                QDir::temp().filePath(QStringLiteral("stewart-h3-window-%1.png").arg(name));
+            QVERIFY(window.grab().save(windowPath));
+            action->trigger();
+            auto* dialog = window.findChild<OptimiseDialog*>();
+            QVERIFY(dialog && dialog->isVisible());
+            dialog->setVariable(QStringLiteral("home_height"), true);
+            QCoreApplication::processEvents();
+            const QString dialogPath =
+                QDir::temp().filePath(QStringLiteral("stewart-h3-optimise-%1.png").arg(name));
+            QVERIFY(dialog->grab().save(dialogPath));
+            qInfo("pictures: %s %s", qPrintable(windowPath), qPrintable(dialogPath));
+        }
+        window.displayUnits()->setSystem(UnitSystem::Engineering);
     }
 
 private:

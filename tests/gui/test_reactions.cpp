@@ -154,7 +154,8 @@ private slots:
     }
 
     void optimiseReactionShowsOneDialog() {
-        auto* reaction = new OptimiseReaction(m_document, m_window);
+        auto* units = new DisplayUnits(UnitSystem::Engineering, m_window); // outlives the dialog's use
+        auto* reaction = new OptimiseReaction(m_document, *units, m_window);
         reaction->trigger();
         reaction->action()->trigger();
         QCOMPARE(m_window->findChildren<OptimiseDialog*>().size(), 1);

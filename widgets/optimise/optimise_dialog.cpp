@@ -93,6 +93,14 @@ QString figureText(double si_value, const DisplayUnit& unit) {
     return unit.symbol.isEmpty() ? number : QStringLiteral("%1 %2").arg(number, unit.symbol);
 }
 
+//! Every objective the optimiser knows, weight 1: the figures of merit of the before/after table.
+std::vector<ObjectiveTerm> allObjectives() {
+    std::vector<ObjectiveTerm> all;
+    for (const ObjectiveKind kind : kObjectiveKinds)
+        all.push_back({kind, 1.0});
+    return all;
+}
+
 //! The unit of a constraint's parameter: a length for the joint spacing, else a ratio.
 DisplayUnit constraintUnit(ConstraintKind kind, UnitSystem system) {
     if (kind == ConstraintKind::JointSpacing)
@@ -494,18 +502,20 @@ void OptimiseDialog::showResult() {
                 .arg(formatNumber(r.seconds, 3))
                 .arg(r.cancelled ? tr(" — cancelled, best so far kept") : QString());
     m_status->setText(text);
+    // Every figure of merit the optimiser knows, before and after (once: a unit switch only reformats).
+    const std::vector<ObjectiveTerm> all = allObjectives();
+    m_before = evaluateCandidate(m_start, all, {});
+    m_after = evaluateCandidate(r.design, all, {});
     showComparison();
 }
 
 void OptimiseDialog::showComparison() {
     const OptimisationResult& r = *m_result;
     const UnitSystem system = m_units.system();
-    // Before/after: every figure of merit the optimiser knows, the variables, the constraints' margins.
-    std::vector<ObjectiveTerm> all;
-    for (const ObjectiveKind kind : kObjectiveKinds)
-        all.push_back({kind, 1.0});
-    const CandidateEvaluation before = evaluateCandidate(m_start, all, {});
-    const CandidateEvaluation after = evaluateCandidate(r.design, all, {});
+    const std::vector<ObjectiveTerm> all = allObjectives();
+    const CandidateEvaluation& before = m_before;
+    const CandidateEvaluation& after = m_after;
+    // Before/after: the variables, the figures of merit, the constraints' margins.
     m_comparison->setRowCount(0);
     auto add = [this](const QString& name, const QString& b, const QString& a) {
         const int row = m_comparison->rowCount();

@@ -111,10 +111,12 @@ private:
     QChartView* m_chart = nullptr;
     QLineSeries* m_series = nullptr;
     std::optional<optimisation::OptimisationResult> m_result;
-    Design m_start;                 //!< the design the last run started from
-    quint64 m_designGeneration = 0; //!< counts the document's designChanged
-    quint64 m_runGeneration = 0;    //!< m_designGeneration when the last run started
-    JobRunner m_runner;             // last: destroyed (stopped, joined) first
+    Design m_start;                             //!< the design the last run started from
+    optimisation::CandidateEvaluation m_before; //!< every figure of merit of m_start
+    optimisation::CandidateEvaluation m_after;  //!< every figure of merit of the last result
+    quint64 m_designGeneration = 0;             //!< counts the document's designChanged
+    quint64 m_runGeneration = 0;                //!< m_designGeneration when the last run started
+    JobRunner m_runner;                         // last: destroyed (stopped, joined) first
 };
 
 } // namespace stewart::widgets
