@@ -33,8 +33,8 @@ namespace {
 
 //! The scripted answers, with the title of the window each question was asked over.
 struct TitleRecordingPrompter : ScriptedPrompter {
-    explicit TitleRecordingPrompter(const QWidget* window) : window(window) {}
-    const QWidget* window;
+    explicit TitleRecordingPrompter(const QWidget* shown) : window(shown) {}
+    const QWidget* window; //!< the widget whose title is recorded
     QStringList titles; //!< the window's title at each question, in order
     SaveChoice askToSaveChanges(QWidget* parent, const QString& name) override {
         titles << window->windowTitle();

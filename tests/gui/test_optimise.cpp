@@ -11,6 +11,7 @@
 #include "stewart/widgets/document/document_file_controller.h"
 #include "stewart/widgets/optimise/optimise_dialog.h"
 #include "stewart/widgets/panels/display_units.h"
+#include "stewart/widgets/panels/pose_panel.h"
 #include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
