@@ -166,7 +166,7 @@ QWidget* PosePanel::buildPosePage() {
         row.slider->setRange(-kHalfPositions, kHalfPositions);
         row.slider->setPageStep(kHalfPositions / 10);
         row.slider->setToolTip(tip);
-        row.slider->setMinimumWidth(60);
+        row.slider->setMinimumWidth(40); // the spin boxes keep their width (SI: "-2.00000000 m")
         row.spin = new QDoubleSpinBox(posePage);
         row.spin->setObjectName(
             QStringLiteral("poseSpin_%1").arg(toQString(kPoseCoordinateNames[static_cast<std::size_t>(k)])));
