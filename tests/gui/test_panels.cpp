@@ -664,6 +664,8 @@ private slots:
         QCOMPARE(range->itemText(0), QStringLiteral("±2e-05 m, ±0.0015 rad (study travel)"));
         QCOMPARE(range->itemText(1), QStringLiteral("±0.0002 m, ±0.015 rad"));
         QCOMPARE(range->itemText(PosePanel::kDefaultRangePreset), QStringLiteral("±0.05 m, ±0.174533 rad"));
+        QVERIFY2(range->toolTip().startsWith(QStringLiteral("±2e-05 m, ±0.0015 rad (study travel): ")),
+                 qPrintable(range->toolTip())); // the combo elides its text in a narrow dock
         const QRegularExpression engineering(QStringLiteral("µm|mm|mrad|deg"));
         for (int k = 0; k < range->count(); ++k)
             QVERIFY2(!range->itemText(k).contains(engineering), qPrintable(range->itemText(k)));

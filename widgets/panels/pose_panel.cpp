@@ -89,6 +89,7 @@ PosePanel::PosePanel(DesignDocument* document, const DisplayUnits& units, QWidge
         refresh();
         const RangePreset& preset = rangePresets()[static_cast<std::size_t>(std::max(0, index))];
         m_legs->setRange(preset.linear_range, preset.micrometres);
+        showRangeTip();
         emit rangePresetChanged(index);
     });
     connect(m_document, &DesignDocument::poseChanged, this, &PosePanel::refresh);
@@ -128,10 +129,10 @@ QHBoxLayout* PosePanel::buildTopBar() {
     // The preset names are long; let the combo shrink with the dock (the popup shows them in full).
     m_range->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_range->setMinimumContentsLength(4);
-    m_range->setToolTip(tr("What each slider spans around its centre. The spin boxes accept any value."));
     for (const RangePreset& preset : rangePresets())
         m_range->addItem(presetLabel(preset, m_units.system()));
     m_range->setCurrentIndex(kDefaultRangePreset);
+    showRangeTip();
     top->addWidget(m_range);
     m_home = new QPushButton(tr("Home"), this);
     m_home->setObjectName(QStringLiteral("poseHome"));
@@ -224,6 +225,13 @@ double PosePanel::scale(int coordinate) const {
 void PosePanel::relabelPresets() {
     for (int k = 0; k < m_range->count(); ++k)
         m_range->setItemText(k, presetLabel(rangePresets()[static_cast<std::size_t>(k)], m_units.system()));
+    showRangeTip();
+}
+
+void PosePanel::showRangeTip() {
+    // The combo narrows with the dock and elides its text: the tip says the whole choice.
+    m_range->setToolTip(tr("%1: what each slider spans around its centre. The spin boxes accept any value.")
+                            .arg(m_range->currentText()));
 }
 
 double PosePanel::sliderValue(int coordinate, int position) const {

@@ -100,6 +100,8 @@ private:
     void applyUnits();
     //! The range control's texts in the current unit system.
     void relabelPresets();
+    //! The range control's tool tip: the current choice in full, and what it does.
+    void showRangeTip();
     void refresh();
 
     DesignDocument* m_document;
