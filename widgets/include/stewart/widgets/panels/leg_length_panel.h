@@ -51,7 +51,8 @@ public:
     [[nodiscard]] QLabel* warningLabel() const { return m_warning; }
     [[nodiscard]] QTableWidget* modesTable() const { return m_table; }
     [[nodiscard]] QLabel* modesSummary() const { return m_summary; }
-    //! The modes listed in the table (row order), from the last finished computation.
+    //! The modes listed in the table (row order: the core's one order, assemblyModeBefore, as `fk --all`),
+    //! from the last finished computation.
     [[nodiscard]] const std::vector<AssemblyMode>& modes() const { return m_modes; }
     //! Row of the current pose in the table, or −1 when it is not listed (yet).
     [[nodiscard]] int currentModeRow() const;
