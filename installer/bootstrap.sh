@@ -6,7 +6,7 @@
 #                                         then the core and CLI tests under ASan + UBSan and a short run of
 #                                         every fuzz target (check asan-core, check fuzz)
 #   installer/bootstrap.sh package        install what is missing, build, make the Debian package with CPack
-#                                         (build/release/package/stewart-designer_<version>_<arch>.deb)
+#                                         (build/pkg/package/stewart-designer_<version>_<arch>.deb, hardened)
 #                                         and validate it (desktop-file-validate, appstreamcli, lintian)
 #   installer/bootstrap.sh check asan       the whole suite under AddressSanitizer + UBSan (build/asan, Xvfb)
 #   installer/bootstrap.sh check asan-core  the core and CLI tests under ASan + UBSan (build/asan-core, no GUI)
@@ -16,7 +16,8 @@
 #                                           short run of the test suite (skipped with a message without clang)
 # Extra arguments after a check go to ctest (e.g. -R test_map). Sanitizer reports fail the test; the
 # suppressions (third-party code only, each with its reason) are in tests/sanitizers.
-# Environment: BUILD_DIR (default build/release), JOBS (default: number of cores).
+# Environment: BUILD_DIR (default build/release), PACKAGE_BUILD_DIR (default build/pkg), JOBS (default:
+# number of cores).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -63,6 +64,35 @@ fi
 build() {
   cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTEWART_WARNINGS_AS_ERRORS=ON "${launcher[@]}"
   cmake --build "$build_dir" -j "$jobs"
+}
+
+# The package's build (`package`): the release build with Debian's hardening flags, in its own folder
+# (PACKAGE_BUILD_DIR, default build/pkg) so that the plain release build (run, test, CI) keeps CMake's
+# flags. The flags are dpkg-buildflags' with hardening=+all: -D_FORTIFY_SOURCE=2 (CPPFLAGS; CMake does not
+# read CPPFLAGS, so it goes with CXXFLAGS), -fstack-protector-strong, -Wformat -Werror=format-security,
+# -Wl,-z,relro and -Wl,-z,now; without its -g and -O2 (the Release type's -O3 is the
+# project's optimisation, and CPack strips the programs anyway), and with -fno-ident so that no compiler
+# version string lands in a .comment section (what dh_strip removes). Only what the package holds is built
+# (no tests, no benchmarks).
+package_build_dir=${PACKAGE_BUILD_DIR:-build/pkg}
+package_flags() {
+  local flag kept=()
+  for flag in $(DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get "$1"); do
+    [ "$flag" = -g ] || [ "$flag" = -O2 ] || kept+=("$flag")
+  done
+  echo "${kept[*]}"
+}
+package_build() {
+  local cppflags cflags cxxflags ldflags
+  cppflags=$(package_flags CPPFLAGS)
+  cflags="$cppflags $(package_flags CFLAGS) -fno-ident"
+  cxxflags="$cppflags $(package_flags CXXFLAGS) -fno-ident"
+  ldflags=$(package_flags LDFLAGS)
+  cmake -S . -B "$package_build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTEWART_WARNINGS_AS_ERRORS=ON \
+    -DSTEWART_BUILD_TESTS=OFF -DSTEWART_BUILD_BENCHMARKS=OFF \
+    "-DCMAKE_C_FLAGS=$cflags" "-DCMAKE_CXX_FLAGS=$cxxflags" \
+    "-DCMAKE_EXE_LINKER_FLAGS=$ldflags" "-DCMAKE_SHARED_LINKER_FLAGS=$ldflags" "${launcher[@]}"
+  cmake --build "$package_build_dir" -j "$jobs"
 }
 
 # A preset's build, through ccache when it is installed.
@@ -182,13 +212,15 @@ check)
 package)
   # stewart-designer_<version>_<arch>.deb in $build_dir/package (CPack), then validated (docs/packaging.md).
   install_missing
-  build
-  cpack --config "$build_dir/CPackConfig.cmake" -B "$build_dir/package"
-  deb=$(ls "$build_dir"/package/stewart-designer_*_*.deb)
+  package_build
+  rm -f "$package_build_dir"/package/stewart-designer_*_*.deb
+  cpack --config "$package_build_dir/CPackConfig.cmake" -B "$package_build_dir/package"
+  deb=$(ls "$package_build_dir"/package/stewart-designer_*_*.deb)
   desktop-file-validate installer/stewart-designer.desktop
-  appstreamcli validate --no-net --explain "$build_dir/installer/stewart-designer.metainfo.xml"
-  # Errors fail the build; the warnings that remain are listed in docs/packaging.md.
-  lintian --fail-on error "$deb"
+  appstreamcli validate --no-net --explain "$package_build_dir/installer/stewart-designer.metainfo.xml"
+  # Every tag lintian knows (pedantic, info and experimental included) fails the build; a false positive is
+  # overridden with its reason in installer/lintian-overrides (docs/packaging.md).
+  lintian --pedantic --display-info --display-experimental --fail-on error,warning,info,pedantic,experimental "$deb"
   echo "bootstrap: package $deb"
   ;;
 *)

@@ -5,10 +5,12 @@
 #include "output.h"
 
 #include "stewart/catalogue/choose.h"
+#include "stewart/catalogue/ranking.h"
 #include "stewart/catalogue/verdicts.h"
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <ostream>
 
@@ -46,11 +48,48 @@ Json verdictJson(const Verdict& v) {
         x["note"] = r.note;
         x["source"] = r.source;
         x["text"] = formatReason(r);
+        const auto shortfall = reasonShortfall(r);
+        x["shortfall"] = shortfall && std::isfinite(*shortfall) ? Json(*shortfall) : Json(nullptr);
+        x["margin"] = optionalJson(reasonMargin(r));
         reasons.push_back(x);
     }
     j["reasons"] = reasons;
     j["info"] = v.info;
     return j;
+}
+
+Json rankingJson(const Ranking& k) {
+    Json j;
+    j["kind"] = std::string(enumName(k.kind));
+    j["summary"] = k.summary;
+    j["advice"] = k.advice;
+    j["passing"] = k.passing;
+    j["possible"] = k.possible;
+    j["unknown"] = k.unknown;
+    j["failing"] = k.failing;
+    Json candidates = Json::array();
+    for (const Candidate& c : k.candidates) {
+        Json x;
+        x["id"] = c.verdict->entry->id;
+        x["verdict"] = std::string(enumName(c.verdict->level));
+        x["shortfall"] = c.shortfall && std::isfinite(*c.shortfall) ? Json(*c.shortfall) : Json(nullptr);
+        x["binding"] =
+            c.binding >= 0 ? Json(c.verdict->reasons[static_cast<size_t>(c.binding)].check) : Json(nullptr);
+        x["unknown"] = c.unknown;
+        candidates.push_back(x);
+    }
+    j["candidates"] = candidates;
+    return j;
+}
+
+//! "  [×14.13 short: stroke]" or "  [+2.2 % to spare: force_box]" after an entry's line.
+std::string shortfallText(const Candidate& c) {
+    if (!c.shortfall || c.binding < 0)
+        return {};
+    const Reason& b = c.verdict->reasons[static_cast<size_t>(c.binding)];
+    if (*c.shortfall > 1.0)
+        return "  [" + formatShortfall(*c.shortfall) + " short: " + b.check + "]";
+    return {};
 }
 
 Json figuresJson(const DesignFigures& f) {
@@ -133,6 +172,7 @@ int run(const Invocation& in) {
     for (const Entry& e : catalogue.entries)
         if (!kind || e.kind == *kind)
             verdicts.push_back(judgeEntry(e, file.design, figures, catalogue, settings));
+    const std::vector<Ranking> rankings = rankAllKinds(verdicts);
     const double seconds = clock.seconds();
 
     if (in.args.flag("json")) {
@@ -145,6 +185,10 @@ int run(const Invocation& in) {
         for (const Verdict& v : verdicts)
             entries.push_back(verdictJson(v));
         j["entries"] = entries;
+        Json ranked = Json::array();
+        for (const Ranking& k : rankings)
+            ranked.push_back(rankingJson(k));
+        j["rankings"] = ranked;
         Json errors = Json::array();
         for (const Problem& p : catalogue.errors)
             errors.push_back(formatProblem(p));
@@ -162,17 +206,21 @@ int run(const Invocation& in) {
         in.out << "θ_req " << jointAngleSetText(figures) << "\n";
         for (const std::string& c : changes)
             in.out << "chosen: " << c << "\n";
-        std::optional<Kind> shown;
-        for (const Verdict& v : verdicts) {
-            if (shown != v.entry->kind) {
-                shown = v.entry->kind;
-                in.out << "\n" << enumName(*shown) << "\n";
+        for (const Ranking& k : rankings) {
+            in.out << "\n" << enumName(k.kind) << "\n";
+            in.out << "  summary: " << k.summary << "\n";
+            for (const std::string& a : k.advice)
+                in.out << "  advice: " << a << "\n";
+            in.out << "  ranked, best first:\n";
+            for (const Candidate& c : k.candidates) {
+                const Verdict& v = *c.verdict;
+                in.out << "  " << enumName(v.level) << "  " << v.entry->id << " — " << v.entry->name
+                       << shortfallText(c) << "\n";
+                for (const Reason& r : v.reasons)
+                    in.out << "      " << formatReason(r) << "\n";
+                for (const std::string& i : v.info)
+                    in.out << "      " << i << "\n";
             }
-            in.out << "  " << enumName(v.level) << "  " << v.entry->id << " — " << v.entry->name << "\n";
-            for (const Reason& r : v.reasons)
-                in.out << "      " << formatReason(r) << "\n";
-            for (const std::string& i : v.info)
-                in.out << "      " << i << "\n";
         }
         in.out << "\n" << verdicts.size() << " entries judged in " << milliseconds(seconds) << "\n";
     }
@@ -187,6 +235,11 @@ then $XDG_DATA_HOME/stewart-designer/catalogue (default ~/.local/share/...), the
 folders separated by ':'). Bad catalogue data is reported on stderr (file, entry, field); the rest loads.
 Each entry gets pass, possible (only the favourable end of a range passes), unknown (a figure is missing),
 fail or not_applicable per check, and its worst as its verdict (docs/catalogue.md "Verdicts").
+Each kind is ranked (docs/catalogue.md "Ranking and advice"): a one-line summary, advice (what to relax and by
+how much for the closest failing entry, which entries meet its binding requirement, which are not ruled out),
+then the entries best first: by verdict (pass, possible, unknown, fail), then by shortfall, the largest ratio
+needed/offered (≥ checks) or offered/allowed (≤ checks) over the known checks at the entry's favourable end
+(≤ 1 meets it; ×14.13 misses by that factor).
 --choose ID writes the entry's figures into the design (struts, limits.joint_angle_max, sensors,
 plates.platform.density) and records it under "components"; the verdicts are then of the new design.
 θ_req, the joints' angle requirement, is the largest joint angle over the travel box's 64 corners, or with
@@ -198,8 +251,11 @@ output (--json keys, SI): design, figures {force_box, force_ball [N], stroke [m]
 joint_angle [rad], joint_angle_set (travel_box, position, orientation or full), joint_angle_tolerance
 [rad], joint_angle_converged, joint_angle_note, acceleration [m/s²], angular_rate [rad/s], plate_radius, plate_thickness [m], lowest_mode
 [Hz]}, chosen, changes, entries [{kind, id, name, technology, level, catalogue, verdict, reasons [{check,
-figure, worst, best, relation, requirement_name, requirement, unit, verdict, note, source, text}], info}],
-catalogue_errors.
+figure, worst, best, relation, requirement_name, requirement, unit, verdict, note, source, text, shortfall,
+margin}], info}] in catalogue order, rankings [{kind, summary, advice [lines], passing, possible, unknown,
+failing (entry counts), candidates [{id, verdict, shortfall, binding (the check that sets the shortfall),
+unknown (checks without a figure)}] best first}], catalogue_errors. shortfall [unitless] is null when unknown
+or infinite (nothing offered); margin [unitless] is at the conservative end (0.02 = 2 % to spare).
 
 exit status: 0 success; 2 bad usage; 3 invalid design file or argument, an entry that cannot be chosen, or no
 entry of the requested kind loaded.
