@@ -1,6 +1,7 @@
 //! stewart-cli choose (cmd_choose.cpp): the JSON lists every shipped entry with its verdict and reasons,
 //! --kind filters, --choose writes the entry into the design (and --write a file that reads back with the
-//! choice recorded), bad options and a bad user catalogue are reported without stopping the rest.
+//! choice recorded), bad options and a bad user catalogue are reported without stopping the rest; the ranking
+//! (summary, advice, entries best first) is the core's, in the readable output and the JSON.
 
 #include "cli_runner.h"
 
@@ -37,6 +38,45 @@ private slots:
         // The study's F_box (0.88 kN, Table 1) is the requirement of every force line.
         QVERIFY(std::abs(j["figures"]["force_box"].get<double>() - 880) < 10);
         QVERIFY(j["catalogue_errors"].empty());
+    }
+
+    void rankingAndSummary() {
+        const CliRun r = runCli({"choose", shippedDesign(), "--kind", "actuators", "--json"});
+        QCOMPARE(r.exit_code, 0);
+        const auto j = r.json();
+        QCOMPARE(j["rankings"].size(), size_t{1});
+        const auto& k = j["rankings"][0];
+        QCOMPARE(k["kind"].get<std::string>(), std::string("actuators"));
+        QCOMPARE(k["passing"].get<int>(), 0);
+        const std::string summary = k["summary"];
+        QVERIFY2(summary.rfind("No actuator in the catalogue meets every requirement; closest: ", 0) == 0,
+                 summary.c_str());
+        QCOMPARE(k["candidates"].size(), j["entries"].size());
+        // Failing candidates by growing shortfall; the stacks' binding check is the stroke.
+        double last = 0;
+        for (const auto& c : k["candidates"]) {
+            if (c["verdict"] != "fail" || c["shortfall"].is_null())
+                continue;
+            QVERIFY(c["shortfall"].get<double>() >= last);
+            last = c["shortfall"].get<double>();
+            if (c["id"] == "piezodrive-sa070742")
+                QCOMPARE(c["binding"].get<std::string>(), std::string("stroke"));
+        }
+        QVERIFY(!k["advice"].empty());
+        QVERIFY2(k["advice"][0].get<std::string>().find("relax stroke") != std::string::npos,
+                 k["advice"][0].get<std::string>().c_str());
+        // The readable output: the summary line, the advice, then the entries in the ranked order.
+        const CliRun text = runCli({"choose", shippedDesign(), "--kind", "actuators"});
+        QCOMPARE(text.exit_code, 0);
+        QVERIFY2(text.out.contains(QString::fromStdString("  summary: " + summary)), qPrintable(text.out));
+        QVERIFY(text.out.contains("  advice: "));
+        qsizetype at = 0;
+        for (const auto& c : k["candidates"]) {
+            const qsizetype next =
+                text.out.indexOf(QString::fromStdString(" " + c["id"].get<std::string>() + " — "), at);
+            QVERIFY2(next > at, c["id"].get<std::string>().c_str());
+            at = next;
+        }
     }
 
     void kindFilters() {
