@@ -1,9 +1,12 @@
 // The Components dock (widgets/components): one table per catalogue kind with the core's verdicts (the
 // core's componentVerdicts is the oracle), the "hide entries that fail" filter, and choosing an actuator:
 // the struts change as applyChoice says, it is one undo step, and the Dynamics dock's run of the design
-// before goes stale while a new run shows the new struts' modes.
+// before goes stale while a new run shows the new struts' modes. The ranking (the core's rankCandidates is
+// the oracle): the summary line on top, the rows in its order, one scannable line per requirement, and row
+// heights that follow the dock's width.
 
 #include "stewart/catalogue/choose.h"
+#include "stewart/catalogue/ranking.h"
 #include "stewart/catalogue/verdicts.h"
 #include "stewart/dynamics/modes.h"
 #include "stewart/widgets/components/components_panel.h"
@@ -15,8 +18,11 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -147,6 +153,93 @@ private slots:
         QVERIFY(!panel.figures().joint_angle_workspace);
         QCOMPARE(panel.figures().joint_angle, catalogue::designFigures(lower).joint_angle);
         QVERIFY(t->item(0, 3)->text().contains(QStringLiteral("over the travel box's 64 corners")));
+    }
+
+    void summaryOnTopAndRowsInRankedOrder() {
+        DesignDocument doc; // the study's tabletop design
+        ComponentsPanel panel(&doc);
+        const auto oracle = catalogue::componentVerdicts(doc.design(), panel.catalogue());
+        for (const Kind kind : enumValues<Kind>()) {
+            const catalogue::Ranking k = catalogue::rankCandidates(oracle, kind);
+            panel.tabs()->setCurrentIndex(static_cast<int>(kind));
+            QCOMPARE(panel.rankingSummaryLabel()->text(), QString::fromStdString(k.summary));
+            QTableWidget* t = panel.table(kind);
+            QCOMPARE(t->rowCount(), static_cast<int>(k.candidates.size()));
+            for (int r = 0; r < t->rowCount(); ++r)
+                QCOMPARE(t->item(r, 1)->text(),
+                         QString::fromStdString(k.candidates[static_cast<size_t>(r)].verdict->entry->id));
+        }
+        panel.tabs()->setCurrentIndex(static_cast<int>(Kind::Actuators));
+        const QString summary = panel.rankingSummaryLabel()->text();
+        QVERIFY2(summary.startsWith(
+                     QStringLiteral("No actuator in the catalogue meets every requirement; closest: ")),
+                 qPrintable(summary));
+        QVERIFY2(panel.adviceLabel()->text().contains(QStringLiteral("relax stroke")),
+                 qPrintable(panel.adviceLabel()->text()));
+        // One line per requirement, each starting with its mark, with the offered and needed figures.
+        QTableWidget* t = panel.table(Kind::Actuators);
+        for (int r = 0; r < t->rowCount(); ++r) {
+            const QStringList lines = t->item(r, 3)->text().split(QLatin1Char('\n'));
+            const std::string id = t->item(r, 1)->text().toStdString();
+            const catalogue::Verdict* v = nullptr;
+            for (const auto& x : oracle)
+                if (x.entry->id == id)
+                    v = &x;
+            QVERIFY(v);
+            for (size_t i = 0; i < v->reasons.size(); ++i) {
+                const QString line = lines[static_cast<int>(i)];
+                QCOMPARE(line, QString::fromStdString(catalogue::formatReasonLine(v->reasons[i])));
+                QVERIFY2(QRegularExpression(QStringLiteral("^[✓~?✗–] ")).match(line).hasMatch(),
+                         qPrintable(line));
+            }
+        }
+        // The stack's stroke line: offered, needed and how far it misses, with units.
+        for (int r = 0; r < t->rowCount(); ++r)
+            if (t->item(r, 1)->text() == QStringLiteral("piezodrive-sa070742"))
+                QVERIFY2(t->item(r, 3)->text().contains(QStringLiteral(
+                             "✗ stroke: 70 µm offered, 989.2 µm needed ((1 + m_s) s_req): ×14.13 short")),
+                         qPrintable(t->item(r, 3)->text()));
+    }
+
+    void rowHeightsFollowTheWidth() {
+        DesignDocument doc;
+        ComponentsPanel panel(&doc);
+        panel.resize(520, 700);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QTest::qWait(50);
+        QTableWidget* t = panel.table(Kind::Actuators);
+        auto heights = [&] {
+            std::vector<int> h;
+            for (int r = 0; r < t->rowCount(); ++r)
+                h.push_back(t->rowHeight(r));
+            return h;
+        };
+        auto fitted = [&] {
+            // What the contents need at the current width (the oracle): resize, read, and put back.
+            const std::vector<int> shown = heights();
+            t->resizeRowsToContents();
+            const std::vector<int> need = heights();
+            for (int r = 0; r < t->rowCount(); ++r)
+                t->setRowHeight(r, shown[static_cast<size_t>(r)]);
+            return need;
+        };
+        const std::vector<int> narrow = heights();
+        QCOMPARE(narrow, fitted());
+        panel.resize(1500, 700); // the dock widened
+        QTest::qWait(50);
+        const std::vector<int> wide = heights();
+        QCOMPARE(wide, fitted());
+        int total_narrow = 0, total_wide = 0;
+        for (size_t r = 0; r < wide.size(); ++r) {
+            total_narrow += narrow[r];
+            total_wide += wide[r];
+        }
+        QVERIFY2(total_wide < total_narrow,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(total_wide).arg(total_narrow)));
+        panel.resize(520, 700); // and narrowed again
+        QTest::qWait(50);
+        QCOMPARE(heights(), narrow);
     }
 
     void extraCatalogueFolderShowsUp() {

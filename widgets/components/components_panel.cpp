@@ -1,16 +1,21 @@
 #include "stewart/widgets/components/components_panel.h"
 
 #include "stewart/catalogue/choose.h"
+#include "stewart/catalogue/ranking.h"
+
+#include <algorithm>
 
 #include <QBrush>
 #include <QCheckBox>
 #include <QColor>
+#include <QFont>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 namespace stewart::widgets {
@@ -49,10 +54,27 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
                                  const std::vector<std::filesystem::path>& extra_folders, QWidget* parent)
     : QWidget(parent), m_document(document), m_catalogue(catalogue::loadCatalogues(extra_folders)) {
     auto* layout = new QVBoxLayout(this);
+    m_ranking = new QLabel(this);
+    m_ranking->setObjectName(QStringLiteral("components_ranking_summary"));
+    m_ranking->setWordWrap(true);
+    m_ranking->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    QFont bold = m_ranking->font();
+    bold.setBold(true);
+    m_ranking->setFont(bold);
+    layout->addWidget(m_ranking);
+    m_advice = new QLabel(this);
+    m_advice->setObjectName(QStringLiteral("components_advice"));
+    m_advice->setWordWrap(true);
+    m_advice->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_advice);
     m_summary = new QLabel(this);
     m_summary->setWordWrap(true);
     m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(m_summary);
+    m_rowHeights = new QTimer(this);
+    m_rowHeights->setSingleShot(true);
+    m_rowHeights->setInterval(0);
+    connect(m_rowHeights, &QTimer::timeout, this, &ComponentsPanel::resizeRows);
     m_tabs = new QTabWidget(this);
     for (const Kind kind : enumValues<Kind>()) {
         auto* table = new QTableWidget(0, ColumnCount, m_tabs);
@@ -64,6 +86,10 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
         table->setWordWrap(true);
         table->horizontalHeader()->setStretchLastSection(true);
         table->verticalHeader()->setVisible(false);
+        // Wrapped reasons need new row heights whenever the Reasons column's width changes (the dock
+        // resized or widened, a column dragged); coalesced into one pass after the resize.
+        connect(table->horizontalHeader(), &QHeaderView::sectionResized, this,
+                [this] { m_rowHeights->start(); });
         connect(table, &QTableWidget::cellDoubleClicked, this, [this] { chooseSelected(); });
         QString title = qstr(enumName(kind));
         title[0] = title[0].toUpper();
@@ -97,6 +123,7 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
     m_problems->setText(all.empty() ? QString() : tr("Catalogue problems:\n") + formatProblems(all));
     m_problems->setVisible(!all.empty());
 
+    connect(m_tabs, &QTabWidget::currentChanged, this, &ComponentsPanel::showRanking);
     connect(m_hideFailing, &QCheckBox::toggled, this, &ComponentsPanel::applyFilter);
     connect(m_jointAngleWorkspace, &QCheckBox::toggled, this, &ComponentsPanel::refresh);
     connect(m_choose, &QPushButton::clicked, this, &ComponentsPanel::chooseSelected);
@@ -160,34 +187,74 @@ void ComponentsPanel::display(Shown shown) {
                                 fig(f.lowest_mode, "Hz"), qstr(catalogue::jointAngleSetText(f))));
     for (QTableWidget* t : m_tables)
         t->setRowCount(0);
-    for (const catalogue::Verdict& v : m_verdicts) {
-        QTableWidget* t = table(v.entry->kind);
-        const int r = t->rowCount();
-        t->insertRow(r);
-        QStringList reasons;
-        for (const catalogue::Reason& reason : v.reasons)
-            reasons << qstr(catalogue::formatReason(reason));
-        for (const std::string& i : v.info)
-            reasons << qstr(i);
-        const auto chosen = design.components.find(enumName(v.entry->kind));
-        const bool is_chosen = chosen != design.components.end() && chosen->second.id == v.entry->id;
-        const QString cells[ColumnCount] = {
-            qstr(enumName(v.level)) + (is_chosen ? tr(" (chosen)") : QString()), qstr(v.entry->id),
-            qstr(v.entry->name), reasons.join(QLatin1Char('\n'))};
-        for (int c = 0; c < ColumnCount; ++c) {
-            auto* item = new QTableWidgetItem(cells[c]);
-            item->setBackground(levelColour(v.level));
-            item->setForeground(QBrush(Qt::black));
-            item->setData(Qt::UserRole, static_cast<int>(v.level));
-            if (c == ColumnReasons)
-                item->setToolTip(cells[c]);
-            t->setItem(r, c, item);
-        }
-    }
-    for (QTableWidget* t : m_tables)
-        t->resizeRowsToContents();
+    m_rankings = catalogue::rankAllKinds(m_verdicts);
+    for (const catalogue::Ranking& k : m_rankings)
+        for (const catalogue::Candidate& c : k.candidates)
+            addRow(design, c);
+    showRanking();
+    resizeRows();
     applyFilter();
     emit verdictsShown();
+}
+
+void ComponentsPanel::addRow(const Design& design, const catalogue::Candidate& c) {
+    const catalogue::Verdict& v = *c.verdict;
+    QTableWidget* t = table(v.entry->kind);
+    const int r = t->rowCount();
+    t->insertRow(r);
+    // One line per requirement (mark, offered against needed, margin); notes and sources in the tooltip.
+    QStringList lines, details;
+    for (const catalogue::Reason& reason : v.reasons) {
+        lines << qstr(catalogue::formatReasonLine(reason));
+        details << qstr(catalogue::formatReason(reason));
+    }
+    for (const std::string& i : v.info) {
+        lines << QStringLiteral("· ") + qstr(i);
+        details << qstr(i);
+    }
+    if (v.entry->kind == Kind::Joints) // which set the joint angle was taken over, once per joint
+        lines << QStringLiteral("· θ_req ") + qstr(catalogue::jointAngleSetText(m_figures, false));
+    const auto chosen = design.components.find(enumName(v.entry->kind));
+    const bool is_chosen = chosen != design.components.end() && chosen->second.id == v.entry->id;
+    QString verdict = qstr(enumName(v.level));
+    if (c.shortfall && *c.shortfall > 1.0)
+        verdict += QLatin1Char(' ') + qstr(catalogue::formatShortfall(*c.shortfall));
+    if (is_chosen)
+        verdict += tr(" (chosen)");
+    const QString cells[ColumnCount] = {verdict, qstr(v.entry->id), qstr(v.entry->name),
+                                        lines.join(QLatin1Char('\n'))};
+    for (int col = 0; col < ColumnCount; ++col) {
+        auto* item = new QTableWidgetItem(cells[col]);
+        item->setBackground(levelColour(v.level));
+        item->setForeground(QBrush(Qt::black));
+        item->setData(Qt::UserRole, static_cast<int>(v.level));
+        if (col == ColumnReasons)
+            item->setToolTip(details.join(QLatin1Char('\n')));
+        t->setItem(r, col, item);
+    }
+}
+
+void ComponentsPanel::showRanking() {
+    const Kind kind = static_cast<Kind>(std::max(0, m_tabs->currentIndex()));
+    for (const catalogue::Ranking& k : m_rankings) {
+        if (k.kind != kind)
+            continue;
+        m_ranking->setText(qstr(k.summary));
+        QStringList advice;
+        for (const std::string& a : k.advice)
+            advice << QStringLiteral("• ") + qstr(a);
+        m_advice->setText(advice.join(QLatin1Char('\n')));
+        m_advice->setVisible(!advice.isEmpty());
+        return;
+    }
+    m_ranking->setText(tr("No %1 in the catalogue.").arg(qstr(enumName(kind))));
+    m_advice->clear();
+    m_advice->setVisible(false);
+}
+
+void ComponentsPanel::resizeRows() {
+    for (QTableWidget* t : m_tables)
+        t->resizeRowsToContents();
 }
 
 void ComponentsPanel::applyFilter() {

@@ -303,6 +303,51 @@ std::string requirementRows(const std::string& check) {
     return {};
 }
 
+std::string levelMark(Level level) {
+    switch (level) {
+    case Level::Pass:
+        return "✓";
+    case Level::Possible:
+        return "~";
+    case Level::Unknown:
+        return "?";
+    case Level::Fail:
+        return "✗";
+    case Level::NotApplicable:
+        break;
+    }
+    return "–";
+}
+
+std::string formatReasonLine(const Reason& r) {
+    std::string out = levelMark(r.level) + " " + r.check + ": ";
+    if (r.level == Level::NotApplicable)
+        return out + "not applicable (" + r.note + ")";
+    if (!r.worst)
+        out += r.figure + " not given";
+    else if (r.best && *r.best != *r.worst)
+        out += formatFigure(std::min(*r.worst, *r.best), r.unit) + " to " +
+               formatFigure(std::max(*r.worst, *r.best), r.unit) + " offered";
+    else
+        out += formatFigure(*r.worst, r.unit) + " offered";
+    out += ", " + formatFigure(r.requirement, r.unit) + (r.at_least ? " needed" : " allowed");
+    if (!r.requirement_name.empty())
+        out += " (" + r.requirement_name + ")";
+    else if (!r.figure.empty() && r.worst)
+        out += " (" + r.figure + ")";
+    const auto s = reasonShortfall(r);
+    if (s && *s > 1.0)
+        return out + ": " + formatShortfall(*s) + " short";
+    auto percent = [](double m) { return std::string(m >= 0.0 ? "+" : "") + number(100.0 * m) + " %"; };
+    const auto m = reasonMargin(r);
+    if (m && r.level == Level::Possible && s && *s > 0.0)
+        return out + ": depends on the product, " + percent(*m) + " to " +
+               percent(r.at_least ? 1.0 / *s - 1.0 : 1.0 - *s);
+    if (m)
+        out += ": " + percent(*m);
+    return out;
+}
+
 std::string formatShortfall(double s) {
     if (!std::isfinite(s))
         return "×∞";

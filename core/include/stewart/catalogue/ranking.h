@@ -68,7 +68,17 @@ std::vector<Ranking> rankAllKinds(const std::vector<Verdict>& verdicts);
 //! requirements.angular_travel_pp" for `stroke`), or "" when none does.
 std::string requirementRows(const std::string& check);
 
-//! "×14.13" for a shortfall, "∞" for an infinite one.
+//! The mark of a level for one line of a verdict: ✓ pass, ~ possible, ? unknown, ✗ fail, – not applicable.
+std::string levelMark(Level level);
+
+//! One reason as one scannable line: mark, check, offered against needed (≥) or allowed (≤) with units, and
+//! the margin or shortfall: "✗ stroke: 70 µm offered, 989.2 µm needed ((1 + m_s) s_req): ×14.13 short",
+//! "✓ force_box: 900 N offered, 880.6 N needed (F_box): +2.2 %", "? resolution: not given, 824.4 nm
+//! allowed (ε s_req)", "– speed: not applicable (direct drive: ...)". The note and source are left to
+//! formatReason.
+std::string formatReasonLine(const Reason& reason);
+
+//! "×14.13" for a shortfall, "×∞" for an infinite one.
 std::string formatShortfall(double shortfall);
 
 } // namespace stewart::catalogue

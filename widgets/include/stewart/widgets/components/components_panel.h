@@ -1,7 +1,11 @@
 #pragma once
 //! The "Components" dock (docs/catalogue.md): every catalogue entry — actuators, sensors, joints,
-//! plate materials — with its verdict on the current design and the reasons, each a number against a number
-//! with units, from the core's catalogue layer (verdicts.h). One table per kind, rows coloured by verdict,
+//! plate materials — with its verdict on the current design and the reasons, one line per requirement
+//! (mark, offered against needed with units, margin or shortfall), from the core's catalogue layer
+//! (verdicts.h, ranking.h). On top, the current kind's ranking summary ("No actuator in the catalogue meets
+//! every requirement; closest: ...") and its advice; the rows in the ranking's order (pass, possible,
+//! unknown, fail, then by shortfall); row heights recomputed when the dock's width changes. One table per
+//! kind, rows coloured by verdict,
 //! "Hide entries that fail", and Choose (the button or a double-click), which writes the entry into the
 //! design through the core's applyChoice as one undo step (the Dynamics dock's results then go stale; its
 //! struts change). The verdicts are recomputed when the design changes (a few milliseconds for the whole
@@ -11,6 +15,7 @@
 //! replaces the older request) and the summary says so until they are shown.
 
 #include "stewart/catalogue/catalogue.h"
+#include "stewart/catalogue/ranking.h"
 #include "stewart/catalogue/verdicts.h"
 #include "stewart/widgets/document/design_document.h"
 #include "stewart/widgets/jobs/job_runner.h"
@@ -24,6 +29,7 @@ class QLabel;
 class QPushButton;
 class QTabWidget;
 class QTableWidget;
+class QTimer;
 
 namespace stewart::widgets {
 
@@ -50,6 +56,12 @@ public:
     [[nodiscard]] bool isComputing() const { return m_runner.isBusy(); }
     //! The verdicts shown (every entry, in catalogue order).
     [[nodiscard]] const std::vector<catalogue::Verdict>& verdicts() const { return m_verdicts; }
+    //! The core's ranking of each kind shown (catalogue/ranking.h): the tables' rows are in its order.
+    [[nodiscard]] const std::vector<catalogue::Ranking>& rankings() const { return m_rankings; }
+    //! The line on top: the current tab's ranking summary ("No actuator in the catalogue meets ...").
+    [[nodiscard]] QLabel* rankingSummaryLabel() const { return m_ranking; }
+    //! The advice under it (what to relax, which entries meet the binding requirement).
+    [[nodiscard]] QLabel* adviceLabel() const { return m_advice; }
     //! Choose entry `id` of `kind` into the design (one undo step). Returns the problems when refused.
     Problems choose(catalogue::Kind kind, const std::string& id);
 
@@ -66,16 +78,23 @@ private:
     };
     void refresh();
     void display(Shown shown);
+    void addRow(const Design& design, const catalogue::Candidate& candidate);
+    void showRanking();
+    void resizeRows();
     void applyFilter();
     void chooseSelected();
 
     DesignDocument* m_document;
     catalogue::Catalogue m_catalogue;
     std::vector<catalogue::Verdict> m_verdicts;
+    std::vector<catalogue::Ranking> m_rankings; // points into m_verdicts
     QTabWidget* m_tabs = nullptr;
     std::vector<QTableWidget*> m_tables;
     QCheckBox* m_hideFailing = nullptr;
     QPushButton* m_choose = nullptr;
+    QLabel* m_ranking = nullptr;
+    QLabel* m_advice = nullptr;
+    QTimer* m_rowHeights = nullptr;
     QLabel* m_summary = nullptr;
     QLabel* m_problems = nullptr;
     QCheckBox* m_jointAngleWorkspace = nullptr;
