@@ -1,5 +1,6 @@
 //! The ranking of catalogue entries (catalogue/ranking.h, docs/catalogue.md "Ranking and advice"): closed
-//! cases built by hand (a passing entry ranks first whatever the catalogue order; failing entries by their
+//! cases built by hand (a passing entry ranks first whatever the catalogue order, one with no known figure
+//! last; failing entries by their
 //! shortfall needed/offered; the shortfall of ≥ and ≤ checks and of a range at its favourable end; the
 //! advice names the binding requirement and the value to relax it to), then the study's design against the
 //! shipped catalogue: no actuator passes, the piezo stacks miss the stroke by 989.2 / 70, the voice coil the
@@ -94,16 +95,19 @@ void TestCatalogueRanking::shortfallOfOneReason() {
 
 void TestCatalogueRanking::passingEntryRanksFirst() {
     Fixture f;
-    f.add("unknown-one", "a", {reason("stroke", std::nullopt, std::nullopt, true, 1e-3)});
+    f.add("unknown-one", "a", {reason("stroke", std::nullopt, std::nullopt, true, 1e-3)}); // nothing known
+    f.add("unknown-some", "e",
+          {reason("stroke", 2e-3, 2e-3, true, 1e-3), reason("speed", std::nullopt, std::nullopt, true, 1.0)});
     f.add("fails-a-bit", "b", {reason("stroke", 0.9e-3, 0.9e-3, true, 1e-3)});
     f.add("passes", "c",
           {reason("stroke", 2e-3, 2e-3, true, 1e-3), reason("force_box", 120.0, 120.0, true, 100.0, "N")});
     f.add("may-pass", "d", {reason("stroke", 0.5e-3, 1.5e-3, true, 1e-3)});
     const Ranking k = rankCandidates(f.verdicts, Kind::Actuators);
-    QCOMPARE(order(k), (std::vector<std::string>{"passes", "may-pass", "unknown-one", "fails-a-bit"}));
+    QCOMPARE(order(k),
+             (std::vector<std::string>{"passes", "may-pass", "unknown-some", "fails-a-bit", "unknown-one"}));
     QCOMPARE(k.passing, 1);
     QCOMPARE(k.possible, 1);
-    QCOMPARE(k.unknown, 1);
+    QCOMPARE(k.unknown, 2);
     QCOMPARE(k.failing, 1);
     QVERIFY2(k.summary.rfind("1 actuator meets every requirement; best: passes", 0) == 0, k.summary.c_str());
     // Its tightest requirement: force_box, 20 % to spare (stroke has 100 %).
@@ -148,7 +152,7 @@ void TestCatalogueRanking::adviceNamesTheBindingRequirement() {
     for (const std::string& a : k.advice) {
         met = met || a.find("stroke is met by stepper (piezoelectric_stepper, misses speed") == 0;
         open = open || (a.find("Not ruled out") == 0 &&
-                        a.find("hydraulic (hydraulic; lacks stroke)") != std::string::npos);
+                        a.find("hydraulic (hydraulic, 1 figure missing)") != std::string::npos);
     }
     QVERIFY(met);
     QVERIFY(open);

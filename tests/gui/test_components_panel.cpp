@@ -16,6 +16,7 @@
 #include "stewart/widgets/window/main_window.h"
 
 #include <QCheckBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
@@ -240,6 +241,34 @@ private slots:
         panel.resize(520, 700); // and narrowed again
         QTest::qWait(50);
         QCOMPARE(heights(), narrow);
+    }
+
+    void screenshotsAt1280x720() {
+        // For a person to look at (STEWART_TEST_SCREENSHOTS=DIR): the main window at 1280×720 with the
+        // Components dock raised, at its default width and widened to 900 px.
+        const QString dir = qEnvironmentVariable("STEWART_TEST_SCREENSHOTS");
+        if (dir.isEmpty())
+            QSKIP("STEWART_TEST_SCREENSHOTS not set");
+        MainWindow::Options options;
+        options.use_settings = false;
+        MainWindow window(options);
+        window.resize(1280, 720);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* panel = window.findChild<ComponentsPanel*>();
+        QVERIFY(panel);
+        QWidget* dock = panel;
+        while (dock && !qobject_cast<QDockWidget*>(dock))
+            dock = dock->parentWidget();
+        QVERIFY(dock);
+        dock->show();
+        dock->raise();
+        QTest::qWait(200);
+        QVERIFY(window.grab().save(dir + QStringLiteral("/components-default.png")));
+        window.resizeDocks({qobject_cast<QDockWidget*>(dock)}, {900}, Qt::Horizontal);
+        QTest::qWait(200);
+        QVERIFY(window.grab().save(dir + QStringLiteral("/components-wide.png")));
+        QVERIFY(panel->grab().save(dir + QStringLiteral("/components-panel-wide.png")));
     }
 
     void extraCatalogueFolderShowsUp() {

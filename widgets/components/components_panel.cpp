@@ -47,6 +47,8 @@ QColor levelColour(Level level) {
 }
 
 enum Column { ColumnVerdict, ColumnId, ColumnName, ColumnReasons, ColumnCount };
+//! The table width from which the Name column is shown [px].
+constexpr int kNameColumnFrom = 760;
 
 } // namespace
 
@@ -67,10 +69,6 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
     m_advice->setWordWrap(true);
     m_advice->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(m_advice);
-    m_summary = new QLabel(this);
-    m_summary->setWordWrap(true);
-    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    layout->addWidget(m_summary);
     m_rowHeights = new QTimer(this);
     m_rowHeights->setSingleShot(true);
     m_rowHeights->setInterval(0);
@@ -85,6 +83,9 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
         table->setEditTriggers(QAbstractItemView::NoEditTriggers);
         table->setWordWrap(true);
         table->horizontalHeader()->setStretchLastSection(true);
+        table->horizontalHeader()->setSectionResizeMode(ColumnVerdict, QHeaderView::ResizeToContents);
+        table->setColumnWidth(ColumnId, 130);
+        table->setColumnWidth(ColumnName, 160);
         table->verticalHeader()->setVisible(false);
         // Wrapped reasons need new row heights whenever the Reasons column's width changes (the dock
         // resized or widened, a column dragged); coalesced into one pass after the resize.
@@ -109,11 +110,16 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
         tr("Judge the joints against the largest joint angle over the whole reachable workspace (leg-length "
            "and interference limits, the joint-angle limit lifted) instead of over the travel box's "
            "corners. Computed in the background (about 0.1 s)."));
+    // Two rows, so that the dock's narrow default width shows every control and the wrapped lines above.
     row->addWidget(m_hideFailing);
-    row->addWidget(m_jointAngleWorkspace);
     row->addStretch(1);
     row->addWidget(m_choose);
     layout->addLayout(row);
+    layout->addWidget(m_jointAngleWorkspace);
+    m_summary = new QLabel(this); // the design's side: below the tables, the verdicts first
+    m_summary->setWordWrap(true);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_summary);
     m_problems = new QLabel(this);
     m_problems->setWordWrap(true);
     m_problems->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -230,6 +236,8 @@ void ComponentsPanel::addRow(const Design& design, const catalogue::Candidate& c
         item->setData(Qt::UserRole, static_cast<int>(v.level));
         if (col == ColumnReasons)
             item->setToolTip(details.join(QLatin1Char('\n')));
+        else
+            item->setToolTip(qstr(v.entry->name));
         t->setItem(r, col, item);
     }
 }
@@ -253,8 +261,12 @@ void ComponentsPanel::showRanking() {
 }
 
 void ComponentsPanel::resizeRows() {
-    for (QTableWidget* t : m_tables)
+    for (QTableWidget* t : m_tables) {
+        // The Name column only where the reasons keep room for a line (the names are in the Entry
+        // column's tooltips anyway).
+        t->setColumnHidden(ColumnName, t->viewport()->width() < kNameColumnFrom);
         t->resizeRowsToContents();
+    }
 }
 
 void ComponentsPanel::applyFilter() {

@@ -76,9 +76,14 @@ Candidate candidateOf(const Verdict& v) {
     return c;
 }
 
-//! Ranking order (the header's): verdict, unknown count within unknown, shortfall, catalogue order.
+//! The group of the ranking order: the verdict's rank, and last an entry with no known figure at all.
+int group(const Candidate& c) {
+    return c.shortfall ? static_cast<int>(c.verdict->level) : static_cast<int>(Level::NotApplicable);
+}
+
+//! Ranking order (the header's): group, unknown count within unknown, shortfall, catalogue order.
 bool better(const Candidate& a, const Candidate& b) {
-    const int la = static_cast<int>(a.verdict->level), lb = static_cast<int>(b.verdict->level);
+    const int la = group(a), lb = group(b);
     if (la != lb)
         return la < lb;
     if (a.verdict->level == Level::Unknown && a.unknown != b.unknown)
@@ -213,12 +218,11 @@ std::vector<std::string> adviceOf(const Ranking& k) {
             continue;
         if (++shown > 6)
             break;
-        std::string lacks;
-        for (const Reason& r : c.verdict->reasons)
-            if (r.level == Level::Unknown)
-                lacks += (lacks.empty() ? "" : ", ") + r.check;
+        const std::string lacks = c.unknown == 0   ? std::string(enumName(c.verdict->level))
+                                  : c.unknown == 1 ? "1 figure missing"
+                                                   : std::to_string(c.unknown) + " figures missing";
         open += (open.empty() ? "" : "; ") + c.verdict->entry->id + " (" + c.verdict->entry->technology +
-                (lacks.empty() ? ", " + std::string(enumName(c.verdict->level)) : "; lacks " + lacks) + ")";
+                ", " + lacks + ")";
     }
     if (!open.empty())
         out.push_back("Not ruled out (look for a datasheet): " + open + ".");

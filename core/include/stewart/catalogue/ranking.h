@@ -12,7 +12,8 @@
 //! is needed. An entry's shortfall is the largest r over its known reasons (unknown and not-applicable ones
 //! left out, counted as `unknown`); the reason that sets it is the binding requirement.
 //!
-//! Order: by verdict (pass, possible, unknown, fail: the verdict's own order); within unknown, fewer unknown
+//! Order: by verdict (pass, possible, unknown, fail: the verdict's own order), except that an entry with no
+//! known figure at all (nothing to measure its distance by) comes last; within unknown, fewer unknown
 //! figures first; then the smaller shortfall; then catalogue order.
 #include "stewart/catalogue/verdicts.h"
 
