@@ -53,9 +53,37 @@ public:
     PdfLayout(QPdfWriter& writer, QPainter& painter) : writer_(writer), painter_(painter) {}
 
     void title(const std::string& text) { textBlock(text, 16.0, true, 12.0); }
-    void heading(const std::string& text, double size) {
-        need(size * 3);
+    //! A heading, kept on one page with the first `lead` [pt] of what follows it (keep-with-next).
+    void heading(const std::string& text, double size, double lead = 0.0) {
+        painter_.setFont(reportFont(size, true));
+        const double height =
+            painter_.boundingRect(QRectF(kMargin, 0, kContentWidth, 10000), Qt::TextWordWrap, qtext(text))
+                .height();
+        need(std::max(size * 3, height + 6.0 + lead));
         textBlock(text, size, true, 6.0);
+    }
+
+    //! The height [pt] a heading must keep with it of `block`: a paragraph's first three lines, a table's
+    //! caption, header and first row, a whole figure or image (they are never split), another heading's.
+    double leadHeight(const Block& block) {
+        return std::visit(
+            [this](const auto& b) -> double {
+                using B = std::decay_t<decltype(b)>;
+                if constexpr (std::is_same_v<B, Heading>) {
+                    return 11.0 * 3;
+                } else if constexpr (std::is_same_v<B, Paragraph>) {
+                    return std::min(textHeight(b.text, 9.5, false), 3 * 9.5 * 1.3);
+                } else if constexpr (std::is_same_v<B, Table>) {
+                    return (b.caption.empty() ? 0.0 : textHeight(b.caption, 8.5, false, true) + 2.0) +
+                           2 * 16.0;
+                } else if constexpr (std::is_same_v<B, Figure>) {
+                    return b.height * std::min(1.0, kContentWidth / b.width) + 4;
+                } else {
+                    const double width = std::min(kContentWidth, 0.75 * b.width);
+                    return b.width > 0 ? width * b.height / b.width + 4 : 0.0;
+                }
+            },
+            block);
     }
     void paragraph(const std::string& text) { textBlock(text, 9.5, false, 6.0); }
 
@@ -68,21 +96,40 @@ public:
         auto cellText = [](const Cell& c) {
             return c.text + (c.unit.empty() || c.text == "n/a" ? "" : " " + c.unit);
         };
-        // Column widths: the widest text of each column, scaled down to the content width.
-        std::vector<double> widths(columns, 20.0);
-        const QFontMetricsF metrics(font, &writer_);
+        // Column widths: each column's widest text when they all fit; otherwise every column keeps its
+        // longest word (so no word runs into the next column: "pneumatic" and "unknown" stay apart) and the
+        // space left is shared in proportion to how much more each column would like.
+        std::vector<double> widths(columns, 20.0), least(columns, 20.0);
+        const QFontMetricsF metrics(font, &writer_), bold_metrics(bold, &writer_);
+        auto measure = [&](size_t k, const std::string& text, const QFontMetricsF& m) {
+            const QString q = qtext(text);
+            widths[k] = std::max(widths[k], m.horizontalAdvance(q) + 8);
+            for (const QString& word : q.split(QLatin1Char(' '), Qt::SkipEmptyParts))
+                least[k] = std::max(least[k], m.horizontalAdvance(word) + 8);
+        };
         for (size_t k = 0; k < t.header.size(); ++k)
-            widths[k] =
-                std::max(widths[k], QFontMetricsF(bold, &writer_).horizontalAdvance(qtext(t.header[k])) + 8);
+            measure(k, t.header[k], bold_metrics);
         for (const auto& row : t.rows)
             for (size_t k = 0; k < std::min(columns, row.size()); ++k)
-                widths[k] = std::max(widths[k], metrics.horizontalAdvance(qtext(cellText(row[k]))) + 8);
-        double total = 0;
-        for (double w : widths)
-            total += w;
-        if (total > kContentWidth)
-            for (double& w : widths)
-                w *= kContentWidth / total;
+                measure(k, cellText(row[k]), metrics);
+        double total = 0, total_least = 0;
+        for (size_t k = 0; k < columns; ++k) {
+            least[k] = std::min(least[k], widths[k]);
+            total += widths[k];
+            total_least += least[k];
+        }
+        if (total > kContentWidth) {
+            if (total_least >= kContentWidth) {
+                for (size_t k = 0; k < columns; ++k)
+                    widths[k] = least[k] * kContentWidth / total_least;
+            } else {
+                const double share = (kContentWidth - total_least) / (total - total_least);
+                for (size_t k = 0; k < columns; ++k)
+                    widths[k] = least[k] + (widths[k] - least[k]) * share;
+            }
+        }
+        // The caption, the header and the first row on one page (no caption or header alone at a foot).
+        need((t.caption.empty() ? 0.0 : textHeight(t.caption, 8.5, false, true) + 2.0) + 2 * 16.0);
         if (!t.caption.empty())
             textBlock(t.caption, 8.5, false, 2.0, true);
         auto drawRow = [&](const std::vector<std::string>& texts, const std::vector<const Cell*>& cells,
@@ -196,6 +243,12 @@ private:
         painter_.fillRect(QRectF(r.corner.x, r.corner.y, r.width, r.height), qcolour(r.fill));
     }
 
+    double textHeight(const std::string& text, double size, bool bold, bool italic = false) {
+        painter_.setFont(reportFont(size, bold, italic));
+        return painter_.boundingRect(QRectF(kMargin, 0, kContentWidth, 10000), Qt::TextWordWrap, qtext(text))
+            .height();
+    }
+
     void textBlock(const std::string& text, double size, bool bold, double after, bool italic = false) {
         painter_.setFont(reportFont(size, bold, italic));
         const QRectF bounds =
@@ -242,13 +295,18 @@ Result<std::string> renderPdf(const Report& report) {
         PdfLayout layout(writer, painter);
         layout.title(report.title);
         for (const auto& section : report.sections) {
-            layout.heading(section.title, 13.0);
-            for (const auto& block : section.blocks)
+            // Headings are kept with the start of what follows them (no heading alone at a page's foot).
+            layout.heading(section.title, 13.0,
+                           section.blocks.empty() ? 0.0 : layout.leadHeight(section.blocks.front()));
+            for (size_t n = 0; n < section.blocks.size(); ++n)
                 std::visit(
-                    [&layout](const auto& b) {
+                    [&layout, &section, n](const auto& b) {
                         using B = std::decay_t<decltype(b)>;
                         if constexpr (std::is_same_v<B, Heading>)
-                            layout.heading(b.text, 11.0);
+                            layout.heading(b.text, 11.0,
+                                           n + 1 < section.blocks.size()
+                                               ? layout.leadHeight(section.blocks[n + 1])
+                                               : 0.0);
                         else if constexpr (std::is_same_v<B, Paragraph>)
                             layout.paragraph(b.text);
                         else if constexpr (std::is_same_v<B, Table>)
@@ -258,7 +316,7 @@ Result<std::string> renderPdf(const Report& report) {
                         else
                             layout.image(b);
                     },
-                    block);
+                    section.blocks[n]);
         }
         painter.end();
     }

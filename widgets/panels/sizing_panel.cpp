@@ -11,12 +11,8 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
-#include "stewart/kinematics/interference.h"
-#include "stewart/kinematics/inverse.h"
-
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <optional>
 
 namespace stewart::widgets {
@@ -49,29 +45,8 @@ QString SizingPanel::format(Figure figure, const SizingReport& report, UnitSyste
 std::vector<SizingPanel::Check> SizingPanel::requirementChecks(const Design& design, const Pose& pose,
                                                                const SizingReport& report,
                                                                UnitSystem system) {
-    // Over the 64 corners of the travel box about the pose: the smallest margin to each limit.
-    const double inf = std::numeric_limits<double>::infinity();
-    double length = inf;
-    double angle = inf;
-    double clearance = inf;
-    LegState legs;
-    for (int corner = 0; corner < 64; ++corner) {
-        Pose q = pose;
-        for (int k = 0; k < 6; ++k) {
-            const double half =
-                0.5 * (k < 3 ? design.requirements.linear_travel_pp : design.requirements.angular_travel_pp);
-            q[k] += (corner >> k & 1) != 0 ? half : -half;
-        }
-        inverseKinematics(design, q, legs);
-        for (int i = 0; i < kLegCount; ++i) {
-            length = std::min({length, design.limits.leg_length_max - legs.lengths[i],
-                               legs.lengths[i] - design.limits.leg_length_min});
-            angle = std::min(angle, design.limits.joint_angle_max -
-                                        std::max(legs.base_joint_angles[i], legs.platform_joint_angles[i]));
-        }
-        if (design.limits.leg_diameter > 0.0)
-            clearance = std::min(clearance, legClearance(design, legs).distance - design.limits.leg_diameter);
-    }
+    // Over the 64 corners of the travel box about the pose: the smallest margin to each limit (the core's).
+    const TravelBoxMargins margins = travelBoxMargins(design, pose);
     // Label, tooltip and the dimension of the margin from the core's kRequirementChecks.
     auto check = [system](report::RequirementCheck which, double margin) {
         const report::RequirementCheckSpec& spec = report::requirementCheckSpec(which);
@@ -84,10 +59,10 @@ std::vector<SizingPanel::Check> SizingPanel::requirementChecks(const Design& des
         return c;
     };
     std::vector<Check> out;
-    out.push_back(check(report::RequirementCheck::TravelBoxLegLengths, length));
-    out.push_back(check(report::RequirementCheck::TravelBoxJointAngles, angle));
-    if (design.limits.leg_diameter > 0.0)
-        out.push_back(check(report::RequirementCheck::TravelBoxClearance, clearance));
+    out.push_back(check(report::RequirementCheck::TravelBoxLegLengths, margins.leg_length_margin));
+    out.push_back(check(report::RequirementCheck::TravelBoxJointAngles, margins.joint_angle_margin));
+    if (margins.clearance_margin)
+        out.push_back(check(report::RequirementCheck::TravelBoxClearance, *margins.clearance_margin));
     const report::RequirementCheckSpec& exist =
         report::requirementCheckSpec(report::RequirementCheck::ActuatorForcesExist);
     Check forces{

@@ -395,15 +395,7 @@ DesignFigures designFigures(const Design& design, const VerdictSettings& setting
     const double w = 2.0 * kPi * q.bandwidth;
     f.acceleration = 0.5 * q.linear_travel_pp * w * w;
     f.angular_rate = kPi * q.bandwidth * q.angular_travel_pp;
-    LegState legs;
-    for (int corner = 0; corner < 64; ++corner) {
-        Pose p = home;
-        for (int k = 0; k < 6; ++k)
-            p[k] += ((corner >> k) & 1 ? 0.5 : -0.5) * (k < 3 ? q.linear_travel_pp : q.angular_travel_pp);
-        inverseKinematics(design, p, legs);
-        f.joint_angle = std::max(
-            {f.joint_angle, legs.base_joint_angles.maxCoeff(), legs.platform_joint_angles.maxCoeff()});
-    }
+    f.joint_angle = travelBoxMargins(design, home).joint_angle_max;
     if (settings.joint_angle_workspace) {
         workspace::JointAngleOptions options;
         options.kind = *settings.joint_angle_workspace;

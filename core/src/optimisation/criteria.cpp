@@ -82,12 +82,8 @@ std::vector<Pose> travelPoints(const Design& design) {
             p[axis] += sign * h[axis];
             points.push_back(p);
         }
-    for (int corner = 0; corner < 64; ++corner) {
-        Pose p = home;
-        for (int axis = 0; axis < 6; ++axis)
-            p[axis] += ((corner >> axis) & 1 ? 1.0 : -1.0) * h[axis];
-        points.push_back(p);
-    }
+    for (int corner = 0; corner < kTravelBoxCorners; ++corner)
+        points.push_back(travelBoxCorner(design, home, corner));
     return points;
 }
 

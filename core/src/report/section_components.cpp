@@ -1,6 +1,8 @@
 // The component choices with their verdicts (catalogue/verdicts.h): the chosen entries with every reason,
-// then each kind's entries with their verdict and the reason that decides it.
+// then each kind's ranking (catalogue/ranking.h: its summary line and advice) and its entries, best first,
+// with their verdict and the reason that decides it.
 #include "stewart/catalogue/catalogue.h"
+#include "stewart/catalogue/ranking.h"
 #include "stewart/catalogue/verdicts.h"
 #include "stewart/report/format.h"
 #include "stewart/report/sections.h"
@@ -73,18 +75,25 @@ Section componentsSection(const ReportInput& input) {
         }
     }
 
-    // Every entry of each kind, with the reason that decides its verdict.
-    for (const auto& [kind, kind_name] : catalogue::kKindNames) {
+    // Every entry of each kind, ranked, with the reason that decides its verdict.
+    for (const catalogue::Ranking& ranking : catalogue::rankAllKinds(verdicts)) {
+        const catalogue::Kind kind = ranking.kind;
+        const std::string kind_name(enumName(kind));
+        std::string summary = ranking.summary;
+        for (const std::string& a : ranking.advice)
+            summary += " " + a;
+        section.blocks.push_back(Paragraph{summary});
         Table t{.header = {"entry", "technology", "verdict", "deciding reason"},
-                .caption = "Every " + std::string(kind_name) +
+                .caption = "Every " + kind_name +
                            " entry of the catalogues read against this design (stroke margin " +
                            formatNumber(settings.stroke_margin * 100, 3) + " %, resonances ≥ " +
                            formatNumber(settings.resonance_factor, 3) + " × bandwidth, ΔT " +
-                           formatNumber(settings.temperature_change, 3) + " K)"};
-        for (const auto& v : verdicts)
-            if (v.entry && v.entry->kind == kind)
-                t.rows.push_back({textCell(v.entry->name), textCell(v.entry->technology), levelCell(v.level),
-                                  textCell(decidingReason(v))});
+                           formatNumber(settings.temperature_change, 3) + " K), best first"};
+        for (const catalogue::Candidate& c : ranking.candidates) {
+            const catalogue::Verdict& v = *c.verdict;
+            t.rows.push_back({textCell(v.entry->name), textCell(v.entry->technology), levelCell(v.level),
+                              textCell(decidingReason(v))});
+        }
         if (!t.rows.empty())
             section.blocks.push_back(std::move(t));
     }

@@ -21,17 +21,10 @@ Cell checkCell(RequirementCheck check) {
 
 //! The smallest normalised limit margin over the 64 corners of the travel box about home [unitless].
 double travelBoxMargin(const Design& design) {
-    const auto& q = design.requirements;
-    const Vector6 home = design.homePose().vector();
     double margin = std::numeric_limits<double>::infinity();
-    PoseEvaluation e;
-    for (int corner = 0; corner < 64; ++corner) {
-        Vector6 p = home;
-        for (int a = 0; a < 6; ++a)
-            p[a] += ((corner >> a) & 1 ? 0.5 : -0.5) * (a < 3 ? q.linear_travel_pp : q.angular_travel_pp);
-        evaluatePose(design, Pose::fromVector(p), e, ConditionMetric::Frobenius);
-        margin = std::min(margin, workspace::limitMargin(design, e.legs));
-    }
+    forEachTravelBoxCorner(design, design.homePose(), [&](const Pose&, const LegState& legs) {
+        margin = std::min(margin, workspace::limitMargin(design, legs));
+    });
     return margin;
 }
 

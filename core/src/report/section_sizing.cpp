@@ -14,7 +14,8 @@ Section sizingSection(const ReportInput& input) {
     Section section;
     const auto& q = design.requirements;
     const auto& p = design.payload;
-    // The study's Table 1 in its own units (cm, mrad), so the two read side by side.
+    // The study's Table 1 in the report's units: lengths from the unit table (support/units.h, mm as in every
+    // other section), the angular travel in the parameter table's mrad (as the Design section shows it).
     Table table1{.header = {"quantity", "value"}, .caption = "Design parameters (study's Table 1)"};
     table1.rows.push_back({textCell("payload mass m"), numberCell(p.mass, Dimension::Mass)});
     table1.rows.push_back({textCell("moment of inertia I (largest principal)"),
@@ -25,11 +26,11 @@ Section sizingSection(const ReportInput& input) {
     table1.rows.push_back({textCell("bandwidth f"), numberCell(q.bandwidth, Dimension::Frequency)});
     if (design.kind == GeometryKind::Symmetric) {
         table1.rows.push_back({textCell("radius of top platform r_a"),
-                               numberCell(design.symmetric.platform_radius, 1e2, "cm")});
+                               numberCell(design.symmetric.platform_radius, Dimension::Length)});
         table1.rows.push_back(
-            {textCell("radius of bottom platform r_b"), numberCell(design.symmetric.base_radius, 1e2, "cm")});
+            {textCell("radius of bottom platform r_b"), numberCell(design.symmetric.base_radius, Dimension::Length)});
     }
-    table1.rows.push_back({textCell("height of platform h"), numberCell(design.home_height, 1e2, "cm")});
+    table1.rows.push_back({textCell("height of platform h"), numberCell(design.home_height, Dimension::Length)});
     section.blocks.push_back(std::move(table1));
 
     const SizingReport r = sizeActuators(design, design.homePose());

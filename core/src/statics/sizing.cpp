@@ -1,10 +1,13 @@
 #include "stewart/statics/sizing.h"
 
+#include "stewart/kinematics/interference.h"
 #include "stewart/kinematics/jacobian.h"
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace stewart {
@@ -70,21 +73,7 @@ SizingReport sizeActuators(const Design& design, const Pose& pose) {
             radius * r.actuator_force_peak->torque_box / r.actuator_force_peak->force_box;
     }
 
-    // Travel box: ±Δ/2 on each axis about the pose; its 64 corners.
-    const double dx = design.requirements.linear_travel_pp / 2.0;
-    const double dphi = design.requirements.angular_travel_pp / 2.0;
-    Vector6 lo = Vector6::Constant(std::numeric_limits<double>::infinity());
-    Vector6 hi = -lo;
-    LegState legs;
-    for (int corner = 0; corner < 64; ++corner) {
-        Pose p = pose;
-        for (int k = 0; k < 6; ++k)
-            p[k] += ((corner >> k) & 1 ? 1.0 : -1.0) * (k < 3 ? dx : dphi);
-        inverseKinematics(design, p, legs);
-        lo = lo.cwiseMin(legs.lengths);
-        hi = hi.cwiseMax(legs.lengths);
-    }
-    r.leg_stroke = (hi - lo).maxCoeff();
+    r.leg_stroke = travelBoxMargins(design, pose).leg_stroke;
 
     // Peak velocity of a sinusoid of peak-to-peak amplitude Δ at frequency f is π f Δ.
     const double f = design.requirements.bandwidth;
@@ -93,6 +82,54 @@ SizingReport sizeActuators(const Design& design, const Pose& pose) {
         Vector3::Constant(std::numbers::pi * f * design.requirements.angular_travel_pp);
     r.leg_speed_peak = (e.jacobian.cwiseAbs() * v_peak).maxCoeff();
     return r;
+}
+
+Pose travelBoxCorner(const Design& design, const Pose& pose, int corner) {
+    Pose p = pose;
+    for (int k = 0; k < 6; ++k)
+        p[k] += ((corner >> k) & 1 ? 0.5 : -0.5) *
+                (k < 3 ? design.requirements.linear_travel_pp : design.requirements.angular_travel_pp);
+    return p;
+}
+
+void forEachTravelBoxCorner(const Design& design, const Pose& pose,
+                            const std::function<void(const Pose&, const LegState&)>& visit) {
+    LegState legs;
+    for (int corner = 0; corner < kTravelBoxCorners; ++corner) {
+        const Pose p = travelBoxCorner(design, pose, corner);
+        inverseKinematics(design, p, legs);
+        visit(p, legs);
+    }
+}
+
+TravelBoxMargins travelBoxMargins(const Design& design, const Pose& pose) {
+    const double inf = std::numeric_limits<double>::infinity();
+    const Limits& limits = design.limits;
+    TravelBoxMargins m;
+    m.length_min = Vector6::Constant(inf);
+    m.length_max = -m.length_min;
+    m.leg_length_margin = inf;
+    m.joint_angle_margin = inf;
+    double clearance = inf;
+    forEachTravelBoxCorner(design, pose, [&](const Pose&, const LegState& legs) {
+        m.length_min = m.length_min.cwiseMin(legs.lengths);
+        m.length_max = m.length_max.cwiseMax(legs.lengths);
+        m.joint_angle_max = std::max(
+            {m.joint_angle_max, legs.base_joint_angles.maxCoeff(), legs.platform_joint_angles.maxCoeff()});
+        for (int i = 0; i < kLegCount; ++i) {
+            m.leg_length_margin = std::min({m.leg_length_margin, limits.leg_length_max - legs.lengths[i],
+                                            legs.lengths[i] - limits.leg_length_min});
+            m.joint_angle_margin = std::min(
+                m.joint_angle_margin,
+                limits.joint_angle_max - std::max(legs.base_joint_angles[i], legs.platform_joint_angles[i]));
+        }
+        if (limits.leg_diameter > 0.0)
+            clearance = std::min(clearance, legClearance(design, legs).distance - limits.leg_diameter);
+    });
+    m.leg_stroke = (m.length_max - m.length_min).maxCoeff();
+    if (limits.leg_diameter > 0.0)
+        m.clearance_margin = clearance;
+    return m;
 }
 
 const std::array<SizingFigureSpec, std::size(kSizingFigureNames)> kSizingFigures{{

@@ -7,11 +7,13 @@
 //!   box  — every Cartesian component at its peak at once: |u_i| ≤ Σ_j |(J⁻ᵀ)_ij| peak_j (the study's);
 //!   ball — a force (torque) of bounded magnitude in any direction: |u_i| ≤ ‖row i of the block‖ · peak.
 
+#include "stewart/kinematics/inverse.h"
 #include "stewart/model/design.h"
 #include "stewart/support/enum_names.h"
 #include "stewart/support/units.h"
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string_view>
 
@@ -54,6 +56,37 @@ struct SizingReport {
     //! π f Δ_pp, over the 64 sign combinations: max_i Σ_j |J_ij| π f Δ_pp,j [m/s].
     double leg_speed_peak = 0.0;
 };
+
+//! The corners of the travel box (2⁶).
+inline constexpr int kTravelBoxCorners = 64;
+
+//! Corner `corner` (0..63) of the travel box about `pose`: axis k of (x, y, z, rx, ry, rz) at +Δ/2 when bit k
+//! of `corner` is set, at −Δ/2 otherwise (Δ = requirements.linear_travel_pp [m] on x, y, z,
+//! requirements.angular_travel_pp [rad] on rx, ry, rz).
+Pose travelBoxCorner(const Design& design, const Pose& pose, int corner);
+
+//! Calls `visit(corner_pose, legs)` with the inverse kinematics of each of the 64 corners of the travel box
+//! about `pose`, in corner order (the one loop every travel-box figure is computed by).
+void forEachTravelBoxCorner(const Design& design, const Pose& pose,
+                            const std::function<void(const Pose&, const LegState&)>& visit);
+
+//! What the legs do over the 64 corners of the travel box about a pose: the limits' margins (positive:
+//! inside) and the extremes they are taken from.
+struct TravelBoxMargins {
+    Vector6 length_min = Vector6::Zero(); //!< each leg's shortest length over the corners [m]
+    Vector6 length_max = Vector6::Zero(); //!< each leg's longest length [m]
+    double leg_stroke = 0.0;              //!< max_i (length_max − length_min) [m]
+    double joint_angle_max = 0.0;         //!< the largest base or platform joint angle [rad]
+    //! min over corners and legs of min(ℓ_max − ℓ_i, ℓ_i − ℓ_min) (limits.leg_length_min/max) [m]
+    double leg_length_margin = 0.0;
+    //! min over corners and legs of θ_max − max(base angle, platform angle) (limits.joint_angle_max) [rad]
+    double joint_angle_margin = 0.0;
+    //! min over corners of the legs' clearance − limits.leg_diameter; nullopt when leg_diameter is 0 [m]
+    std::optional<double> clearance_margin;
+};
+
+//! The travel-box figures of `design` about `pose` (forEachTravelBoxCorner).
+TravelBoxMargins travelBoxMargins(const Design& design, const Pose& pose);
 
 //! Peak actuator forces at `pose` for the wrench requirement; nullopt at a singular pose.
 std::optional<ActuatorForcePeak> actuatorForcePeak(const Matrix6& jacobian,
