@@ -1,9 +1,12 @@
 // stewart-cli report (docs/report.md): the shipped design's report as HTML and PDF, in process. The PDF's
 // text through poppler's pdftotext holds every section with the core's numbers (the same as the HTML's), its
 // figures are vector paths (pdftocairo -svg), neither file shows "nan" or "inf"; existing files are refused
-// without --force and left as they were; a bad --sections is named.
+// without --force and left as they were; a bad --sections is named. The PDF's layout, read back page by
+// page: no page ends with a heading or a table's caption or header (they stay with what follows), the
+// component table's columns do not run together, Table 1 has no cm.
 #include "cli_runner.h"
 
+#include "stewart/catalogue/catalogue.h"
 #include "stewart/io/design_file.h"
 #include "stewart/kinematics/jacobian.h"
 #include "stewart/report/format.h"
@@ -109,6 +112,51 @@ private slots:
         const QString svg = readText(svg_path);
         QVERIFY2(svg.count("<path") > 2000, qPrintable(QString::number(svg.count("<path"))));
         QVERIFY(!svg.contains("<image"));
+    }
+
+    void pdfLayout() {
+        const QString html = dir_.filePath("layout.html"), pdf = dir_.filePath("layout.pdf");
+        const CliRun r = runCli({"report", shippedDesign(), "--html", html, "--pdf", pdf});
+        QCOMPARE(r.exit_code, 0);
+        // The headings (h2, h3) and table captions of the same report, from the HTML.
+        const QString page = readText(html);
+        QStringList headings;
+        static const QRegularExpression kHeading(QStringLiteral("<(h2|h3|caption)>([^<]+)</\\1>"));
+        for (auto it = kHeading.globalMatch(page); it.hasNext();) {
+            QString h = it.next().captured(2).trimmed();
+            h.replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"");
+            headings << h;
+        }
+        QVERIFY2(headings.contains("Heat maps"), qPrintable(headings.join(" | ")));
+        const int pages =
+            runTool("pdfinfo", {pdf}).section("Pages:", 1).trimmed().section('\n', 0, 0).toInt();
+        QVERIFY(pages > 3);
+        for (int n = 1; n <= pages; ++n) {
+            const QString text =
+                runTool("pdftotext", {"-f", QString::number(n), "-l", QString::number(n), pdf, "-"});
+            QStringList lines = text.split('\n', Qt::SkipEmptyParts);
+            while (!lines.isEmpty() && lines.back().trimmed().remove(QChar(0x0c)).isEmpty())
+                lines.removeLast();
+            QVERIFY(!lines.isEmpty());
+            const QString last = lines.back().trimmed();
+            for (const QString& h : headings)
+                QVERIFY2(!h.endsWith(last) || last.size() < 4,
+                         qPrintable(QStringLiteral("page %1 ends with the heading \"%2\"").arg(n).arg(h)));
+        }
+        // The component table: a technology is never glued to the verdict of the next column.
+        const QString text = runTool("pdftotext", {pdf, "-"});
+        const auto cat = catalogue::loadCatalogues();
+        QStringList technologies;
+        for (const auto& e : cat.entries)
+            technologies << QRegularExpression::escape(QString::fromStdString(e.technology));
+        technologies.removeDuplicates();
+        const QRegularExpression glued("(" + technologies.join('|') +
+                                       ")(pass|possible|unknown|fail|not_applicable)");
+        QVERIFY2(!glued.match(text).hasMatch(), qPrintable(glued.match(text).captured()));
+        QVERIFY(text.contains("pneumatic"));
+        // Table 1 in the report's units (mm), as every other section (volumes are the unit table's cm³).
+        QVERIFY(!QRegularExpression("\\d cm(?![³\\w])").match(text).hasMatch());
+        QVERIFY(text.contains("300 mm"));
     }
 
     void overwriteRefused() {

@@ -1,7 +1,8 @@
 // The design report's model and HTML (core/report, docs/report.md): SHA-256 against Qt's, every section of
 // the shipped design's report present with the core's numbers to the printed digits, the figures as SVG, no
 // "nan" or "inf" anywhere; a design with a singular home pose and one without a controller still give every
-// section, each saying why where its data do not exist.
+// section, each saying why where its data do not exist; the plan view's labels do not overlap (their boxes
+// approximated from font size × character count in the generated SVG).
 #include "stewart/catalogue/choose.h"
 #include "stewart/catalogue/verdicts.h"
 #include "stewart/io/design_file.h"
@@ -11,6 +12,7 @@
 #include "stewart/report/html.h"
 #include "stewart/report/sections.h"
 #include "stewart/statics/sizing.h"
+#include "stewart/test/random_designs.h"
 #include "stewart/test/workspace_designs.h"
 #include "stewart/workspace/reachable.h"
 
@@ -91,6 +93,32 @@ QString valueAfter(const QStringList& cells, const QString& label) {
 
 const QRegularExpression kNotANumber(QStringLiteral("\\b(nan|inf|infinity)\\b"),
                                      QRegularExpression::CaseInsensitiveOption);
+
+//! A label's box in an SVG [pt, y down]: 0.6 em per character, from 0.8 em above the baseline to 0.2 em
+//! below it.
+struct LabelBox {
+    QString text;
+    double x0, y0, x1, y1;
+};
+
+std::vector<LabelBox> svgLabelBoxes(const std::string& svg) {
+    static const QRegularExpression kText(
+        QStringLiteral("<text x=\"([-0-9.e+]+)\" y=\"([-0-9.e+]+)\" font-size=\"([0-9.e+]+)\" "
+                       "text-anchor=\"(\\w+)\"[^>]*>([^<]*)</text>"));
+    std::vector<LabelBox> out;
+    auto it = kText.globalMatch(QString::fromStdString(svg));
+    while (it.hasNext()) {
+        const auto m = it.next();
+        QString text = m.captured(5);
+        text.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&amp;", "&");
+        const double x = m.captured(1).toDouble(), y = m.captured(2).toDouble(),
+                     size = m.captured(3).toDouble();
+        const double w = 0.6 * size * static_cast<double>(text.toUcs4().size());
+        const double x0 = m.captured(4) == "start" ? x : m.captured(4) == "middle" ? x - w / 2 : x - w;
+        out.push_back({text, x0, y - 0.8 * size, x0 + w, y + 0.2 * size});
+    }
+    return out;
+}
 
 } // namespace
 
@@ -204,6 +232,34 @@ private slots:
             const qsizetype at = components.indexOf(QString::fromStdString(v.entry->name));
             QVERIFY2(at >= 0 && at + 2 < components.size(), v.entry->name.c_str());
             QCOMPARE(components[at + 2], QString::fromUtf8(enumName(v.level).data()));
+        }
+    }
+
+    void planLabelsDoNotOverlap() {
+        std::vector<Design> designs{shippedDesign()};
+        for (const char* name : {"cubic", "general-6-6"}) {
+            auto file = readDesignFile(std::string(STEWART_SOURCE_DIR "/resources/designs/") + name +
+                                       ".stewart.json");
+            QVERIFY(file.ok());
+            designs.push_back(file.value->design);
+        }
+        std::mt19937_64 rng(22);
+        for (int k = 0; k < 20; ++k)
+            designs.push_back(stewart::test::randomSymmetricDesign(rng));
+        for (const Design& design : designs) {
+            const Section plan = planSection(inputFor(design));
+            QVERIFY(!plan.blocks.empty() && std::holds_alternative<Figure>(plan.blocks.front()));
+            const auto boxes = svgLabelBoxes(figureToSvg(std::get<Figure>(plan.blocks.front())));
+            QVERIFY(boxes.size() >= 14); // b1..b6, a1..a6, x, y
+            for (size_t i = 0; i < boxes.size(); ++i)
+                for (size_t j = i + 1; j < boxes.size(); ++j) {
+                    const LabelBox& a = boxes[i];
+                    const LabelBox& b = boxes[j];
+                    const bool meet = a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+                    QVERIFY2(!meet,
+                             qPrintable(QStringLiteral("%1: \"%2\" meets \"%3\"")
+                                            .arg(QString::fromStdString(design.name), a.text, b.text)));
+                }
         }
     }
 
