@@ -71,9 +71,10 @@ build() {
 # flags. The flags are dpkg-buildflags' with hardening=+all: -D_FORTIFY_SOURCE=2 (CPPFLAGS; CMake does not
 # read CPPFLAGS, so it goes with CXXFLAGS), -fstack-protector-strong, -Wformat -Werror=format-security,
 # -Wl,-z,relro and -Wl,-z,now; without its -g and -O2 (the Release type's -O3 is the
-# project's optimisation, and CPack strips the programs anyway), and with -fno-ident so that no compiler
-# version string lands in a .comment section (what dh_strip removes). Only what the package holds is built
-# (no tests, no benchmarks).
+# project's optimisation, and CPack strips the programs anyway). No compiler version string goes into a
+# .comment section: -fno-ident for our objects, and CPack strips with installer/strip-like-dh.sh, which
+# removes .comment and .note as dh_strip does (the C runtime's crtbegin.o brings one). Only what the package
+# holds is built (no tests, no benchmarks).
 package_build_dir=${PACKAGE_BUILD_DIR:-build/pkg}
 package_flags() {
   local flag kept=()
@@ -91,7 +92,8 @@ package_build() {
   cmake -S . -B "$package_build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTEWART_WARNINGS_AS_ERRORS=ON \
     -DSTEWART_BUILD_TESTS=OFF -DSTEWART_BUILD_BENCHMARKS=OFF \
     "-DCMAKE_C_FLAGS=$cflags" "-DCMAKE_CXX_FLAGS=$cxxflags" \
-    "-DCMAKE_EXE_LINKER_FLAGS=$ldflags" "-DCMAKE_SHARED_LINKER_FLAGS=$ldflags" "${launcher[@]}"
+    "-DCMAKE_EXE_LINKER_FLAGS=$ldflags" "-DCMAKE_SHARED_LINKER_FLAGS=$ldflags" \
+    "-DCMAKE_STRIP=$here/installer/strip-like-dh.sh" "${launcher[@]}"
   cmake --build "$package_build_dir" -j "$jobs"
 }
 
