@@ -75,23 +75,7 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
     connect(m_rowHeights, &QTimer::timeout, this, &ComponentsPanel::resizeRows);
     m_tabs = new QTabWidget(this);
     for (const Kind kind : enumValues<Kind>()) {
-        auto* table = new QTableWidget(0, ColumnCount, m_tabs);
-        table->setObjectName(QStringLiteral("components_") + qstr(enumName(kind)));
-        table->setHorizontalHeaderLabels({tr("Verdict"), tr("Entry"), tr("Name"), tr("Reasons")});
-        table->setSelectionBehavior(QAbstractItemView::SelectRows);
-        table->setSelectionMode(QAbstractItemView::SingleSelection);
-        table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-        table->setWordWrap(true);
-        table->horizontalHeader()->setStretchLastSection(true);
-        table->horizontalHeader()->setSectionResizeMode(ColumnVerdict, QHeaderView::ResizeToContents);
-        table->setColumnWidth(ColumnId, 130);
-        table->setColumnWidth(ColumnName, 160);
-        table->verticalHeader()->setVisible(false);
-        // Wrapped reasons need new row heights whenever the Reasons column's width changes (the dock
-        // resized or widened, a column dragged); coalesced into one pass after the resize.
-        connect(table->horizontalHeader(), &QHeaderView::sectionResized, this,
-                [this] { m_rowHeights->start(); });
-        connect(table, &QTableWidget::cellDoubleClicked, this, [this] { chooseSelected(); });
+        QTableWidget* table = makeTable(kind);
         QString title = qstr(enumName(kind));
         title[0] = title[0].toUpper();
         m_tabs->addTab(table, title);
@@ -136,6 +120,26 @@ ComponentsPanel::ComponentsPanel(DesignDocument* document,
     connect(m_document, &DesignDocument::designChanged, this, &ComponentsPanel::refresh);
     connect(m_document, &DesignDocument::documentReplaced, this, &ComponentsPanel::refresh);
     refresh();
+}
+
+QTableWidget* ComponentsPanel::makeTable(Kind kind) {
+    auto* table = new QTableWidget(0, ColumnCount, m_tabs);
+    table->setObjectName(QStringLiteral("components_") + qstr(enumName(kind)));
+    table->setHorizontalHeaderLabels({tr("Verdict"), tr("Entry"), tr("Name"), tr("Reasons")});
+    table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table->setSelectionMode(QAbstractItemView::SingleSelection);
+    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table->setWordWrap(true);
+    table->horizontalHeader()->setStretchLastSection(true);
+    table->horizontalHeader()->setSectionResizeMode(ColumnVerdict, QHeaderView::ResizeToContents);
+    table->setColumnWidth(ColumnId, 130);
+    table->setColumnWidth(ColumnName, 160);
+    table->verticalHeader()->setVisible(false);
+    // Wrapped reasons need new row heights whenever the Reasons column's width changes (the dock
+    // resized or widened, a column dragged); coalesced into one pass after the resize.
+    connect(table->horizontalHeader(), &QHeaderView::sectionResized, this, [this] { m_rowHeights->start(); });
+    connect(table, &QTableWidget::cellDoubleClicked, this, [this] { chooseSelected(); });
+    return table;
 }
 
 QTableWidget* ComponentsPanel::table(Kind kind) const {

@@ -27,10 +27,11 @@ Section sizingSection(const ReportInput& input) {
     if (design.kind == GeometryKind::Symmetric) {
         table1.rows.push_back({textCell("radius of top platform r_a"),
                                numberCell(design.symmetric.platform_radius, Dimension::Length)});
-        table1.rows.push_back(
-            {textCell("radius of bottom platform r_b"), numberCell(design.symmetric.base_radius, Dimension::Length)});
+        table1.rows.push_back({textCell("radius of bottom platform r_b"),
+                               numberCell(design.symmetric.base_radius, Dimension::Length)});
     }
-    table1.rows.push_back({textCell("height of platform h"), numberCell(design.home_height, Dimension::Length)});
+    table1.rows.push_back(
+        {textCell("height of platform h"), numberCell(design.home_height, Dimension::Length)});
     section.blocks.push_back(std::move(table1));
 
     const SizingReport r = sizeActuators(design, design.homePose());

@@ -78,6 +78,7 @@ private:
     };
     void refresh();
     void display(Shown shown);
+    QTableWidget* makeTable(catalogue::Kind kind);
     void addRow(const Design& design, const catalogue::Candidate& candidate);
     void showRanking();
     void resizeRows();
