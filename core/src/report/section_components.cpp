@@ -79,13 +79,12 @@ Section componentsSection(const ReportInput& input) {
     for (const catalogue::Ranking& ranking : catalogue::rankAllKinds(verdicts)) {
         const catalogue::Kind kind = ranking.kind;
         const std::string kind_name(enumName(kind));
-        std::string summary = ranking.summary;
+        section.blocks.push_back(Paragraph{ranking.summary});
         for (const std::string& a : ranking.advice)
-            summary += " " + a;
-        section.blocks.push_back(Paragraph{summary});
+            section.blocks.push_back(Paragraph{"• " + a});
         Table t{.header = {"entry", "technology", "verdict", "deciding reason"},
-                .caption = "Every " + kind_name +
-                           " entry of the catalogues read against this design (stroke margin " +
+                .caption = "Every entry of the " + kind_name +
+                           " catalogues read, against this design (stroke margin " +
                            formatNumber(settings.stroke_margin * 100, 3) + " %, resonances ≥ " +
                            formatNumber(settings.resonance_factor, 3) + " × bandwidth, ΔT " +
                            formatNumber(settings.temperature_change, 3) + " K), best first"};
