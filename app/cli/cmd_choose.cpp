@@ -237,9 +237,9 @@ Each entry gets pass, possible (only the favourable end of a range passes), unkn
 fail or not_applicable per check, and its worst as its verdict (docs/catalogue.md "Verdicts").
 Each kind is ranked (docs/catalogue.md "Ranking and advice"): a one-line summary, advice (what to relax and by
 how much for the closest failing entry, which entries meet its binding requirement, which are not ruled out),
-then the entries best first: by verdict (pass, possible, unknown, fail), then by shortfall, the largest ratio
-needed/offered (≥ checks) or offered/allowed (≤ checks) over the known checks at the entry's favourable end
-(≤ 1 meets it; ×14.13 misses by that factor).
+then the entries best first: by verdict (pass, possible, unknown, fail; an entry without any known figure
+last), then by shortfall, the largest ratio needed/offered (≥ checks) or offered/allowed (≤ checks) over the
+known checks at the entry's favourable end (≤ 1 meets it; ×14.13 misses by that factor).
 --choose ID writes the entry's figures into the design (struts, limits.joint_angle_max, sensors,
 plates.platform.density) and records it under "components"; the verdicts are then of the new design.
 θ_req, the joints' angle requirement, is the largest joint angle over the travel box's 64 corners, or with
