@@ -19,15 +19,23 @@
 #include "stewart/widgets/panels/sizing_panel.h"
 #include "stewart/widgets/window/main_window.h"
 
+#include <QAbstractButton>
+#include <QAbstractScrollArea>
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStatusBar>
+#include <QStyleOptionComboBox>
+#include <QTabBar>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTextBrowser>
 #include <QUndoStack>
@@ -36,6 +44,141 @@
 using namespace stewart;
 using namespace stewart::widgets;
 using namespace stewart::widgets::testing;
+
+namespace {
+
+//! A word for `widget` in a failure message: its class, object name and text.
+QString describe(const QWidget* widget) {
+    QString text;
+    if (const auto* label = qobject_cast<const QLabel*>(widget))
+        text = label->text();
+    else if (const auto* button = qobject_cast<const QAbstractButton*>(widget))
+        text = button->text();
+    else if (const auto* spin = qobject_cast<const QAbstractSpinBox*>(widget))
+        text = spin->text();
+    else if (const auto* combo = qobject_cast<const QComboBox*>(widget))
+        text = combo->currentText();
+    return QStringLiteral("%1 %2 \"%3\"")
+        .arg(QLatin1String(widget->metaObject()->className()), widget->objectName(), text.left(40));
+}
+
+//! Why `widget` (a field: value box, button, label) does not show all it holds, or an empty string: narrower
+//! or lower than its content needs, a combo box's text wider than its field.
+QString squeezed(const QWidget* widget) {
+    const QSize need = widget->minimumSizeHint();
+    if (const auto* label = qobject_cast<const QLabel*>(widget); label != nullptr && label->wordWrap()) {
+        const int height = label->heightForWidth(label->width());
+        return label->height() + 1 < height
+                   ? QStringLiteral("%1 px high, its text needs %2 px").arg(label->height()).arg(height)
+                   : QString();
+    }
+    if (const auto* combo = qobject_cast<const QComboBox*>(widget)) {
+        QStyleOptionComboBox option;
+        option.initFrom(combo);
+        option.editable = combo->isEditable();
+        const QRect field =
+            combo->style()->subControlRect(QStyle::CC_ComboBox, &option, QStyle::SC_ComboBoxEditField, combo);
+        const int text = combo->fontMetrics().horizontalAdvance(combo->currentText());
+        if (text > field.width())
+            return QStringLiteral("field %1 px wide, its text needs %2 px").arg(field.width()).arg(text);
+    }
+    if (qobject_cast<const QAbstractSpinBox*>(widget) != nullptr) {
+        // The number shown must fit its line edit (less QLineEdit's 2 px margin each side).
+        const auto* edit = widget->findChild<QLineEdit*>();
+        const int text = edit->fontMetrics().horizontalAdvance(edit->text());
+        if (text > edit->width() - 4)
+            return QStringLiteral("field %1 px wide, its text needs %2 px").arg(edit->width() - 4).arg(text);
+    }
+    if (need.width() > 0 && widget->width() < need.width())
+        return QStringLiteral("%1 px wide, needs %2 px").arg(widget->width()).arg(need.width());
+    if (need.height() > 0 && widget->height() < need.height())
+        return QStringLiteral("%1 px high, needs %2 px").arg(widget->height()).arg(need.height());
+    return {};
+}
+
+//! Why `widget` is cut by a widget around it up to `top`, or an empty string: any cut at the left or right,
+//! or a cut at the top or bottom other than by a scroll area's viewport (which scrolls vertically).
+QString cutByParents(const QWidget* widget, const QWidget* top) {
+    int x0 = 0;
+    int x1 = widget->width();
+    int y0 = 0;
+    int y1 = widget->height();
+    for (const QWidget* w = widget; w != top && w->parentWidget() != nullptr; w = w->parentWidget()) {
+        const QWidget* parent = w->parentWidget();
+        x0 += w->x();
+        x1 += w->x();
+        y0 += w->y();
+        y1 += w->y();
+        if (x0 < 0 || x1 > parent->width())
+            return QStringLiteral("cut at the %1 edge of %2")
+                .arg(x0 < 0 ? QStringLiteral("left") : QStringLiteral("right"), describe(parent));
+        const auto* area = qobject_cast<const QAbstractScrollArea*>(parent->parentWidget());
+        const bool scrolls = area != nullptr && area->viewport() == parent;
+        if (!scrolls && y0 < std::min(0, y1) && y1 > 0)
+            return QStringLiteral("cut at the top by %1").arg(describe(parent));
+        if (!scrolls && y1 > parent->height() && y0 < parent->height())
+            return QStringLiteral("cut at the bottom by %1").arg(describe(parent));
+        // Inside a viewport only the visible part goes on being checked.
+        y0 = std::max(y0, 0);
+        y1 = std::min(y1, parent->height());
+        if (y1 <= y0)
+            return {}; // scrolled out of sight: seen when scrolled to
+    }
+    return {};
+}
+
+//! Every field of `dock` (shown in `window`) that is cut off, with why: value boxes, buttons and labels
+//! squeezed or cut (above), scroll areas that need a horizontal scroll bar, tab bars that elide or scroll.
+QStringList clippedFields(QWidget* window, QDockWidget* dock, const QString& where) {
+    QStringList found;
+    const auto report = [&](const QWidget* w, const QString& why) {
+        found << QStringLiteral("%1: %2 %3").arg(where, describe(w), why);
+    };
+    // The dock's content (its title bar's buttons are the style's business).
+    QList<QWidget*> widgets = dock->widget()->findChildren<QWidget*>();
+    widgets << dock->widget();
+    // The dock's tab in the window's dock tab bar.
+    for (QTabBar* bar : window->findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly))
+        widgets << bar;
+    for (QWidget* w : widgets) {
+        if (!w->isVisible() || w->window() != dock->window())
+            continue;
+        if (auto* area = qobject_cast<QAbstractScrollArea*>(w)) {
+            if (area->horizontalScrollBar()->isVisible())
+                report(w, QStringLiteral("shows a horizontal scroll bar"));
+            continue;
+        }
+        if (auto* bar = qobject_cast<QTabBar*>(w)) {
+            const bool across =
+                bar->shape() == QTabBar::RoundedNorth || bar->shape() == QTabBar::RoundedSouth ||
+                bar->shape() == QTabBar::TriangularNorth || bar->shape() == QTabBar::TriangularSouth;
+            const int has = across ? bar->width() : bar->height();
+            const int needs = across ? bar->sizeHint().width() : bar->sizeHint().height();
+            if (needs > has)
+                report(w, QStringLiteral("elides or scrolls its tab names (%1 px, they need %2 px)")
+                              .arg(has)
+                              .arg(needs));
+            for (int i = 0; i < bar->count(); ++i)
+                if (bar->tabRect(i).width() < bar->fontMetrics().horizontalAdvance(bar->tabText(i)))
+                    report(w, QStringLiteral("cuts the tab name \"%1\"").arg(bar->tabText(i)));
+            continue;
+        }
+        const bool field = qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w) ||
+                           qobject_cast<QAbstractButton*>(w) || qobject_cast<QLabel*>(w) ||
+                           qobject_cast<QLineEdit*>(w);
+        // A spin box's or combo box's own line edit is the box's; a table's cells are its own business.
+        if (!field || qobject_cast<QAbstractSpinBox*>(w->parentWidget()) ||
+            qobject_cast<QComboBox*>(w->parentWidget()))
+            continue;
+        if (const QString why = squeezed(w); !why.isEmpty())
+            report(w, why);
+        else if (const QString cut = cutByParents(w, dock); !cut.isEmpty())
+            report(w, cut);
+    }
+    return found;
+}
+
+} // namespace
 
 class TestMainWindow : public QObject {
     Q_OBJECT
@@ -363,42 +506,54 @@ private slots:
         QVERIFY(m_window->cameraRefits() > before);
     }
 
-    // Every panel at 1280 × 720 and 1920 × 1080, raised in its dock: nothing needs a horizontal
-    // scroll bar (cut off), and a picture of each is written to the build folder (panel-NAME-WxH.png) to look
-    // at.
+    // Every panel at 1280 × 720 and 1920 × 1080, raised in its dock: nothing is cut off (clippedFields: no
+    // value box, button or label narrower than its text or outside what its dock shows, no horizontal scroll
+    // bar, no elided tab name), and a picture of each is written to the build folder (panel-NAME-WxH.png) to
+    // look at.
     void everyPanelFitsAtCommonSizes() {
-        for (const char* name : {"designDock", "readoutsDock", "heatmapDock", "sizingDock", "analysisDock",
-                                 "poseDock", "jointsDock", "historyDock"})
-            qInfo("%s: minimum width %d px", name,
-                  m_window->findChild<QDockWidget*>(QLatin1String(name))->minimumSizeHint().width());
-        qInfo("window: minimum width %d px", m_window->minimumSizeHint().width());
+        const QList<QDockWidget*> docks = m_window->findChildren<QDockWidget*>();
+        QVERIFY(docks.size() >= 10);
+        for (const QDockWidget* dock : docks)
+            qInfo("%s: minimum width %d px", qPrintable(dock->objectName()), dock->minimumSizeHint().width());
+        qInfo("window: minimum size %d × %d px", m_window->minimumSizeHint().width(),
+              m_window->minimumSizeHint().height());
+        QStringList clipped;
         for (const QSize size : {QSize(1280, 720), QSize(1920, 1080)}) {
             m_window->resize(size);
             QVERIFY(QTest::qWaitForWindowExposed(m_window));
-            for (const char* name : {"designDock", "jointsDock", "historyDock", "readoutsDock", "heatmapDock",
-                                     "sizingDock", "analysisDock", "poseDock"}) {
-                auto* dock = m_window->findChild<QDockWidget*>(QLatin1String(name));
-                QVERIFY2(dock != nullptr, name);
+            QCOMPARE(m_window->size(), size);
+            for (QDockWidget* dock : docks) {
                 dock->raise();
                 QCoreApplication::processEvents();
                 QTRY_VERIFY(dock->widget()->isVisible());
-                if (auto* area = qobject_cast<QScrollArea*>(dock->widget())) {
-                    const QString why = QStringLiteral("%1 at %2 × %3: needs %4 px, has %5 px")
-                                            .arg(QLatin1String(name))
-                                            .arg(size.width())
-                                            .arg(size.height())
-                                            .arg(area->widget()->minimumSizeHint().width())
-                                            .arg(area->viewport()->width());
-                    QVERIFY2(area->widget()->minimumSizeHint().width() <= area->viewport()->width(),
-                             qPrintable(why));
-                }
+                // Each tab of a dock's own tab widget (the Dynamics dock's plots and parameters) in turn.
+                QList<QTabWidget*> tabs = dock->findChildren<QTabWidget*>();
+                const QString where = QStringLiteral("%1 at %2×%3")
+                                          .arg(dock->objectName())
+                                          .arg(size.width())
+                                          .arg(size.height());
+                clipped += clippedFields(m_window, dock, where);
+                for (QTabWidget* tab : tabs)
+                    for (int i = 0; i < tab->count(); ++i) {
+                        tab->setCurrentIndex(i);
+                        QCoreApplication::processEvents();
+                        clipped += clippedFields(m_window, dock,
+                                                 where + QStringLiteral(", ") + tab->objectName() +
+                                                     QStringLiteral(" tab ") + tab->tabText(i));
+                    }
+                for (QTabWidget* tab : tabs)
+                    tab->setCurrentIndex(0);
                 const QString file = QStringLiteral(STEWART_BINARY_DIR "/panel-%1-%2x%3.png")
-                                         .arg(QLatin1String(name))
+                                         .arg(dock->objectName())
                                          .arg(size.width())
                                          .arg(size.height());
                 QVERIFY(m_window->grabWindowImage().save(file));
             }
         }
+        clipped.removeDuplicates();
+        for (const QString& line : clipped)
+            qWarning("cut off: %s", qPrintable(line));
+        QVERIFY2(clipped.isEmpty(), qPrintable(QStringLiteral("%1 fields cut off").arg(clipped.size())));
     }
 
     // A unit switch is not an edit: nothing is marked modified, no undo step, no designChanged or

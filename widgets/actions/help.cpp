@@ -1,5 +1,7 @@
 #include "stewart/widgets/actions/help.h"
 
+#include "stewart/widgets/panels/screen_fit.h"
+
 #include <QAction>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -41,7 +43,7 @@ QWidget* showMarkdown(QWidget* parent, const QString& objectName, const QString&
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
     QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
     layout->addWidget(buttons);
-    dialog->resize(size);
+    fitToScreen(dialog, size);
     dialog->show();
     return dialog;
 }

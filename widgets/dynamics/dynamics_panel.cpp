@@ -10,6 +10,7 @@
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/format.h"
 #include "stewart/widgets/panels/png_export.h"
+#include "stewart/widgets/panels/vertical_scroll_area.h"
 
 #include <QFile>
 #include <QFileDialog>
@@ -19,6 +20,8 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSplitter>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -44,23 +47,23 @@ DesignPanel* makeParameters(DesignDocument* document, const DisplayUnits& units,
 DynamicsPanel::DynamicsPanel(DesignDocument* document, const DisplayUnits& units, QWidget* parent)
     : QWidget(parent), m_document(document), m_units(&units),
       m_controller(new DynamicsController(document, this)) {
+    // What to run and Run itself stay in view; below them the results (the plots take the height) and the
+    // parameter rows share the space as two tabs, so at 1280 × 720 neither is squeezed.
     auto* layout = new QVBoxLayout(this);
-    m_parameters = makeParameters(document, units, this);
-    layout->addWidget(m_parameters);
     m_form = new DynamicsReferenceForm(document->design(), units.system(), this);
     layout->addWidget(m_form);
     layout->addLayout(buildButtons());
-
-    m_summary = new QLabel(this);
-    m_summary->setObjectName(QStringLiteral("dynamicsSummary"));
-    m_summary->setWordWrap(true);
-    m_summary->setTextFormat(Qt::RichText);
-    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    layout->addWidget(m_summary);
-
-    m_plots = new DynamicsPlots(this);
-    layout->addWidget(m_plots, 1);
-    layout->addLayout(buildExportAndReplay());
+    m_sections = new QTabWidget(this);
+    m_sections->setObjectName(QStringLiteral("dynamicsSections"));
+    m_sections->setDocumentMode(true);
+    m_sections->addTab(buildResults(), tr("Results"));
+    m_parameters = makeParameters(document, units, nullptr);
+    auto* parameters = new VerticalScrollArea(m_parameters, m_sections);
+    parameters->setObjectName(QStringLiteral("dynamicsParametersScroll"));
+    m_sections->addTab(parameters, tr("Struts, sensors, control"));
+    m_sections->setTabToolTip(1, tr("The strut, sensor, controller and environment values of the design "
+                                    "(undoable, saved in the design file)."));
+    layout->addWidget(m_sections, 1);
 
     connectController();
     connect(m_plots, &DynamicsPlots::drawn, this, [this] {
@@ -70,6 +73,30 @@ DynamicsPanel::DynamicsPanel(DesignDocument* document, const DisplayUnits& units
     connect(m_document, &DesignDocument::poseChanged, this, &DynamicsPanel::stopReplay);
     connect(m_units, &DisplayUnits::changed, this, &DynamicsPanel::unitsChanged);
     showResults();
+}
+
+QWidget* DynamicsPanel::buildResults() {
+    auto* page = new QWidget(this);
+    auto* layout = new QVBoxLayout(page);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_summary = new QLabel(page);
+    m_summary->setObjectName(QStringLiteral("dynamicsSummary"));
+    m_summary->setWordWrap(true);
+    m_summary->setTextFormat(Qt::RichText);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_summary->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    // The summary above the plots, each scrolling or shrinking as the user moves the handle between them.
+    auto* split = new QSplitter(Qt::Vertical, page);
+    split->setObjectName(QStringLiteral("dynamicsResultsSplitter"));
+    split->setChildrenCollapsible(false);
+    split->addWidget(new VerticalScrollArea(m_summary, split));
+    m_plots = new DynamicsPlots(split);
+    split->addWidget(m_plots);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 3);
+    layout->addWidget(split, 1);
+    layout->addLayout(buildExportAndReplay());
+    return page;
 }
 
 DynamicsPanel::~DynamicsPanel() = default;
@@ -228,6 +255,7 @@ void DynamicsPanel::setBusy(bool busy, const QString& what) {
 }
 
 void DynamicsPanel::run() {
+    m_sections->setCurrentIndex(0); // the results of what was asked
     m_controller->run(DynamicsRequest{.reference = reference(), .duration = m_form->duration()});
 }
 
@@ -236,6 +264,7 @@ void DynamicsPanel::cancel() {
 }
 
 void DynamicsPanel::tune() {
+    m_sections->setCurrentIndex(0);
     m_controller->tune();
 }
 

@@ -22,6 +22,8 @@ constexpr double kMaxAmplitude = 0.1;
 constexpr double kMinFrequency = 0.01;
 //! The shortest run the box accepts [s].
 constexpr double kMinDuration = 1e-4;
+//! The run the box proposes [s].
+constexpr double kDefaultDuration = 0.02;
 
 QDoubleSpinBox* makeFrequencyBox(QWidget* parent, const QString& name, double value, const QString& tooltip) {
     auto* box = new QDoubleSpinBox(parent);
@@ -45,9 +47,11 @@ DisplayUnit dynamicsLengthUnit(UnitSystem system) {
 }
 
 DisplayUnit dynamicsTimeUnit() {
-    // The duration box and the time axes read milliseconds in both unit systems: a run is set and read in
-    // ms (the summary's times follow the unit system).
-    return displayUnit(Dimension::Duration, UnitSystem::Engineering, 3);
+    return dynamicsTimeUnit(UnitSystem::Engineering);
+}
+
+DisplayUnit dynamicsTimeUnit(UnitSystem system) {
+    return displayUnit(Dimension::Duration, system, 3);
 }
 
 DynamicsReferenceForm::DynamicsReferenceForm(const Design& design, UnitSystem system, QWidget* parent)
@@ -66,13 +70,10 @@ DynamicsReferenceForm::DynamicsReferenceForm(const Design& design, UnitSystem sy
 
     m_duration = new QDoubleSpinBox(this);
     m_duration->setObjectName(QStringLiteral("dynamicsDuration"));
-    const double ms = dynamicsTimeUnit().scale;
-    m_duration->setRange(kMinDuration * ms, control::kMaxSimulationDuration * ms);
-    m_duration->setDecimals(1);
-    m_duration->setSuffix(QStringLiteral(" ms"));
-    m_duration->setValue(20.0);
+    m_duration->setKeyboardTracking(false);
     m_duration->setToolTip(
         tr("Simulated time (at most %1 s, the core's limit).").arg(control::kMaxSimulationDuration));
+    updateDurationUnit(kDefaultDuration);
     form->addRow(tr("Duration"), m_duration);
 
     connect(m_axis, &QComboBox::currentIndexChanged, this, [this] { updateAmplitudeUnit(amplitudeSI()); });
@@ -134,10 +135,22 @@ void DynamicsReferenceForm::updateAmplitudeUnit(double si_amplitude) {
     m_frequencyEnd->setEnabled(kind == control::ReferenceKind::Chirp);
 }
 
+void DynamicsReferenceForm::updateDurationUnit(double si_duration) {
+    // ms in engineering units, s under SI; the SI value is kept.
+    const DisplayUnit unit = dynamicsTimeUnit(m_system);
+    const QSignalBlocker block(m_duration);
+    m_duration->setDecimals(unit.scale >= 1e3 ? 1 : 4);
+    m_duration->setRange(kMinDuration * unit.scale, control::kMaxSimulationDuration * unit.scale);
+    m_duration->setSuffix(QStringLiteral(" ") + unit.symbol);
+    m_duration->setValue(si_duration * unit.scale);
+}
+
 void DynamicsReferenceForm::setUnitSystem(UnitSystem system) {
     const double si = amplitudeSI();
+    const double duration_si = duration();
     m_system = system;
     updateAmplitudeUnit(si);
+    updateDurationUnit(duration_si);
 }
 
 control::Reference DynamicsReferenceForm::reference(const Pose& start) const {
@@ -155,7 +168,7 @@ control::Reference DynamicsReferenceForm::reference(const Pose& start) const {
 }
 
 double DynamicsReferenceForm::duration() const {
-    return m_duration->value() / dynamicsTimeUnit().scale;
+    return m_duration->value() / dynamicsTimeUnit(m_system).scale;
 }
 
 } // namespace stewart::widgets

@@ -4,6 +4,7 @@
 #include "stewart/widgets/heatmap/view.h"
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/png_export.h"
+#include "stewart/widgets/panels/vertical_scroll_area.h"
 
 #include <QAction>
 #include <QBuffer>
@@ -161,10 +162,12 @@ void HeatmapPanel::buildExportMenu() {
 
 QLayout* HeatmapPanel::layoutControls() {
     // Long item texts must not make the panel wide: it often sits in a narrow dock.
-    for (QComboBox* box : {m_metric, m_x.box, m_y.box, m_pose}) {
+    // The metric is read whole (its row has the panel's width).
+    for (QComboBox* box : {m_x.box, m_y.box, m_pose}) {
         box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-        box->setMinimumContentsLength(box == m_metric ? 10 : 6);
+        box->setMinimumContentsLength(6);
     }
+    m_metric->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     auto* grid = new QGridLayout;
     grid->setHorizontalSpacing(6);
     grid->setVerticalSpacing(4);
@@ -551,13 +554,9 @@ QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, const
                             QMenu* viewMenu, Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(QMainWindow::tr("Workspace map"), window);
     dock->setObjectName(QStringLiteral("heatmapDock"));
-    // In a scroll area, so that the panel's minimum size never widens the window: a dock narrower or lower
-    // than the panel scrolls.
-    auto* scroll = new QScrollArea(dock);
+    // In a scroll area: a dock lower than the panel scrolls; never narrower than its controls.
+    auto* scroll = new VerticalScrollArea(new HeatmapPanel(document, units), dock);
     scroll->setObjectName(QStringLiteral("heatmapScrollArea"));
-    scroll->setWidget(new HeatmapPanel(document, units));
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
     dock->setWidget(scroll);
     window->addDockWidget(area, dock);
     if (viewMenu != nullptr) {

@@ -2,6 +2,7 @@
 
 #include "stewart/widgets/document/design_document.h"
 #include "stewart/widgets/panels/format.h"
+#include "stewart/widgets/panels/screen_fit.h"
 
 #include <QChart>
 #include <QChartView>
@@ -121,7 +122,7 @@ OptimiseDialog::OptimiseDialog(DesignDocument* document, QWidget* parent)
     connect(m_document, &DesignDocument::designChanged, this, [this] { ++m_designGeneration; });
     buildTables();
     setBusy(false);
-    resize(1000, 760);
+    fitToScreen(this, QSize(1000, 760)); // on a small screen, Close stays on it
 }
 
 QHBoxLayout* OptimiseDialog::buildControls() {

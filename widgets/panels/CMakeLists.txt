@@ -23,3 +23,10 @@ target_sources(stewart_widgets PRIVATE
 # The size and resolution of a PNG export, shared by the heat map and the Dynamics dock.
 target_sources(stewart_widgets PRIVATE png_export.cpp
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/png_export.h)
+# The wheel scrolls a panel instead of editing an unfocused value on the way (installed once per window), and
+# a window or dialog fitted to the available screen, a panel that scrolls vertically and is never cut at the
+# right.
+target_sources(stewart_widgets PRIVATE screen_fit.cpp vertical_scroll_area.cpp wheel_guard.cpp
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/vertical_scroll_area.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/screen_fit.h
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/wheel_guard.h)

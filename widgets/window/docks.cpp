@@ -10,38 +10,25 @@
 #include "stewart/widgets/panels/pose_panel.h"
 #include "stewart/widgets/panels/readouts_panel.h"
 #include "stewart/widgets/panels/sizing_panel.h"
+#include "stewart/widgets/panels/vertical_scroll_area.h"
 
 #include <QDockWidget>
 #include <QMainWindow>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QUndoView>
 
 namespace stewart::widgets {
 
 namespace {
 
-enum class Scroll { No, Vertical, VerticalNoClip };
+enum class Scroll { No, Vertical };
 
 QDockWidget* makeDock(const QString& title, const QString& objectName, QWidget* content, QMainWindow* window,
                       Scroll scroll) {
     auto* dock = new QDockWidget(title, window);
     dock->setObjectName(objectName);
-    if (scroll == Scroll::No) {
-        dock->setWidget(content);
-        return dock;
-    }
-    auto* area = new QScrollArea(dock);
-    area->setWidget(content);
-    area->setWidgetResizable(true);
-    area->setFrameShape(QFrame::NoFrame);
-    // A dock made narrower than its content scrolls rather than cutting the content off.
-    area->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-    // Never narrower than the content, so no spin box is cut at the right edge.
-    if (scroll == Scroll::VerticalNoClip)
-        area->setMinimumWidth(content->minimumSizeHint().width() +
-                              area->verticalScrollBar()->sizeHint().width() + 2 * area->frameWidth());
-    dock->setWidget(area);
+    // A dock made narrow stops at its content's width (no value box cut at the right); made short, it
+    // scrolls.
+    dock->setWidget(scroll == Scroll::No ? content : new VerticalScrollArea(content, dock));
     return dock;
 }
 
@@ -66,7 +53,7 @@ WindowPanels addPanelDocks(QMainWindow* window, DesignDocument* document, const 
     const auto tr = [](const char* text) { return QMainWindow::tr(text); };
 
     auto* designDock =
-        makeDock(tr("Design"), QStringLiteral("designDock"), p.design, window, Scroll::VerticalNoClip);
+        makeDock(tr("Design"), QStringLiteral("designDock"), p.design, window, Scroll::Vertical);
     auto* jointsDock = makeDock(tr("Joints"), QStringLiteral("jointsDock"), p.joints, window, Scroll::No);
     auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, window, Scroll::No);
     auto* poseDock = makeDock(tr("Pose"), QStringLiteral("poseDock"), p.pose, window, Scroll::No);
@@ -77,10 +64,12 @@ WindowPanels addPanelDocks(QMainWindow* window, DesignDocument* document, const 
     auto* analysisDock =
         makeDock(tr("Analysis"), QStringLiteral("analysisDock"), p.analysis, window, Scroll::Vertical);
 
-    // Design on the left, readouts on the right, the pose under the 3D view; the bottom-left and
-    // bottom-right corners belong to the side docks so they run the full height.
+    // Design on the left, running the full height, with the docks that need height (the Dynamics dock's
+    // plots) as its tabs; the readouts on the right; the pose under the 3D view and the readouts (the
+    // bottom-right corner is the bottom area's), wide enough for every pose control. At 1280 × 720 the three
+    // columns fit side by side and every dock tab's name is whole (test_gui_main_window measures it).
     window->setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
-    window->setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    window->setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
     window->addDockWidget(Qt::LeftDockWidgetArea, designDock);
     window->tabifyDockWidget(designDock, jointsDock);
     window->tabifyDockWidget(jointsDock, historyDock);
@@ -92,20 +81,20 @@ WindowPanels addPanelDocks(QMainWindow* window, DesignDocument* document, const 
     window->tabifyDockWidget(readoutsDock, heatmapDock);
     window->tabifyDockWidget(heatmapDock, sizingDock);
     window->tabifyDockWidget(sizingDock, analysisDock);
-    // The dynamics (simulated run, modes, Bode plot): a tab beside the heat map.
-    p.dynamics = new DynamicsPanel(document, units);
-    auto* dynamicsDock =
-        makeDock(tr("Dynamics"), QStringLiteral("dynamicsDock"), p.dynamics, window, Scroll::Vertical);
-    window->tabifyDockWidget(analysisDock, dynamicsDock);
-    // The components (catalogue entries and their verdicts, choose one): a tab beside the design's (the
-    // right-hand area's tab bar is full: one more tab there made the window wider than 1000 px).
+    // The components (catalogue entries and their verdicts, choose one): a tab beside the design's.
     p.components = new ComponentsPanel(document, catalogueFolders);
     auto* componentsDock =
         makeDock(tr("Components"), QStringLiteral("componentsDock"), p.components, window, Scroll::Vertical);
     window->tabifyDockWidget(historyDock, componentsDock);
+    // The dynamics (simulated run, modes, Bode plot): a tab beside the design's, the full height for its
+    // plots; it scrolls its parameter rows itself, its run controls stay in view.
+    p.dynamics = new DynamicsPanel(document, units);
+    auto* dynamicsDock =
+        makeDock(tr("Dynamics"), QStringLiteral("dynamicsDock"), p.dynamics, window, Scroll::No);
+    window->tabifyDockWidget(componentsDock, dynamicsDock);
     designDock->raise();
     readoutsDock->raise();
-    window->resizeDocks({designDock, readoutsDock}, {370, 420}, Qt::Horizontal);
+    window->resizeDocks({designDock, readoutsDock}, {400, 420}, Qt::Horizontal);
     return p;
 }
 

@@ -15,6 +15,8 @@
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/joints_panel.h"
 #include "stewart/widgets/panels/pose_panel.h"
+#include "stewart/widgets/panels/screen_fit.h"
+#include "stewart/widgets/panels/wheel_guard.h"
 #include "stewart/widgets/workspace/shape_controller.h"
 
 #include <QCloseEvent>
@@ -83,11 +85,12 @@ MainWindow::MainWindow(Options options, QWidget* parent)
             QSettings().setValue(QStringLiteral("pose/rangePreset"), index);
     });
     createMenus();
+    WheelGuard::install(this); // every dock's and dialog's sliders, spin boxes and combo boxes
 
     if (m_options.use_settings)
         readSettings();
     else
-        resize(1500, 950);
+        fitToScreen(this, kPreferredSize);
     m_viewSync->update();
 }
 
@@ -242,8 +245,9 @@ void MainWindow::readSettings() {
                                   QLatin1String("leg-lengths")
                               ? PosePanel::Drive::LegLengths
                               : PosePanel::Drive::Pose);
+    // Qt moves and shrinks a restored geometry that is off the screen it is restored to.
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
-        resize(1500, 950);
+        fitToScreen(this, kPreferredSize);
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
 }
 

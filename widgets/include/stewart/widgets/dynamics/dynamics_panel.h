@@ -68,6 +68,8 @@ public:
     [[nodiscard]] QLabel* summaryLabel() const { return m_summary; }
     [[nodiscard]] QTableWidget* modesTable() const;
     [[nodiscard]] QTabWidget* plots() const;
+    //! The two tabs below the run controls: 0 the results (summary, plots, replay), 1 the parameter rows.
+    [[nodiscard]] QTabWidget* sections() const { return m_sections; }
     //! The chart of tab `index` (0 pose, 1 leg-length errors, 2 actuator forces, 3 Bode), or nullptr.
     [[nodiscard]] QChartView* chartView(int index) const;
     //! The last finished run, or nullptr.
@@ -127,6 +129,7 @@ signals:
 
 private:
     QLayout* buildButtons();
+    QWidget* buildResults();
     QLayout* buildExportAndReplay();
     void connectController();
     void exportInteractively();
@@ -139,6 +142,7 @@ private:
     const DisplayUnits* m_units;
     DynamicsController* m_controller = nullptr;
     DesignPanel* m_parameters = nullptr;
+    QTabWidget* m_sections = nullptr; //!< the results, the parameter rows
     DynamicsReferenceForm* m_form = nullptr;
     QPushButton* m_run = nullptr;
     QPushButton* m_cancel = nullptr;

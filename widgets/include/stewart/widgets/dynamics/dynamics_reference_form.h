@@ -1,7 +1,8 @@
 #pragma once
 //! The Dynamics dock's request rows: the reference (kind step, sine or chirp; axis; amplitude in the display
-//! units of the axis; frequency or sweep [Hz]) and the simulated duration [ms]. Their ranges are the core's
-//! request limits (control/request_limits.h). A unit switch relabels the amplitude and keeps its SI value.
+//! units of the axis; frequency or sweep [Hz]) and the simulated duration (ms, s under SI). Their ranges are
+//! the core's request limits (control/request_limits.h). A unit switch relabels the amplitude and the
+//! duration and keeps their SI values.
 
 #include "stewart/control/reference.h"
 #include "stewart/model/design.h"
@@ -21,8 +22,10 @@ namespace stewart::widgets {
 DisplayUnit dynamicsAxisUnit(int axis, UnitSystem system);
 //! Leg-length errors and strokes: µm (m under SI).
 DisplayUnit dynamicsLengthUnit(UnitSystem system);
-//! Times of a run: ms in every system (a run lasts milliseconds).
+//! Times of a run in engineering units: ms (a run lasts milliseconds).
 DisplayUnit dynamicsTimeUnit();
+//! Times of a run in `system`: ms in engineering units, s under SI (the duration box follows it).
+DisplayUnit dynamicsTimeUnit(UnitSystem system);
 
 class DynamicsReferenceForm : public QWidget {
     Q_OBJECT
@@ -42,13 +45,15 @@ public:
     [[nodiscard]] control::Reference reference(const Pose& start) const;
     //! The simulated time [s].
     [[nodiscard]] double duration() const;
-    //! Show the amplitude in `system`'s units, keeping its SI value.
+    //! Show the amplitude and the duration in `system`'s units, keeping their SI values.
     void setUnitSystem(UnitSystem system);
 
 private:
     void buildReferenceRow(QFormLayout* form);
     void buildFrequencyRows(QFormLayout* form, const Design& design);
     void updateAmplitudeUnit(double si_amplitude);
+    //! Show the duration `si_duration` [s] in m_system's time unit.
+    void updateDurationUnit(double si_duration);
     [[nodiscard]] double amplitudeSI() const;
 
     UnitSystem m_system;

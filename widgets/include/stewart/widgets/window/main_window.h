@@ -10,6 +10,7 @@
 #include "stewart/widgets/render/platform_view.h"
 
 #include <QMainWindow>
+#include <QSize>
 
 #include <filesystem>
 #include <memory>
@@ -48,6 +49,10 @@ public:
         //! (`stewart-designer --catalogue DIR`, docs/catalogue.md).
         std::vector<std::filesystem::path> catalogue_folders;
     };
+
+    //! The size the window would like on first run [logical px]; fitted to the screen it opens on
+    //! (screen_fit.h), so on a 1280 × 720 screen the whole window, status bar included, is on it.
+    static constexpr QSize kPreferredSize{1500, 950};
 
     MainWindow();
     explicit MainWindow(Options options, QWidget* parent = nullptr);
