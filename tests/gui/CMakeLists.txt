@@ -52,3 +52,7 @@ stewart_add_test(NAME test_gui_components SOURCES test_components_panel.cpp
   LIBS stewart_gui_test_support LABELS gui ENVIRONMENT ${_gui_env})
 # test_gui_dynamics compares the Dynamics dock's trajectory CSV with the one stewart-cli writes.
 add_dependencies(test_gui_dynamics stewart-cli)
+# On a 1280 × 720 screen (its own offscreen configuration): the window and its dialogs fit it; the wheel
+# scrolls the docks and edits only a focused field.
+stewart_add_test(NAME test_gui_window_fit SOURCES test_window_fit.cpp
+  LIBS stewart_gui_test_support LABELS gui)

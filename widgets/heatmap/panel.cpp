@@ -172,16 +172,13 @@ QLayout* HeatmapPanel::layoutControls() {
     grid->setHorizontalSpacing(6);
     grid->setVerticalSpacing(4);
     auto label = [this](const QString& text) { return new QLabel(text, this); };
-    // Metric [metric ..........................] [128 × 128]
+    // Metric [metric ......................................]
     // X      [axis ..........] [minimum] – [maximum]
     // Y      [axis ..........] [minimum] – [maximum]
     // At     [pose ..........................]   (only for design-parameter axes)
-    // [Centre] [x] Live [Compute]       [Export]
+    // [Centre] [x] Live [Compute] [128 × 128]      [Export]
     grid->addWidget(label(tr("Metric")), 0, 0);
-    auto* top = new QHBoxLayout;
-    top->addWidget(m_metric, 1);
-    top->addWidget(m_resolution);
-    grid->addLayout(top, 0, 1, 1, 4);
+    grid->addWidget(m_metric, 0, 1, 1, 4); // the resolution beside Compute, so the metric is read whole
     for (const auto& [row, r, name] : {std::tuple{&m_x, 1, tr("X")}, std::tuple{&m_y, 2, tr("Y")}}) {
         grid->addWidget(label(name), r, 0);
         grid->addWidget(row->box, r, 1);
@@ -199,6 +196,7 @@ QLayout* HeatmapPanel::layoutControls() {
     actions->addWidget(m_centre);
     actions->addWidget(m_live);
     actions->addWidget(m_compute);
+    actions->addWidget(m_resolution);
     actions->addStretch(1);
     actions->addWidget(m_export);
     grid->addLayout(actions, 4, 0, 1, 5);
