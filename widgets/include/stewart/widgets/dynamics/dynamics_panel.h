@@ -14,6 +14,10 @@
 //!   run marks the results stale (they are kept, and say so); a unit switch (DisplayUnits) relabels them.
 //! - Tune proposes PID gains for the required bandwidth (control/tuning.h) and applies them as one undo
 //!   step; the note says what the nonlinear simulation then achieves.
+//! - Layout (fits 1280 × 720): the reference rows and Run / Cancel / Tune always in view at the top; below
+//!   them two tabs, the results (the summary above the plots, a handle between them, then Export and the
+//!   replay) and the parameter rows (scrolled vertically, never cut at the right). Run and Tune show the
+//!   results tab.
 //! This widget only assembles its parts; every number comes from the core.
 
 #include "stewart/widgets/document/design_document.h"
