@@ -56,3 +56,6 @@ add_dependencies(test_gui_dynamics stewart-cli)
 # scrolls the docks and edits only a focused field.
 stewart_add_test(NAME test_gui_window_fit SOURCES test_window_fit.cpp
   LIBS stewart_gui_test_support LABELS gui)
+# The 3D view behind a file dialog, read back from the X server (skipped without one: run in xvfb-run).
+stewart_add_test(NAME test_gui_view_behind_dialog SOURCES test_view_behind_dialog.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
