@@ -511,17 +511,22 @@ private slots:
     // bar, no elided tab name), and a picture of each is written to the build folder (panel-NAME-WxH.png) to
     // look at.
     void everyPanelFitsAtCommonSizes() {
-        const QList<QDockWidget*> docks = m_window->findChildren<QDockWidget*>();
-        QVERIFY(docks.size() >= 10);
-        for (const QDockWidget* dock : docks)
-            qInfo("%s: minimum width %d px", qPrintable(dock->objectName()), dock->minimumSizeHint().width());
         qInfo("window: minimum size %d × %d px", m_window->minimumSizeHint().width(),
               m_window->minimumSizeHint().height());
         QStringList clipped;
         for (const QSize size : {QSize(1280, 720), QSize(1920, 1080)}) {
-            m_window->resize(size);
-            QVERIFY(QTest::qWaitForWindowExposed(m_window));
-            QCOMPARE(m_window->size(), size);
+            // A window opened at that size (the first run on such a screen fits the window to it).
+            MainWindow::Options options;
+            options.use_settings = false;
+            options.render_mode = RenderMode::Unavailable;
+            MainWindow window(options);
+            QVERIFY(showExposed(window, size));
+            QCOMPARE(window.size(), size);
+            const QList<QDockWidget*> docks = window.findChildren<QDockWidget*>();
+            QVERIFY(docks.size() >= 10);
+            for (QDockWidget* dock : docks)
+                qInfo("%s: width %d, size hint %d, minimum %d", qPrintable(dock->objectName()), dock->width(),
+                      dock->sizeHint().width(), dock->minimumSizeHint().width());
             for (QDockWidget* dock : docks) {
                 dock->raise();
                 QCoreApplication::processEvents();
@@ -532,12 +537,12 @@ private slots:
                                           .arg(dock->objectName())
                                           .arg(size.width())
                                           .arg(size.height());
-                clipped += clippedFields(m_window, dock, where);
+                clipped += clippedFields(&window, dock, where);
                 for (QTabWidget* tab : tabs)
                     for (int i = 0; i < tab->count(); ++i) {
                         tab->setCurrentIndex(i);
                         QCoreApplication::processEvents();
-                        clipped += clippedFields(m_window, dock,
+                        clipped += clippedFields(&window, dock,
                                                  where + QStringLiteral(", ") + tab->objectName() +
                                                      QStringLiteral(" tab ") + tab->tabText(i));
                     }
@@ -547,7 +552,7 @@ private slots:
                                          .arg(dock->objectName())
                                          .arg(size.width())
                                          .arg(size.height());
-                QVERIFY(m_window->grabWindowImage().save(file));
+                QVERIFY(window.grabWindowImage().save(file));
             }
         }
         clipped.removeDuplicates();

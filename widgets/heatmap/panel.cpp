@@ -552,8 +552,9 @@ QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, const
                             QMenu* viewMenu, Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(QMainWindow::tr("Workspace map"), window);
     dock->setObjectName(QStringLiteral("heatmapDock"));
-    // In a scroll area: a dock lower than the panel scrolls; never narrower than its controls.
-    auto* scroll = new VerticalScrollArea(new HeatmapPanel(document, units), dock);
+    // In a scroll area: a dock lower than the panel scrolls; as wide as its controls where the window allows.
+    auto* scroll = new VerticalScrollArea(new HeatmapPanel(document, units), dock,
+                                          VerticalScrollArea::Width::PrefersContent);
     scroll->setObjectName(QStringLiteral("heatmapScrollArea"));
     dock->setWidget(scroll);
     window->addDockWidget(area, dock);

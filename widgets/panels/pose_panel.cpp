@@ -102,8 +102,9 @@ QHBoxLayout* PosePanel::buildTopBar() {
     top->addWidget(new QLabel(tr("Range"), this));
     m_range = new QComboBox(this);
     m_range->setObjectName(QStringLiteral("poseRange"));
-    // The preset names are long, shown whole: the pose dock runs under the 3D view and the readouts.
-    m_range->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    // The preset names are long; let the combo shrink with the dock (the popup shows them in full).
+    m_range->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_range->setMinimumContentsLength(17); // "±100 mm, ±30 deg" whole
     m_range->setToolTip(tr("What each slider spans around its centre. The spin boxes accept any value."));
     for (const RangePreset& preset : rangePresets())
         m_range->addItem(tr(preset.label));

@@ -7,7 +7,8 @@
 
 namespace stewart::widgets {
 
-VerticalScrollArea::VerticalScrollArea(QWidget* content, QWidget* parent) : QScrollArea(parent) {
+VerticalScrollArea::VerticalScrollArea(QWidget* content, QWidget* parent, Width width)
+    : QScrollArea(parent), m_width(width) {
     setWidget(content);
     setWidgetResizable(true);
     setFrameShape(QFrame::NoFrame);
@@ -16,18 +17,22 @@ VerticalScrollArea::VerticalScrollArea(QWidget* content, QWidget* parent) : QScr
     content->installEventFilter(this); // its layout's new minimum is this area's
 }
 
+int VerticalScrollArea::contentWidth() const {
+    if (widget() == nullptr)
+        return 0;
+    return widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() + 2 * frameWidth();
+}
+
 QSize VerticalScrollArea::minimumSizeHint() const {
     const QSize own = QScrollArea::minimumSizeHint();
-    if (widget() == nullptr)
+    if (m_width == Width::PrefersContent)
         return own;
-    const int width =
-        widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() + 2 * frameWidth();
-    return {std::max(own.width(), width), own.height()};
+    return {std::max(own.width(), contentWidth()), own.height()};
 }
 
 QSize VerticalScrollArea::sizeHint() const {
     const QSize own = QScrollArea::sizeHint();
-    return {std::max(own.width(), minimumSizeHint().width()), own.height()};
+    return {std::max(own.width(), contentWidth()), own.height()};
 }
 
 bool VerticalScrollArea::eventFilter(QObject* watched, QEvent* event) {

@@ -18,6 +18,9 @@ public:
     void resetCamera() override;
     QImage renderImage() override;
     [[nodiscard]] RenderMode renderMode() const override { return RenderMode::Unavailable; }
+    //! As small as a 3D view may be (its text wraps): the docks around it get their widths first, as they do
+    //! around a 3D view, which asks for no size.
+    [[nodiscard]] QSize sizeHint() const override { return minimumSizeHint(); }
 
     //! The text shown.
     [[nodiscard]] QString message() const;

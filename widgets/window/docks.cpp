@@ -16,20 +16,40 @@
 #include <QMainWindow>
 #include <QUndoView>
 
+#include <algorithm>
+#include <utility>
+
 namespace stewart::widgets {
 
 namespace {
 
-enum class Scroll { No, Vertical };
+//! How a dock holds its panel: as it is (the panel scrolls what it must itself) or in a VerticalScrollArea,
+//! whose width is the panel's (Strict: never less; Soft: less in a window too small for every dock, which
+//! then scrolls horizontally).
+enum class Scroll { No, Strict, Soft };
 
 QDockWidget* makeDock(const QString& title, const QString& objectName, QWidget* content, QMainWindow* window,
                       Scroll scroll) {
     auto* dock = new QDockWidget(title, window);
     dock->setObjectName(objectName);
-    // A dock made narrow stops at its content's width (no value box cut at the right); made short, it
-    // scrolls.
-    dock->setWidget(scroll == Scroll::No ? content : new VerticalScrollArea(content, dock));
+    if (scroll == Scroll::No)
+        dock->setWidget(content);
+    else
+        dock->setWidget(new VerticalScrollArea(content, dock,
+                                               scroll == Scroll::Strict
+                                                   ? VerticalScrollArea::Width::AtLeastContent
+                                                   : VerticalScrollArea::Width::PrefersContent));
     return dock;
+}
+
+//! The width a dock area needs for the docks in it: the widest one's size hint [px], and that one.
+std::pair<QDockWidget*, int> widest(QMainWindow* window, Qt::DockWidgetArea area) {
+    std::pair<QDockWidget*, int> found{nullptr, 0};
+    for (QDockWidget* dock : window->findChildren<QDockWidget*>())
+        if (window->dockWidgetArea(dock) == area && !dock->isFloating() &&
+            dock->sizeHint().width() > found.second)
+            found = {dock, dock->sizeHint().width()};
+    return found;
 }
 
 } // namespace
@@ -52,17 +72,15 @@ WindowPanels addPanelDocks(QMainWindow* window, DesignDocument* document, const 
     history->setObjectName(QStringLiteral("history"));
     const auto tr = [](const char* text) { return QMainWindow::tr(text); };
 
-    auto* designDock =
-        makeDock(tr("Design"), QStringLiteral("designDock"), p.design, window, Scroll::Vertical);
+    auto* designDock = makeDock(tr("Design"), QStringLiteral("designDock"), p.design, window, Scroll::Strict);
     auto* jointsDock = makeDock(tr("Joints"), QStringLiteral("jointsDock"), p.joints, window, Scroll::No);
     auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, window, Scroll::No);
     auto* poseDock = makeDock(tr("Pose"), QStringLiteral("poseDock"), p.pose, window, Scroll::No);
     auto* readoutsDock =
-        makeDock(tr("Readouts"), QStringLiteral("readoutsDock"), p.readouts, window, Scroll::Vertical);
-    auto* sizingDock =
-        makeDock(tr("Sizing"), QStringLiteral("sizingDock"), p.sizing, window, Scroll::Vertical);
+        makeDock(tr("Readouts"), QStringLiteral("readoutsDock"), p.readouts, window, Scroll::Soft);
+    auto* sizingDock = makeDock(tr("Sizing"), QStringLiteral("sizingDock"), p.sizing, window, Scroll::Soft);
     auto* analysisDock =
-        makeDock(tr("Analysis"), QStringLiteral("analysisDock"), p.analysis, window, Scroll::Vertical);
+        makeDock(tr("Analysis"), QStringLiteral("analysisDock"), p.analysis, window, Scroll::Soft);
 
     // Design on the left, running the full height, with the docks that need height (the Dynamics dock's
     // plots) as its tabs; the readouts on the right; the pose under the 3D view and the readouts (the
@@ -75,27 +93,39 @@ WindowPanels addPanelDocks(QMainWindow* window, DesignDocument* document, const 
     window->tabifyDockWidget(jointsDock, historyDock);
     window->addDockWidget(Qt::RightDockWidgetArea, readoutsDock);
     window->addDockWidget(Qt::BottomDockWidgetArea, poseDock);
-    // The workspace heat map: a tab beside the readouts (View > Panels shows or hides it like every dock).
-    QDockWidget* heatmapDock = addHeatmapDock(window, document, units);
-    p.heatmap = window->findChild<HeatmapPanel*>();
-    window->tabifyDockWidget(readoutsDock, heatmapDock);
-    window->tabifyDockWidget(heatmapDock, sizingDock);
+    window->tabifyDockWidget(readoutsDock, sizingDock);
     window->tabifyDockWidget(sizingDock, analysisDock);
     // The components (catalogue entries and their verdicts, choose one): a tab beside the design's.
     p.components = new ComponentsPanel(document, catalogueFolders);
     auto* componentsDock =
-        makeDock(tr("Components"), QStringLiteral("componentsDock"), p.components, window, Scroll::Vertical);
+        makeDock(tr("Components"), QStringLiteral("componentsDock"), p.components, window, Scroll::Soft);
     window->tabifyDockWidget(historyDock, componentsDock);
     // The dynamics (simulated run, modes, Bode plot): a tab beside the design's, the full height for its
-    // plots; it scrolls its parameter rows itself, its run controls stay in view.
+    // plots; it scrolls its parameter rows itself, its run controls stay in view (the dock scrolls only in a
+    // window too small for every dock).
     p.dynamics = new DynamicsPanel(document, units);
     auto* dynamicsDock =
-        makeDock(tr("Dynamics"), QStringLiteral("dynamicsDock"), p.dynamics, window, Scroll::No);
+        makeDock(tr("Dynamics"), QStringLiteral("dynamicsDock"), p.dynamics, window, Scroll::Soft);
     window->tabifyDockWidget(componentsDock, dynamicsDock);
+    // The workspace heat map (View > Panels shows or hides it like every dock): a tab there too, the
+    // widest of the docks, so the right-hand column stays as narrow as the readouts.
+    QDockWidget* heatmapDock = addHeatmapDock(window, document, units);
+    p.heatmap = window->findChild<HeatmapPanel*>();
+    window->tabifyDockWidget(dynamicsDock, heatmapDock);
     designDock->raise();
     readoutsDock->raise();
-    window->resizeDocks({designDock, readoutsDock}, {400, 420}, Qt::Horizontal);
     return p;
+}
+
+void fitDockWidths(QMainWindow* window) {
+    QList<QDockWidget*> docks;
+    QList<int> widths;
+    for (const Qt::DockWidgetArea area : {Qt::LeftDockWidgetArea, Qt::RightDockWidgetArea})
+        if (const auto [dock, width] = widest(window, area); dock != nullptr) {
+            docks << dock;
+            widths << width;
+        }
+    window->resizeDocks(docks, widths, Qt::Horizontal);
 }
 
 } // namespace stewart::widgets

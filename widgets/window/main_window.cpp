@@ -25,6 +25,7 @@
 #include <QMenuBar>
 #include <QPainter>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
@@ -248,7 +249,8 @@ void MainWindow::readSettings() {
     // Qt moves and shrinks a restored geometry that is off the screen it is restored to.
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
         fitToScreen(this, kPreferredSize);
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    if (restoreState(settings.value(QStringLiteral("window/state")).toByteArray()))
+        m_fitDocks = false;
 }
 
 void MainWindow::writeSettings() const {
@@ -261,6 +263,14 @@ void MainWindow::writeSettings() const {
     settings.setValue(QStringLiteral("pose/drive"), m_posePanel->drive() == PosePanel::Drive::LegLengths
                                                         ? QStringLiteral("leg-lengths")
                                                         : QStringLiteral("pose"));
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    if (m_fitDocks) {
+        m_fitDocks = false;
+        fitDockWidths(this);
+    }
+    QMainWindow::showEvent(event);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -88,8 +88,10 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
+    bool m_fitDocks = true; //!< on first show, size the dock areas (not over a restored layout)
     void createViews();
     void createMenus();
     void createFileMenu();
