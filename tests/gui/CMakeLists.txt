@@ -54,3 +54,10 @@ stewart_add_test(NAME test_gui_components SOURCES test_components_panel.cpp
 # test_gui_leg_lengths the assembly modes' order with `stewart-cli fk --all`.
 add_dependencies(test_gui_dynamics stewart-cli)
 add_dependencies(test_gui_leg_lengths stewart-cli)
+# On a 1280 × 720 screen (its own offscreen configuration): the window and its dialogs fit it; the wheel
+# scrolls the docks and edits only a focused field.
+stewart_add_test(NAME test_gui_window_fit SOURCES test_window_fit.cpp
+  LIBS stewart_gui_test_support LABELS gui)
+# The 3D view behind a file dialog, read back from the X server (skipped without one: run in xvfb-run).
+stewart_add_test(NAME test_gui_view_behind_dialog SOURCES test_view_behind_dialog.cpp
+  LIBS stewart_gui_test_support LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)

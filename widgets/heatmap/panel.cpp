@@ -4,6 +4,7 @@
 #include "stewart/widgets/heatmap/view.h"
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/png_export.h"
+#include "stewart/widgets/panels/vertical_scroll_area.h"
 
 #include <QAction>
 #include <QBuffer>
@@ -161,24 +162,23 @@ void HeatmapPanel::buildExportMenu() {
 
 QLayout* HeatmapPanel::layoutControls() {
     // Long item texts must not make the panel wide: it often sits in a narrow dock.
-    for (QComboBox* box : {m_metric, m_x.box, m_y.box, m_pose}) {
+    // The metric is read whole (its row has the panel's width).
+    for (QComboBox* box : {m_x.box, m_y.box, m_pose}) {
         box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-        box->setMinimumContentsLength(box == m_metric ? 10 : 6);
+        box->setMinimumContentsLength(6);
     }
+    m_metric->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     auto* grid = new QGridLayout;
     grid->setHorizontalSpacing(6);
     grid->setVerticalSpacing(4);
     auto label = [this](const QString& text) { return new QLabel(text, this); };
-    // Metric [metric ..........................] [128 × 128]
+    // Metric [metric ......................................]
     // X      [axis ..........] [minimum] – [maximum]
     // Y      [axis ..........] [minimum] – [maximum]
     // At     [pose ..........................]   (only for design-parameter axes)
-    // [Centre] [x] Live [Compute]       [Export]
+    // [Centre] [x] Live [Compute] [128 × 128]      [Export]
     grid->addWidget(label(tr("Metric")), 0, 0);
-    auto* top = new QHBoxLayout;
-    top->addWidget(m_metric, 1);
-    top->addWidget(m_resolution);
-    grid->addLayout(top, 0, 1, 1, 4);
+    grid->addWidget(m_metric, 0, 1, 1, 4); // the resolution beside Compute, so the metric is read whole
     for (const auto& [row, r, name] : {std::tuple{&m_x, 1, tr("X")}, std::tuple{&m_y, 2, tr("Y")}}) {
         grid->addWidget(label(name), r, 0);
         grid->addWidget(row->box, r, 1);
@@ -196,6 +196,7 @@ QLayout* HeatmapPanel::layoutControls() {
     actions->addWidget(m_centre);
     actions->addWidget(m_live);
     actions->addWidget(m_compute);
+    actions->addWidget(m_resolution);
     actions->addStretch(1);
     actions->addWidget(m_export);
     grid->addLayout(actions, 4, 0, 1, 5);
@@ -551,13 +552,10 @@ QDockWidget* addHeatmapDock(QMainWindow* window, DesignDocument* document, const
                             QMenu* viewMenu, Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(QMainWindow::tr("Workspace map"), window);
     dock->setObjectName(QStringLiteral("heatmapDock"));
-    // In a scroll area, so that the panel's minimum size never widens the window: a dock narrower or lower
-    // than the panel scrolls.
-    auto* scroll = new QScrollArea(dock);
+    // In a scroll area: a dock lower than the panel scrolls; as wide as its controls where the window allows.
+    auto* scroll = new VerticalScrollArea(new HeatmapPanel(document, units), dock,
+                                          VerticalScrollArea::Width::PrefersContent);
     scroll->setObjectName(QStringLiteral("heatmapScrollArea"));
-    scroll->setWidget(new HeatmapPanel(document, units));
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
     dock->setWidget(scroll);
     window->addDockWidget(area, dock);
     if (viewMenu != nullptr) {

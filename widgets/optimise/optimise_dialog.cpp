@@ -3,6 +3,7 @@
 #include "stewart/widgets/document/design_document.h"
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/format.h"
+#include "stewart/widgets/panels/screen_fit.h"
 
 #include <QChart>
 #include <QChartView>
@@ -173,7 +174,7 @@ OptimiseDialog::OptimiseDialog(DesignDocument* document, const DisplayUnits& uni
     connect(&m_units, &DisplayUnits::changed, this, &OptimiseDialog::unitsChanged);
     buildTables();
     setBusy(false);
-    resize(1000, 760);
+    fitToScreen(this, QSize(1000, 760)); // on a small screen, Close stays on it
 }
 
 QHBoxLayout* OptimiseDialog::buildControls() {

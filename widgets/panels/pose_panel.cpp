@@ -128,7 +128,7 @@ QHBoxLayout* PosePanel::buildTopBar() {
     m_range->setObjectName(QStringLiteral("poseRange"));
     // The preset names are long; let the combo shrink with the dock (the popup shows them in full).
     m_range->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    m_range->setMinimumContentsLength(4);
+    m_range->setMinimumContentsLength(17); // "±100 mm, ±30 deg" whole
     for (const RangePreset& preset : rangePresets())
         m_range->addItem(presetLabel(preset, m_units.system()));
     m_range->setCurrentIndex(kDefaultRangePreset);

@@ -15,6 +15,8 @@
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/joints_panel.h"
 #include "stewart/widgets/panels/pose_panel.h"
+#include "stewart/widgets/panels/screen_fit.h"
+#include "stewart/widgets/panels/wheel_guard.h"
 #include "stewart/widgets/workspace/shape_controller.h"
 
 #include <QCloseEvent>
@@ -23,6 +25,7 @@
 #include <QMenuBar>
 #include <QPainter>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
@@ -83,11 +86,12 @@ MainWindow::MainWindow(Options options, QWidget* parent)
             QSettings().setValue(QStringLiteral("pose/rangePreset"), index);
     });
     createMenus();
+    WheelGuard::install(this); // every dock's and dialog's sliders, spin boxes and combo boxes
 
     if (m_options.use_settings)
         readSettings();
     else
-        resize(1500, 950);
+        fitToScreen(this, kPreferredSize);
     m_viewSync->update();
 }
 
@@ -242,9 +246,11 @@ void MainWindow::readSettings() {
                                   QLatin1String("leg-lengths")
                               ? PosePanel::Drive::LegLengths
                               : PosePanel::Drive::Pose);
+    // Qt moves and shrinks a restored geometry that is off the screen it is restored to.
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
-        resize(1500, 950);
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+        fitToScreen(this, kPreferredSize);
+    if (restoreState(settings.value(QStringLiteral("window/state")).toByteArray()))
+        m_fitDocks = false;
 }
 
 void MainWindow::writeSettings() const {
@@ -257,6 +263,14 @@ void MainWindow::writeSettings() const {
     settings.setValue(QStringLiteral("pose/drive"), m_posePanel->drive() == PosePanel::Drive::LegLengths
                                                         ? QStringLiteral("leg-lengths")
                                                         : QStringLiteral("pose"));
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    if (m_fitDocks) {
+        m_fitDocks = false;
+        fitDockWidths(this);
+    }
+    QMainWindow::showEvent(event);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -14,6 +14,10 @@
 //!   run marks the results stale (they are kept, and say so); a unit switch (DisplayUnits) relabels them.
 //! - Tune proposes PID gains for the required bandwidth (control/tuning.h) and applies them as one undo
 //!   step; the note says what the nonlinear simulation then achieves.
+//! - Layout (fits 1280 × 720): the reference rows and Run / Cancel / Tune always in view at the top; below
+//!   them two tabs, the results (the summary above the plots, a handle between them, then Export and the
+//!   replay) and the parameter rows (scrolled vertically, never cut at the right). Run and Tune show the
+//!   results tab.
 //! This widget only assembles its parts; every number comes from the core.
 
 #include "stewart/widgets/document/design_document.h"
@@ -68,6 +72,8 @@ public:
     [[nodiscard]] QLabel* summaryLabel() const { return m_summary; }
     [[nodiscard]] QTableWidget* modesTable() const;
     [[nodiscard]] QTabWidget* plots() const;
+    //! The two tabs below the run controls: 0 the results (summary, plots, replay), 1 the parameter rows.
+    [[nodiscard]] QTabWidget* sections() const { return m_sections; }
     //! The chart of tab `index` (0 pose, 1 leg-length errors, 2 actuator forces, 3 Bode), or nullptr.
     [[nodiscard]] QChartView* chartView(int index) const;
     //! The last finished run, or nullptr.
@@ -127,6 +133,7 @@ signals:
 
 private:
     QLayout* buildButtons();
+    QWidget* buildResults();
     QLayout* buildExportAndReplay();
     void connectController();
     void exportInteractively();
@@ -139,6 +146,7 @@ private:
     const DisplayUnits* m_units;
     DynamicsController* m_controller = nullptr;
     DesignPanel* m_parameters = nullptr;
+    QTabWidget* m_sections = nullptr; //!< the results, the parameter rows
     DynamicsReferenceForm* m_form = nullptr;
     QPushButton* m_run = nullptr;
     QPushButton* m_cancel = nullptr;

@@ -10,6 +10,7 @@
 #include "stewart/widgets/render/platform_view.h"
 
 #include <QMainWindow>
+#include <QSize>
 
 #include <filesystem>
 #include <memory>
@@ -49,6 +50,10 @@ public:
         std::vector<std::filesystem::path> catalogue_folders;
     };
 
+    //! The size the window would like on first run [logical px]; fitted to the screen it opens on
+    //! (screen_fit.h), so on a 1280 × 720 screen the whole window, status bar included, is on it.
+    static constexpr QSize kPreferredSize{1500, 950};
+
     MainWindow();
     explicit MainWindow(Options options, QWidget* parent = nullptr);
     ~MainWindow() override;
@@ -83,8 +88,10 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
+    bool m_fitDocks = true; //!< on first show, size the dock areas (not over a restored layout)
     void createViews();
     void createMenus();
     void createFileMenu();
