@@ -110,8 +110,10 @@ reference that leaves the workspace is refused, naming the time and the limit.
 
 output (--json keys, one row per output sample): time [s], pose and pose_reference [m, rad], leg_lengths
 and leg_length_errors (ℓ_ref − ℓ) [m], actuator_forces [N], saturated (per leg); summary (axis, rise_time,
-settling_time, overshoot, steady_state_error, rms_tracking_error (per axis), rms_leg_length_error,
-peak_actuator_force, force_max, saturated_samples, peak_stroke; null where a figure does not exist);
+settling_time, overshoot, steady_state_error, settled, rms_tracking_error (per axis), rms_leg_length_error,
+peak_actuator_force, force_max, saturated_samples, peak_stroke; null where a figure does not exist: settled
+is false, and settling_time and steady_state_error null, when the main axis still moves by more than 2 % of
+the step over the last 10 % of the run, which the readable output says as "not settled");
 status (completed, diverged, left_workspace), message, stop_time, integration_step.
 --csv FILE: the same samples as columns; written atomically, never over an existing file unless --force.
 

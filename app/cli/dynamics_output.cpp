@@ -48,6 +48,7 @@ Json toJson(const control::SimulationSummary& s) {
     j["settling_time"] = toJson(s.settling_time);
     j["overshoot"] = toJson(s.overshoot);
     j["steady_state_error"] = toJson(s.steady_state_error);
+    j["settled"] = s.settled ? Json(*s.settled) : Json();
     j["rms_tracking_error"] = toJson(s.rms_tracking_error);
     j["rms_leg_length_error"] = s.rms_leg_length_error;
     j["peak_actuator_force"] = s.peak_actuator_force;
@@ -70,8 +71,12 @@ std::string label(SimulationFigure figure) {
     return text;
 }
 
-//! `value` of `figure` on pose axis `axis` (0..5) for people.
-std::string figure(SimulationFigure figure, std::optional<double> value, UnitSystem units, int axis = 0) {
+//! `value` of `figure` on pose axis `axis` (0..5) for people; what the core says when there is none ("not
+//! settled").
+std::string figure(const control::SimulationSummary& s, SimulationFigure figure, std::optional<double> value,
+                   UnitSystem units, int axis = 0) {
+    if (const std::string_view absent = control::absentFigureText(s, figure); !value && !absent.empty())
+        return std::string(absent);
     return human(value, control::figureDimension(figure, axis), units);
 }
 
@@ -83,29 +88,29 @@ void printSummary(std::ostream& out, const control::SimulationSummary& s, UnitSy
     for (SimulationFigure f :
          {SimulationFigure::RiseTime, SimulationFigure::SettlingTime, SimulationFigure::Overshoot})
         out << label(f)
-            << figure(f,
+            << figure(s, f,
                       f == SimulationFigure::RiseTime       ? s.rise_time
                       : f == SimulationFigure::SettlingTime ? s.settling_time
                                                             : s.overshoot,
                       units)
             << "\n";
     out << label(SimulationFigure::SteadyStateError)
-        << figure(SimulationFigure::SteadyStateError, s.steady_state_error, units, k) << "\n";
+        << figure(s, SimulationFigure::SteadyStateError, s.steady_state_error, units, k) << "\n";
     out << label(SimulationFigure::RmsTrackingError);
     for (int a = 0; a < 6; ++a)
         out << kPoseCoordinateNames[static_cast<size_t>(a)] << " "
-            << figure(SimulationFigure::RmsTrackingError, s.rms_tracking_error[a], units, a)
+            << figure(s, SimulationFigure::RmsTrackingError, s.rms_tracking_error[a], units, a)
             << (a < 5 ? ", " : "\n");
     out << label(SimulationFigure::RmsLegLengthError)
-        << figure(SimulationFigure::RmsLegLengthError, s.rms_leg_length_error, units) << "\n";
+        << figure(s, SimulationFigure::RmsLegLengthError, s.rms_leg_length_error, units) << "\n";
     out << label(SimulationFigure::PeakActuatorForce)
-        << figure(SimulationFigure::PeakActuatorForce, s.peak_actuator_force, units) << " of "
-        << figure(SimulationFigure::ForceMax, s.force_max, units)
+        << figure(s, SimulationFigure::PeakActuatorForce, s.peak_actuator_force, units) << " of "
+        << figure(s, SimulationFigure::ForceMax, s.force_max, units)
         << (s.saturated_samples > 0 ? " (saturated in " + std::to_string(s.saturated_samples) + " samples)"
                                     : "")
         << "\n";
-    out << label(SimulationFigure::PeakStroke) << figure(SimulationFigure::PeakStroke, s.peak_stroke, units)
-        << "\n";
+    out << label(SimulationFigure::PeakStroke)
+        << figure(s, SimulationFigure::PeakStroke, s.peak_stroke, units) << "\n";
 }
 
 } // namespace stewart::cli

@@ -1,6 +1,6 @@
 # Core tests: one QtTest source per core module (label: core).
 foreach(module design kinematics jacobian forward study sizing design_io parameters map workspace workspace_grid dexterity
-       dynamics dynamics_control optimisation report catalogue joint_angle result_specs)
+       dynamics dynamics_control optimisation report catalogue joint_angle result_specs ticks)
   stewart_add_test(NAME test_${module} SOURCES test_${module}.cpp LIBS Stewart::core stewart_test_support
     LABELS core)
 endforeach()

@@ -63,6 +63,7 @@ class TestDynamicsControl : public QObject {
 private slots:
     void staticSagIsTheStiffnessInverseTimesTheWeight();
     void integralActionRemovesTheSteadyStateError();
+    void aResponseStillRisingIsNotSettled();
     void nonlinearSineMatchesTheLinearResponse();
     void digitalControlConvergesToAnalog();
     void saturationHoldsTheForcesAndTheIntegratorDoesNotWindUp();
@@ -114,6 +115,45 @@ void TestDynamicsControl::integralActionRemovesTheSteadyStateError() {
     p.control.kp = 2.6e6 / 10; // a tenth of the strut stiffness: ~91 % of the step stays an error
     const SimulationResult q = run(p, stepOn(p, 2, 5e-6, 0.001), 0.05, 2000);
     QVERIFY(std::abs(*q.summary.steady_state_error) > 0.5 * 5e-6);
+}
+
+void TestDynamicsControl::aResponseStillRisingIsNotSettled() {
+    // A 10 µm z step with the shipped controller rises in ~32 ms: stopped at 20 ms it is still rising, so it
+    // has no steady state. The oracle is the samples themselves: over the last 10 % of the run the main axis
+    // moves by more than 2 % of the step. It says "not settled", not an error of the rising response.
+    const Design d = tabletopDesign();
+    const double step = 10e-6;
+    for (const double duration : {0.02, 0.3}) {
+        const SimulationResult r = run(d, stepOn(d, 2, step), duration, 2000);
+        QCOMPARE(r.status, SimulationStatus::Completed);
+        const auto& samples = r.samples;
+        const std::size_t tail = std::max<std::size_t>(1, samples.size() / 10);
+        double moved = 0.0;
+        for (std::size_t i = samples.size() - tail; i < samples.size(); ++i)
+            moved = std::max(moved, std::abs(samples[i].pose.z - samples.back().pose.z));
+        const bool rising = moved > 0.02 * step;
+        qInfo("%.0f ms: the last 10 %% moves %.3g %% of the step", duration * 1e3, 100 * moved / step);
+        QCOMPARE(rising, duration < 0.1); // the two runs are the two cases
+        QVERIFY(r.summary.settled.has_value());
+        QCOMPARE(*r.summary.settled, !rising);
+        QCOMPARE(r.summary.steady_state_error.has_value(), !rising);
+        QCOMPARE(control::absentFigureText(r.summary, SimulationFigure::SteadyStateError),
+                 std::string_view(rising ? "not settled" : ""));
+        if (rising) {
+            QVERIFY(!r.summary.settling_time);
+            QCOMPARE(control::absentFigureText(r.summary, SimulationFigure::SettlingTime),
+                     std::string_view("not settled"));
+        } else {
+            QVERIFY(r.summary.settling_time && *r.summary.settling_time > 0.0);
+        }
+    }
+    // A sine has no step: no settled flag, and the faces print their n/a.
+    Reference sine = stepOn(d, 2, 1e-7);
+    sine.kind = ReferenceKind::Sine;
+    sine.frequency = 50.0;
+    const SimulationResult s = run(d, sine, 0.02, 2000);
+    QVERIFY(!s.summary.settled);
+    QVERIFY(control::absentFigureText(s.summary, SimulationFigure::SteadyStateError).empty());
 }
 
 void TestDynamicsControl::nonlinearSineMatchesTheLinearResponse() {

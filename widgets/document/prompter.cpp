@@ -1,5 +1,7 @@
 #include "stewart/widgets/document/prompter.h"
 
+#include "stewart/widgets/document/save_file_name.h"
+
 #include <QFileDialog>
 #include <QLocale>
 #include <QMessageBox>
@@ -40,22 +42,12 @@ public:
     }
 
     QString reportFileToSave(QWidget* parent, const QString& suggestion) override {
-        QString filter;
-        QString path =
-            QFileDialog::getSaveFileName(parent, QObject::tr("Export report"), suggestion,
-                                         QObject::tr("HTML report (*.html);;PDF report (*.pdf)"), &filter);
-        if (!path.isEmpty() && !path.endsWith(QStringLiteral(".html")) &&
-            !path.endsWith(QStringLiteral(".pdf")))
-            path += filter.contains(QStringLiteral("pdf")) ? QStringLiteral(".pdf") : QStringLiteral(".html");
-        return path;
+        return askSaveFileName(parent, QObject::tr("Export report"), suggestion,
+                               QObject::tr("HTML report (*.html);;PDF report (*.pdf)"));
     }
 
     QString fileToSave(QWidget* parent, const QString& suggestion) override {
-        QString path = QFileDialog::getSaveFileName(parent, QObject::tr("Save design as"), suggestion,
-                                                    designFileFilter());
-        if (!path.isEmpty() && !path.endsWith(QStringLiteral(".json")))
-            path += QStringLiteral(".stewart.json");
-        return path;
+        return askSaveFileName(parent, QObject::tr("Save design as"), suggestion, designFileFilter());
     }
 
     RecoveryChoice askToRecover(QWidget* parent, const QString& documentName, const QDateTime& savedAt,
@@ -114,7 +106,7 @@ QString Prompter::reportFileToSave(QWidget*, const QString&) {
 
 QString Prompter::fileToExport(QWidget* parent, const QString& title, const QString& suggestion,
                                const QString& filter) {
-    return QFileDialog::getSaveFileName(parent, title, suggestion, filter);
+    return askSaveFileName(parent, title, suggestion, filter);
 }
 
 std::unique_ptr<Prompter> makeDialogPrompter() {

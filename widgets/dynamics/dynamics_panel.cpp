@@ -2,6 +2,7 @@
 
 #include "stewart/control/trajectory_csv.h"
 #include "stewart/io/design_file.h"
+#include "stewart/widgets/document/save_file_name.h"
 #include "stewart/widgets/dynamics/dynamics_plots.h"
 #include "stewart/widgets/dynamics/dynamics_reference_form.h"
 #include "stewart/widgets/dynamics/dynamics_replay.h"
@@ -12,7 +13,6 @@
 #include "stewart/widgets/panels/png_export.h"
 
 #include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -142,8 +142,7 @@ void DynamicsPanel::exportInteractively() {
                                           : tr("PNG image (*.png);;SVG (*.svg);;CSV (*.csv)")) +
         QStringLiteral(";;") + trajectory;
     QString chosenFilter;
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export %1").arg(tab), QString(), filters, &chosenFilter);
+    const QString path = askSaveFileName(this, tr("Export %1").arg(tab), QString(), filters, &chosenFilter);
     if (path.isEmpty())
         return;
     QString failure;

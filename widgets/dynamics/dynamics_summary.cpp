@@ -64,6 +64,8 @@ QString stepLine(const control::SimulationSummary& m, UnitSystem system) {
     const auto add = [&](SimulationFigure figure, const std::optional<double>& value) {
         if (value)
             step << QStringLiteral("%1 %2").arg(phrase(figure), figureText(figure, *value, system, m.axis));
+        else if (const std::string_view absent = control::absentFigureText(m, figure); !absent.empty())
+            step << QStringLiteral("%1 %2").arg(phrase(figure), toQString(absent)); // "not settled"
     };
     add(SimulationFigure::RiseTime, m.rise_time);
     add(SimulationFigure::SettlingTime, m.settling_time);

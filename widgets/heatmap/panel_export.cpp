@@ -1,6 +1,7 @@
 // The heat-map panel's exports: the map as PNG and SVG (a view of its own at the export size) and CSV (the
 // controller's), and the dialogs that ask for them.
 #include "stewart/io/design_file.h"
+#include "stewart/widgets/document/save_file_name.h"
 #include "stewart/widgets/heatmap/panel.h"
 #include "stewart/widgets/heatmap/view.h"
 #include "stewart/widgets/panels/png_export.h"
@@ -8,10 +9,10 @@
 #include <QBuffer>
 #include <QDir>
 #include <QFile>
-#include <QFileDialog>
 #include <QPainter>
 #include <QSvgGenerator>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -19,15 +20,26 @@ namespace stewart::widgets {
 
 namespace {
 
-//! A view of its own at the export size `size` [logical px] over `shown`'s controller, font and palette:
-//! the layout (and so the titles, which elide only when the view is too narrow) follows the size, not the
-//! dock's width.
+//! The layout size of a view that reads as the dock does [logical px]: an export larger than it is the same
+//! figure drawn larger (text, lines, gaps and all), so its text grows with it.
+constexpr QSizeF kReadableLayout{800.0, 600.0};
+
+//! How much larger than its layout an export of `size` [logical px] is drawn: max(1, min(w / 800, h / 600));
+//! 2 for the default 1600 × 1200, so 10 px text on screen is 20 px in the export.
+double exportTextScale(QSize size) {
+    return std::max(
+        1.0, std::min(size.width() / kReadableLayout.width(), size.height() / kReadableLayout.height()));
+}
+
+//! A view of its own for an export of `size` [logical px] over `shown`'s controller, font and palette, laid
+//! out at `size` / exportTextScale(size): the layout (and so the titles, which elide only when the view is
+//! too narrow) follows the export's size, not the dock's width.
 void prepareExportView(HeatmapView& view, const HeatmapView& shown, QSize size) {
     view.setAttribute(Qt::WA_DontShowOnScreen);
     view.setFont(shown.font());
     view.setPalette(shown.palette());
     view.setUnitSystem(shown.unitSystem());
-    view.resize(size);
+    view.resize((QSizeF(size) / exportTextScale(size)).toSize());
 }
 
 } // namespace
@@ -43,7 +55,9 @@ QImage HeatmapPanel::renderImage(QSize size, double scale) const {
     HeatmapView view(m_controller);
     prepareExportView(view, *m_view, size);
     QImage image = pngExportImage(PngExportChoice{.size = size, .scale = scale}, Qt::transparent);
+    image.setDevicePixelRatio(scale * exportTextScale(size)); // the layout drawn to fill the image
     view.render(&image);
+    image.setDevicePixelRatio(scale);
     return image;
 }
 
@@ -69,6 +83,7 @@ Problems HeatmapPanel::exportSvg(const QString& path, bool overwrite, QSize size
     QPainter painter;
     if (!painter.begin(&svg))
         return {Problem{"", path.toStdString(), "could not draw the map as SVG"}};
+    painter.scale(exportTextScale(size), exportTextScale(size)); // the layout drawn to fill the drawing
     view.render(&painter);
     painter.end();
     return writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
@@ -114,9 +129,8 @@ void HeatmapPanel::exportPngInteractively() {
         askPngExport(this, tr("Export the map as PNG"), PngExportChoice{.size = kExportSize, .scale = 1.0});
     if (!choice)
         return;
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export the map as PNG"),
-                                     suggestedFileName(QStringLiteral("png")), tr("PNG images (*.png)"));
+    const QString path = askSaveFileName(this, tr("Export the map as PNG"),
+                                         suggestedFileName(QStringLiteral("png")), tr("PNG images (*.png)"));
     if (path.isEmpty())
         return;
     if (const Problems p = exportPng(path, true, choice->size, choice->scale); !p.empty())
@@ -124,8 +138,8 @@ void HeatmapPanel::exportPngInteractively() {
 }
 
 void HeatmapPanel::exportCsvInteractively() {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export the map as CSV"), suggestedFileName(QStringLiteral("csv")), tr("CSV files (*.csv)"));
+    const QString path = askSaveFileName(this, tr("Export the map as CSV"),
+                                         suggestedFileName(QStringLiteral("csv")), tr("CSV files (*.csv)"));
     if (path.isEmpty())
         return;
     if (const Problems p = exportCsv(path); !p.empty())
@@ -134,8 +148,8 @@ void HeatmapPanel::exportCsvInteractively() {
 
 void HeatmapPanel::exportSvgInteractively() {
     const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export the map as SVG"),
-                                     suggestedFileName(QStringLiteral("svg")), tr("SVG drawings (*.svg)"));
+        askSaveFileName(this, tr("Export the map as SVG"), suggestedFileName(QStringLiteral("svg")),
+                        tr("SVG drawings (*.svg)"));
     if (path.isEmpty())
         return;
     if (const Problems p = exportSvg(path); !p.empty())

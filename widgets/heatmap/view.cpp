@@ -4,6 +4,8 @@
 #include "stewart/widgets/heatmap/labels.h"
 #include "view_support.h"
 
+#include "stewart/support/ticks.h"
+
 #include <QEvent>
 #include <QHelpEvent>
 #include <QMouseEvent>
@@ -25,34 +27,6 @@ using workspace::ReasonMask;
 using namespace heatmap_view_detail;
 
 namespace {
-
-//! "Nice" ticks (1, 2, 5 × 10^k) between lo and hi [display units], about `wanted` of them.
-std::vector<double> niceTicks(double lo, double hi, int wanted, double* stepOut) {
-    std::vector<double> out;
-    if (!std::isfinite(lo) || !std::isfinite(hi) || hi <= lo || wanted < 1)
-        return out;
-    const double raw = (hi - lo) / wanted;
-    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    double step = magnitude;
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * magnitude >= raw) {
-            step = m * magnitude;
-            break;
-        }
-    *stepOut = step;
-    const double first = std::ceil(lo / step - 1e-9) * step;
-    for (double v = first; v <= hi + step * 1e-9 && out.size() < 50; v += step)
-        out.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
-    return out;
-}
-
-QString tickLabel(double value, double step) {
-    const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-    if (std::abs(value) < step * 1e-6)
-        value = 0.0;
-    QString text = QString::number(value, 'f', decimals);
-    return text.replace(QLatin1Char('-'), QChar(0x2212));
-}
 
 QString percent(long part, long whole) {
     if (whole <= 0)
@@ -216,15 +190,19 @@ std::optional<QPointF> HeatmapView::currentPointPosition(const QRectF& plot) con
 
 // --- ticks and labels -----------------------------------------------------------------------------------
 
+std::vector<HeatmapView::Tick> HeatmapView::labelledTicks(double lo, double hi, int count) {
+    std::vector<HeatmapView::Tick> out;
+    const NiceTicks ticks = niceTicks(lo, hi, count);
+    for (double v : ticks.values)
+        out.push_back({v, minusSign(QString::number(v, 'f', ticks.decimals()))});
+    return out;
+}
+
 std::vector<HeatmapView::Tick> HeatmapView::axisTicks(const MapAxis& axis, double pixels) const {
     const DisplayUnit unit = heatmapAxisUnit(axis, m_system);
     const auto [lo, hi] = axisEdges(axis);
-    double step = 1;
-    const int wanted = std::clamp(static_cast<int>(pixels / 70.0), 2, 10);
-    std::vector<Tick> out;
-    for (double v : niceTicks(lo * unit.scale, hi * unit.scale, wanted, &step))
-        out.push_back({v, tickLabel(v, step)});
-    return out;
+    const int count = std::clamp(static_cast<int>(pixels / 70.0), 2, 10) + 1;
+    return labelledTicks(lo * unit.scale, hi * unit.scale, count);
 }
 
 DisplayUnit HeatmapView::shownMetricUnit() const {
@@ -245,11 +223,7 @@ std::vector<HeatmapView::Tick> HeatmapView::colourTicks(double pixels) const {
         out.push_back({lo, minusSign(formatNumber(lo, 4))});
         return out;
     }
-    double step = 1;
-    const int wanted = std::clamp(static_cast<int>(pixels / 55.0), 2, 10);
-    for (double v : niceTicks(lo, hi, wanted, &step))
-        out.push_back({v, tickLabel(v, step)});
-    return out;
+    return labelledTicks(lo, hi, std::clamp(static_cast<int>(pixels / 55.0), 2, 10) + 1);
 }
 
 QString HeatmapView::colourBarTitle() const {

@@ -154,6 +154,17 @@ void summarise(const Design& design, const Reference& ref, const Vector6& home, 
     if (t10 && t90)
         s.rise_time = *t90 - *t10;
     s.overshoot = std::max(0.0, peak - 1.0);
+    // Settled: over the last 10 % of the run (the samples the error averages) the main axis stays within
+    // 2 % of the step of where it ends. A response still rising or ringing there has no steady state, so
+    // neither a settling time nor a steady-state error ("not settled"); one that settled away from the
+    // step (a loop without integral action) has its error.
+    const size_t tail = std::max<size_t>(1, samples.size() / 10);
+    const double y_end = samples.back().pose[k];
+    s.settled = true;
+    for (size_t i = samples.size() - tail; i < samples.size(); ++i)
+        s.settled = *s.settled && std::abs((samples[i].pose[k] - y_end) / A) <= 0.02;
+    if (!*s.settled)
+        return;
     std::optional<double> last_out;
     for (const SimulationSample& x : samples)
         if (x.time >= ref.step_time && std::abs((x.pose[k] - y0) / A - 1.0) > 0.02)
@@ -163,7 +174,6 @@ void summarise(const Design& design, const Reference& ref, const Vector6& home, 
         s.settling_time = 0.0;
     else if (*last_out < samples.back().time - 0.5 * dt)
         s.settling_time = *last_out + dt - ref.step_time;
-    const size_t tail = std::max<size_t>(1, samples.size() / 10);
     double mean = 0;
     for (size_t i = samples.size() - tail; i < samples.size(); ++i)
         mean += samples[i].pose[k] - y0;
@@ -404,7 +414,10 @@ const std::array<SimulationFigureSpec, std::size(kSimulationFigureNames)> kSimul
      .phrase = "settling time (2 %)",
      .dimension = Dimension::Duration,
      .per_axis = false,
-     .description = "Step: the time from the step until the main axis stays within 2 % of it.",
+     .description =
+         "Step: the time from the step until the main axis stays within 2 % of it; \"not settled\" "
+         "when the run ends before a steady state (see steady_state_error), \"not within 2 %\" "
+         "when it settles farther from the step.",
      .sense = Sense::LowerIsBetter},
     {.figure = SimulationFigure::Overshoot,
      .name = "overshoot",
@@ -418,7 +431,8 @@ const std::array<SimulationFigureSpec, std::size(kSimulationFigureNames)> kSimul
      .phrase = "steady-state error",
      .dimension = Dimension::SmallLength,
      .per_axis = true,
-     .description = "Step: the step minus the mean of the main axis over the last 10 % of the run.",
+     .description = "Step: the step minus the mean of the main axis over the last 10 % of the run; \"not "
+                    "settled\" when the main axis moves by more than 2 % of the step in that window.",
      .sense = Sense::LowerIsBetter},
     {.figure = SimulationFigure::RmsTrackingError,
      .name = "rms_tracking_error",
@@ -459,6 +473,23 @@ const std::array<SimulationFigureSpec, std::size(kSimulationFigureNames)> kSimul
 
 const SimulationFigureSpec& simulationFigureSpec(SimulationFigure figure) {
     return kSimulationFigures[static_cast<size_t>(figure)];
+}
+
+std::string_view absentFigureText(const SimulationSummary& summary, SimulationFigure figure) {
+    if (!summary.settled)
+        return {}; // no step: the step figures do not apply
+    switch (figure) {
+    case SimulationFigure::SettlingTime:
+        return !*summary.settled       ? "not settled"
+               : summary.settling_time ? std::string_view{}
+                                       : "not within 2 %";
+    case SimulationFigure::SteadyStateError:
+        return *summary.settled ? std::string_view{} : "not settled";
+    case SimulationFigure::RiseTime:
+        return summary.rise_time ? std::string_view{} : "not reached";
+    default:
+        return {};
+    }
 }
 
 Dimension figureDimension(SimulationFigure figure, int axis) {

@@ -1,6 +1,7 @@
 #include "stewart/report/plot.h"
 
 #include "stewart/report/format.h"
+#include "stewart/support/ticks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,21 +14,9 @@ constexpr Colour kAxisColour{60, 60, 60};
 constexpr Colour kGridColour{220, 220, 220};
 constexpr Colour kNoValueColour{200, 200, 200};
 
-//! About five round tick values covering [lo, hi].
+//! At most six 1-2-5 tick values in [lo, hi] (support/ticks.h, as every plot of the GUI).
 std::vector<double> linearTicks(double lo, double hi) {
-    const double span = hi - lo;
-    const double raw = span / 5.0;
-    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    double step = magnitude;
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * magnitude >= raw) {
-            step = m * magnitude;
-            break;
-        }
-    std::vector<double> ticks;
-    for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * span; t += step)
-        ticks.push_back(std::abs(t) < 1e-12 * span ? 0.0 : t);
-    return ticks;
+    return niceTicks(lo, hi, 6).values;
 }
 
 struct Range {

@@ -56,15 +56,21 @@ Block stepBlock(const Design& design, const ReportOptions& o, double duration) {
                   .y_label = "z − h [" + std::string(step.engineering_unit) + "]",
                   .series = {ref, z}};
     using control::SimulationFigure;
-    const auto figure = [](SimulationFigure f, std::optional<double> value, int digits) {
+    const auto figure = [&r](SimulationFigure f, std::optional<double> value, int digits) {
         const control::SimulationFigureSpec& spec = control::simulationFigureSpec(f);
-        return std::string(spec.phrase) + " " + quantity(value, spec.dimension, digits);
+        const std::string_view absent = control::absentFigureText(r.summary, f); // "not settled"
+        return std::string(spec.phrase) + " " +
+               (!value && !absent.empty()
+                    ? std::string(absent)
+                    : quantity(value, control::figureDimension(f, r.summary.axis), digits));
     };
     std::string caption = "Step of " + quantity(o.step_amplitude, Dimension::SmallLength) +
                           " on z from home, simulated for " + quantity(duration, Dimension::Duration, 3) +
                           " (" + std::string(enumName(r.status)) +
                           "): " + figure(SimulationFigure::RiseTime, r.summary.rise_time, 6) + ", " +
                           figure(SimulationFigure::Overshoot, r.summary.overshoot, 3) + ", " +
+                          figure(SimulationFigure::SettlingTime, r.summary.settling_time, 4) + ", " +
+                          figure(SimulationFigure::SteadyStateError, r.summary.steady_state_error, 3) + ", " +
                           figure(SimulationFigure::PeakActuatorForce, r.summary.peak_actuator_force, 4) + ".";
     return linePlotFigure(plot, 440, 260, caption);
 }

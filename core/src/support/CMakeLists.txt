@@ -8,6 +8,7 @@ target_sources(stewart_core
   limits.cpp
   units.cpp
   number_text.cpp
+  ticks.cpp
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/enum_names.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/problems.h
@@ -17,6 +18,7 @@ target_sources(stewart_core
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/worker_pool.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/limits.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/number_text.h
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/support/ticks.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/support/xml.h)
 configure_file(${PROJECT_SOURCE_DIR}/core/include/stewart/support/version.h.in
                ${PROJECT_BINARY_DIR}/core/include/stewart/support/version.h @ONLY)

@@ -758,7 +758,7 @@ void TestHeatmap::pngExportAtAChosenSize() {
 
 // Every map exports as SVG too. The SVG drawn back (QSvgRenderer) is the PNG export of the same
 // size: the same colours across the whole figure, the cells as one embedded image, the titles and colour-bar
-// labels as text.
+// labels as text, none of it smaller than 1/60 of the height.
 void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
     DesignDocument doc;
     loadTabletop(doc);
@@ -779,21 +779,33 @@ void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
     QXmlStreamReader xml(&file);
     QStringList texts;
     int images = 0;
-    double widestImage = 0.0;
+    double widestImage = 0.0, smallestText = 1e9;
     QString width, viewBox;
+    // The scale of each open group's transform (QSvgGenerator writes "matrix(s,0,0,s,dx,dy)" on groups).
+    QList<double> scales{1.0};
     while (!xml.atEnd()) {
-        if (xml.readNext() != QXmlStreamReader::StartElement)
+        const QXmlStreamReader::TokenType token = xml.readNext();
+        if (token == QXmlStreamReader::EndElement && xml.name() == QLatin1String("g"))
+            scales.removeLast();
+        if (token != QXmlStreamReader::StartElement)
             continue;
-        if (xml.name() == QLatin1String("svg")) {
+        if (xml.name() == QLatin1String("g")) {
+            const QString transform = xml.attributes().value(QLatin1String("transform")).toString();
+            const auto m = QRegularExpression(QStringLiteral("matrix\\(([-0-9.e]+),")).match(transform);
+            scales.append(scales.last() * (m.hasMatch() ? m.captured(1).toDouble() : 1.0));
+        } else if (xml.name() == QLatin1String("svg")) {
             width = xml.attributes().value(QLatin1String("width")).toString();
             viewBox = xml.attributes().value(QLatin1String("viewBox")).toString();
         } else if (xml.name() == QLatin1String("image")) {
             ++images;
-            widestImage = std::max(widestImage, xml.attributes().value(QLatin1String("width")).toDouble());
+            widestImage = std::max(widestImage,
+                                   scales.last() * xml.attributes().value(QLatin1String("width")).toDouble());
             QVERIFY(xml.attributes()
                         .value(QLatin1String("xlink:href"))
                         .startsWith(QLatin1String("data:image/png")));
         } else if (xml.name() == QLatin1String("text")) {
+            smallestText = std::min(
+                smallestText, scales.last() * xml.attributes().value(QLatin1String("font-size")).toDouble());
             texts << xml.readElementText(QXmlStreamReader::IncludeChildElements).simplified();
         }
     }
@@ -801,6 +813,9 @@ void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
     // The cells are one image as large as the plot; the legend's patterned swatches are small images.
     QVERIFY(images >= 1);
     QVERIFY2(widestImage > 0.5 * size.width(), qPrintable(QString::number(widestImage)));
+    // Text grows with the export: at 1600 × 1200 no text is smaller than 1/60 of the height (20 px; the
+    // dock's 12 px text drawn at 1:1 was hard to read).
+    QVERIFY2(smallestText >= size.height() / 60.0, qPrintable(QString::number(smallestText)));
     // One logical pixel per user unit, at 96 dpi: 1600 px wide is 423.33 mm.
     QCOMPARE(viewBox.simplified(), QStringLiteral("0 0 %1 %2").arg(size.width()).arg(size.height()));
     QVERIFY2(width.endsWith(QLatin1String("mm")) &&

@@ -55,11 +55,19 @@ struct SimulationSample {
 //! The figures of a run, on the reference's main axis where a figure needs one axis. A figure that does not
 //! exist (a rise time without a step, a settling time never reached) is nullopt.
 struct SimulationSummary {
-    int axis = 2;                             //!< the reference's main axis, 0..5 (x y z rx ry rz)
-    std::optional<double> rise_time;          //!< step: 10 % to 90 % of the step [s]
-    std::optional<double> settling_time;      //!< step: from the step until it stays within 2 % [s]
-    std::optional<double> overshoot;          //!< step: (peak − step)/step [unitless]
-    std::optional<double> steady_state_error; //!< step: step − mean over the last 10 % of the run [m or rad]
+    int axis = 2;                    //!< the reference's main axis, 0..5 (x y z rx ry rz)
+    std::optional<double> rise_time; //!< step: 10 % to 90 % of the step [s]
+    //! step: over the last 10 % of the run (the samples the steady-state error averages) the main axis stays
+    //! within 2 % of the step of its final value; nullopt without a step. When false the run ended still
+    //! rising or ringing: there is no settling time or steady-state error, and the faces say "not settled"
+    //! (absentFigureText).
+    std::optional<bool> settled;
+    //! step, settled: from the step until it stays within 2 % of the step [s]; nullopt also when it
+    //! settled farther from it
+    std::optional<double> settling_time;
+    std::optional<double> overshoot; //!< step: (peak − step)/step [unitless]
+    //! step, settled: step − mean over the last 10 % of the run [m or rad]
+    std::optional<double> steady_state_error;
     Vector6 rms_tracking_error = Vector6::Zero(); //!< RMS of q − q_ref per axis [m, rad]
     double rms_leg_length_error = 0;              //!< RMS over legs and samples of ℓ_ref − ℓ [m]
     double peak_actuator_force = 0;               //!< max |f| [N]
@@ -115,6 +123,12 @@ const SimulationFigureSpec& simulationFigureSpec(SimulationFigure figure);
 Dimension axisDimension(Dimension linear, int axis);
 //! The dimension of `figure` on pose axis `axis` (0..5; ignored unless the figure is per axis).
 Dimension figureDimension(SimulationFigure figure, int axis = 0);
+//! What every face prints instead of `figure` when `summary` has no value for it: "not settled" for the
+//! settling time and the steady-state error of a step the run did not settle on (summary.settled false),
+//! "not within 2 %" for the settling time of a run that settled farther from the step, "not reached" for
+//! the rise time of a step that never reached 90 %; empty otherwise (the face's "n/a": no step, or a figure
+//! that always has a value).
+std::string_view absentFigureText(const SimulationSummary& summary, SimulationFigure figure);
 
 struct SimulationResult {
     SimulationStatus status = SimulationStatus::Completed;

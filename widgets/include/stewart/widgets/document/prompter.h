@@ -44,7 +44,8 @@ public:
     //! export).
     virtual QString reportFileToSave(QWidget* parent, const QString& suggestion);
     //! Where to write an export (File > Export), or empty to cancel; `filter` as QFileDialog's. The default
-    //! is the save dialog, which asks before replacing an existing file.
+    //! is the save dialog (askSaveFileName: a name without an extension gets the chosen filter's), which asks
+    //! before replacing an existing file.
     virtual QString fileToExport(QWidget* parent, const QString& title, const QString& suggestion,
                                  const QString& filter);
 };

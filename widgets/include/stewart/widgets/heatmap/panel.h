@@ -82,7 +82,8 @@ public:
     static constexpr QSize kExportSize{1600, 1200};
     //! The map as exported: the plot with its axes, colour bar, legend and full titles. `size` in logical
     //! pixels (empty: the view's own size), `scale` pixels per logical pixel (2 gives a 2× image of the same
-    //! layout, for print).
+    //! layout, for print). An export larger than 800 × 600 is the view laid out at that size drawn larger
+    //! (by max(1, min(w / 800, h / 600))): its text, lines and gaps grow with it, 20 px text at 1600 × 1200.
     [[nodiscard]] QImage renderImage(QSize size = {}, double scale = 1.0) const;
     //! Write renderImage(size, scale) as PNG to `path`, atomically; refused when `path` exists and
     //! !overwrite.

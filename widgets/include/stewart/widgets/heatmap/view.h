@@ -86,6 +86,9 @@ private:
         double value; //!< [display unit]
         QString label;
     };
+    //! At most `count` ticks of [lo, hi] [display unit] (1-2-5 steps, support/ticks.h), labelled with the
+    //! step's decimals.
+    static std::vector<Tick> labelledTicks(double lo, double hi, int count);
 
     void refreshMap();
     void updateLegend();
