@@ -120,7 +120,8 @@ void TestDynamicsControl::integralActionRemovesTheSteadyStateError() {
 void TestDynamicsControl::aResponseStillRisingIsNotSettled() {
     // A 10 µm z step with the shipped controller rises in ~32 ms: stopped at 20 ms it is still rising, so it
     // has no steady state. The oracle is the samples themselves: over the last 10 % of the run the main axis
-    // moves by more than 2 % of the step. It says "not settled", not an error of the rising response.
+    // moves by more than 2 % of the step (or would at its rate there over the run's length). It says "not
+    // settled", not an error of the rising response.
     const Design d = tabletopDesign();
     const double step = 10e-6;
     for (const double duration : {0.02, 0.3}) {
@@ -131,8 +132,13 @@ void TestDynamicsControl::aResponseStillRisingIsNotSettled() {
         double moved = 0.0;
         for (std::size_t i = samples.size() - tail; i < samples.size(); ++i)
             moved = std::max(moved, std::abs(samples[i].pose.z - samples.back().pose.z));
-        const bool rising = moved > 0.02 * step;
-        qInfo("%.0f ms: the last 10 %% moves %.3g %% of the step", duration * 1e3, 100 * moved / step);
+        // At the tail's rate, over a run as long again.
+        const double window = samples.back().time - samples[samples.size() - tail].time;
+        const double drift = std::abs(samples.back().pose.z - samples[samples.size() - tail].pose.z) /
+                             window * samples.back().time;
+        const bool rising = moved > 0.02 * step || drift > 0.02 * step;
+        qInfo("%.0f ms: the last 10 %% moves %.3g %% of the step, %.3g %% at its rate over the run",
+              duration * 1e3, 100 * moved / step, 100 * drift / step);
         QCOMPARE(rising, duration < 0.1); // the two runs are the two cases
         QVERIFY(r.summary.settled.has_value());
         QCOMPARE(*r.summary.settled, !rising);

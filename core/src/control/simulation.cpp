@@ -155,14 +155,21 @@ void summarise(const Design& design, const Reference& ref, const Vector6& home, 
         s.rise_time = *t90 - *t10;
     s.overshoot = std::max(0.0, peak - 1.0);
     // Settled: over the last 10 % of the run (the samples the error averages) the main axis stays within
-    // 2 % of the step of where it ends. A response still rising or ringing there has no steady state, so
-    // neither a settling time nor a steady-state error ("not settled"); one that settled away from the
-    // step (a loop without integral action) has its error.
+    // 2 % of the step of where it ends, and at the rate it moves there it would stay within that band over a
+    // run as long again. A response still rising (or creeping) or ringing there has no steady state, so
+    // neither a settling time nor a steady-state error ("not settled"); one that settled away from the step
+    // (a loop without integral action) has its error.
     const size_t tail = std::max<size_t>(1, samples.size() / 10);
-    const double y_end = samples.back().pose[k];
+    const SimulationSample& first = samples[samples.size() - tail];
+    const SimulationSample& last = samples.back();
+    const double band = 0.02 * std::abs(A);
     s.settled = true;
     for (size_t i = samples.size() - tail; i < samples.size(); ++i)
-        s.settled = *s.settled && std::abs((samples[i].pose[k] - y_end) / A) <= 0.02;
+        s.settled = *s.settled && std::abs(samples[i].pose[k] - last.pose[k]) <= band;
+    if (last.time > first.time) {
+        const double rate = (last.pose[k] - first.pose[k]) / (last.time - first.time); // [m/s or rad/s]
+        s.settled = *s.settled && std::abs(rate) * (last.time - samples.front().time) <= band;
+    }
     if (!*s.settled)
         return;
     std::optional<double> last_out;
@@ -432,7 +439,9 @@ const std::array<SimulationFigureSpec, std::size(kSimulationFigureNames)> kSimul
      .dimension = Dimension::SmallLength,
      .per_axis = true,
      .description = "Step: the step minus the mean of the main axis over the last 10 % of the run; \"not "
-                    "settled\" when the main axis moves by more than 2 % of the step in that window.",
+                    "settled\" when the main axis moves by more than 2 % of the step in that window, or "
+                    "would at its rate "
+                    "there over a run as long again.",
      .sense = Sense::LowerIsBetter},
     {.figure = SimulationFigure::RmsTrackingError,
      .name = "rms_tracking_error",

@@ -58,8 +58,9 @@ struct SimulationSummary {
     int axis = 2;                    //!< the reference's main axis, 0..5 (x y z rx ry rz)
     std::optional<double> rise_time; //!< step: 10 % to 90 % of the step [s]
     //! step: over the last 10 % of the run (the samples the steady-state error averages) the main axis stays
-    //! within 2 % of the step of its final value; nullopt without a step. When false the run ended still
-    //! rising or ringing: there is no settling time or steady-state error, and the faces say "not settled"
+    //! within 2 % of the step of its final value, and at the rate it moves there it would stay within that
+    //! band over a run as long again; nullopt without a step. When false the run ended still rising or
+    //! ringing: there is no settling time or steady-state error, and the faces say "not settled"
     //! (absentFigureText).
     std::optional<bool> settled;
     //! step, settled: from the step until it stays within 2 % of the step [s]; nullopt also when it
