@@ -9,11 +9,14 @@
 #include "stewart/control/response.h"
 #include "stewart/control/simulation.h"
 #include "stewart/control/tuning.h"
+#include "stewart/dynamics/modes.h"
 #include "stewart/io/design_file.h"
 #include "stewart/kinematics/inverse.h"
 #include "stewart/model/parameters.h"
+#include "stewart/test/file_dialog.h"
 #include "stewart/widgets/document/design_document.h"
 #include "stewart/widgets/dynamics/dynamics_panel.h"
+#include "stewart/widgets/dynamics/dynamics_plots.h"
 #include "stewart/widgets/dynamics/plot_decimation.h"
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/format.h"
@@ -43,6 +46,8 @@
 #include <QSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QValueAxis>
+#include <QXmlStreamReader>
 #include <QtTest>
 
 #include <algorithm>
@@ -81,6 +86,41 @@ QString axisTitle(QChartView* view, Qt::Alignment alignment) {
     return {};
 }
 
+//! The time cursor of `view` (the series the replay moves), or nullptr.
+QLineSeries* timeCursor(QChartView* view) {
+    for (QAbstractSeries* series : view->chart()->series())
+        if (series->objectName() == QLatin1String("dynamicsTimeCursor"))
+            return qobject_cast<QLineSeries*>(series);
+    return nullptr;
+}
+
+//! Why the ticks of `axis` are not 1-2-5 values of its range, or empty: a dynamic interval m·10^e (m ∈ {1, 2,
+//! 5}), an anchor that is a multiple of it in the range's first interval, 2..10 ticks, labels with the
+//! interval's decimals.
+QString notNice(const QValueAxis* axis) {
+    const QString name = axis->titleText() + QStringLiteral(": ");
+    if (axis->tickType() != QValueAxis::TicksDynamic)
+        return name + QStringLiteral("fixed ticks (%1 evenly spaced)").arg(axis->tickCount());
+    const double step = axis->tickInterval();
+    const double e = std::floor(std::log10(step) + 1e-9);
+    const double m = step / std::pow(10.0, e);
+    if (!(std::abs(m - 1) < 1e-9 || std::abs(m - 2) < 1e-9 || std::abs(m - 5) < 1e-9))
+        return name + QStringLiteral("interval %1").arg(step);
+    const double k = axis->tickAnchor() / step;
+    if (std::abs(k - std::round(k)) > 1e-6 || axis->tickAnchor() < axis->min() - 1e-9 * step ||
+        axis->tickAnchor() > axis->min() + step)
+        return name + QStringLiteral("anchor %1 for interval %2 from %3")
+                          .arg(axis->tickAnchor())
+                          .arg(step)
+                          .arg(axis->min());
+    const double count = std::floor((axis->max() - axis->tickAnchor()) / step + 1e-9) + 1;
+    if (count < 2 || count > 10)
+        return name + QStringLiteral("%1 ticks").arg(count);
+    if (axis->labelFormat() != QStringLiteral("%.%1f").arg(std::max(0, static_cast<int>(-e))))
+        return name + QStringLiteral("label format %1 for interval %2").arg(axis->labelFormat()).arg(step);
+    return {};
+}
+
 bool hasNonFiniteText(const QString& text) {
     static const QRegularExpression bad(QStringLiteral("\\b(nan|inf)\\b"),
                                         QRegularExpression::CaseInsensitiveOption);
@@ -92,6 +132,9 @@ bool hasNonFiniteText(const QString& text) {
 class TestDynamicsPanel : public QObject {
     Q_OBJECT
 private slots:
+    void initTestCase() {
+        testing::useQtDialogs(); // the export dialogs are answered as a user would
+    }
     void init() {
         m_doc = new DesignDocument;
         m_units = new DisplayUnits;
@@ -146,7 +189,17 @@ private slots:
         QVERIFY(summary.contains(QStringLiteral("PASS")) || summary.contains(QStringLiteral("FAIL")));
         // A step: the figures the core found are shown, in the run's units.
         QVERIFY2(summary.contains(QStringLiteral("steady-state error")), qPrintable(summary));
-        QCOMPARE(summary.contains(QStringLiteral("rise time")), direct.value->summary.rise_time.has_value());
+        // A figure the core has not is said as the core says it ("not reached", "not settled"), never n/a.
+        for (const auto figure :
+             {control::SimulationFigure::RiseTime, control::SimulationFigure::SettlingTime,
+              control::SimulationFigure::SteadyStateError}) {
+            const std::string_view absent = control::absentFigureText(direct.value->summary, figure);
+            if (!absent.empty())
+                QVERIFY2(summary.contains(toQString(control::simulationFigureSpec(figure).phrase) +
+                                          QLatin1Char(' ') + toQString(absent)),
+                         qPrintable(summary));
+        }
+        QVERIFY(summary.contains(QStringLiteral("rise time"))); // a step: said, as a value or as absent
         QVERIFY(!hasNonFiniteText(summary));
         const bool meets = run->response->meets_bandwidth_requirement;
         QVERIFY(summary.contains(meets ? QStringLiteral("PASS</b>") : QStringLiteral("FAIL</b>")));
@@ -341,6 +394,198 @@ private slots:
         QVERIFY(!m_panel->exportPlot(4, dir.filePath(QStringLiteral("modes.png"))).isEmpty());
         QVERIFY(m_panel->exportPlot(0, dir.filePath(QStringLiteral("plot.txt")))
                     .contains(QStringLiteral(".png")));
+    }
+
+    void ticksAreNiceOnScreenAndInExports() {
+        // Qt Charts' default ticks split the range in four (2.0, 2.55, 3.1, ...): every value axis carries
+        // 1-2-5 ticks instead (support/ticks.h), on screen and in an export at another size.
+        m_panel->resize(900, 700);
+        m_panel->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_panel));
+        QVERIFY(runFor(5.0));
+        for (int index = 0; index < 4; ++index) {
+            const auto axes = m_panel->chartView(index)->chart()->axes();
+            int values = 0;
+            for (QAbstractAxis* axis : axes)
+                if (auto* value = qobject_cast<QValueAxis*>(axis)) {
+                    ++values;
+                    const QString why = notNice(value);
+                    QVERIFY2(why.isEmpty(), qPrintable(why));
+                }
+            QCOMPARE(values,
+                     index == DynamicsPlots::BodeTab ? 1 : 2); // the Bode frequency axis is logarithmic
+        }
+        // The time axis from 0 to 5 ms: ticks on whole milliseconds or halves, never 1.25 or 1.67.
+        QValueAxis* time = nullptr;
+        for (QAbstractAxis* axis : m_panel->chartView(0)->chart()->axes(Qt::Horizontal))
+            time = qobject_cast<QValueAxis*>(axis);
+        QVERIFY(time != nullptr);
+        QCOMPARE(time->tickAnchor(), 0.0);
+        QVERIFY(time->tickInterval() == 0.5 || time->tickInterval() == 1.0 || time->tickInterval() == 2.0);
+        // An export lays the chart out at its own size and gives the ticks back after it.
+        const double before = time->tickInterval();
+        QTemporaryDir dir;
+        QCOMPARE(m_panel->exportPlot(0, dir.filePath(QStringLiteral("wide.svg")), false, QSize(3000, 400)),
+                 QString());
+        QCOMPARE(time->tickInterval(), before);
+        QVERIFY(notNice(time).isEmpty());
+    }
+
+    void playDrawsATimeCursor() {
+        // The replay's sample is marked on the pose, leg-error and force plots by a vertical line at its time
+        // spanning the plot, which follows Play and goes when the replay ends.
+        QVERIFY(runFor(5.0));
+        const auto& samples = m_panel->lastRun()->simulation->samples;
+        for (int index = 0; index < 3; ++index) {
+            QLineSeries* cursor = timeCursor(m_panel->chartView(index));
+            QVERIFY2(cursor != nullptr, qPrintable(QString::number(index)));
+            QVERIFY(!cursor->isVisible()); // no replay yet
+        }
+        QVERIFY(timeCursor(m_panel->chartView(DynamicsPlots::BodeTab)) == nullptr); // no time axis there
+        const auto expectCursorAt = [&](int sample) {
+            const double t = samples[static_cast<std::size_t>(sample)].time * 1e3; // ms
+            for (int index = 0; index < 3; ++index) {
+                QLineSeries* cursor = timeCursor(m_panel->chartView(index));
+                QVERIFY(cursor->isVisible());
+                const QList<QPointF> points = cursor->points();
+                QCOMPARE(points.size(), 2);
+                QCOMPARE(points[0].x(), t);
+                QCOMPARE(points[1].x(), t);
+                const auto* value =
+                    qobject_cast<QValueAxis*>(m_panel->chartView(index)->chart()->axes(Qt::Vertical).front());
+                QCOMPARE(points[0].y(), value->min());
+                QCOMPARE(points[1].y(), value->max());
+            }
+        };
+        const int middle = static_cast<int>(samples.size()) / 2;
+        m_panel->replaySlider()->setValue(middle);
+        expectCursorAt(middle);
+        int frames = 0;
+        const auto frame = connect(m_panel, &DynamicsPanel::replayPoseChanged, this, [&] {
+            ++frames;
+            expectCursorAt(m_panel->replaySlider()->value());
+        });
+        m_panel->playButton()->click();
+        QTRY_VERIFY_WITH_TIMEOUT(m_panel->replaySlider()->value() == m_panel->replaySlider()->maximum(),
+                                 60000);
+        QVERIFY(frames > 1);
+        disconnect(frame);
+        m_panel->stopReplay();
+        for (int index = 0; index < 3; ++index)
+            QVERIFY(!timeCursor(m_panel->chartView(index))->isVisible());
+        // The cursor is not data: the CSV of the pose plot has the reference and the pose only.
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("pose.csv"));
+        QCOMPARE(m_panel->exportPlot(0, csv), QString());
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readLine().count(','), 2);
+    }
+
+    void theModesTabShowsEachModesShape() {
+        // Each open-loop mode's shape, as the core computes it at the run's start pose (the oracle: linearise
+        // and naturalModes called here), one column per pose component with its unit, in the table and in
+        // its CSV; the closed-loop poles have none.
+        QVERIFY(runFor(3.0));
+        const dynamics::Modes modes =
+            dynamics::naturalModes(dynamics::linearise(m_doc->design(), m_panel->lastRun()->reference.start));
+        QTableWidget* table = m_panel->modesTable();
+        QCOMPARE(table->columnCount(), DynamicsPlots::kModeShapeColumn + 6);
+        QCOMPARE(table->horizontalHeaderItem(DynamicsPlots::kModeShapeColumn)->text(),
+                 QStringLiteral("x [m]"));
+        QCOMPARE(table->horizontalHeaderItem(DynamicsPlots::kModeShapeColumn + 5)->text(),
+                 QStringLiteral("rz [rad]"));
+        for (int k = 0; k < 6; ++k) {
+            double largest = 0.0;
+            for (int c = 0; c < 6; ++c) {
+                const QTableWidgetItem* item = table->item(k, DynamicsPlots::kModeShapeColumn + c);
+                QVERIFY(item != nullptr);
+                const double shown = item->data(Qt::UserRole).toDouble();
+                QVERIFY2(std::abs(shown - modes.shapes(c, k)) < 1e-12,
+                         qPrintable(QStringLiteral("mode %1 component %2: %3 against %4")
+                                        .arg(k + 1)
+                                        .arg(c)
+                                        .arg(shown)
+                                        .arg(modes.shapes(c, k))));
+                QCOMPARE(item->text().replace(QChar(0x2212), QLatin1Char('-')).toDouble(),
+                         std::round(shown * 100) / 100);
+                largest = std::max(largest, std::abs(shown));
+            }
+            QVERIFY(std::abs(largest - 1.0) < 1e-12);
+        }
+        for (int r = 6; r < table->rowCount(); ++r)
+            QCOMPARE(table->item(r, DynamicsPlots::kModeShapeColumn)->text(), QStringLiteral("—"));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("modes.csv"));
+        QCOMPARE(m_panel->exportPlot(DynamicsPlots::ModesTab, csv), QString());
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QList<QByteArray> lines = file.readAll().split('\n');
+        QCOMPARE(lines[0], QByteArray("mode,frequency [Hz],damping ratio,shape x [m],shape y [m],shape z [m],"
+                                      "shape rx [rad],shape ry [rad],shape rz [rad]"));
+        const QList<QByteArray> first = lines[1].split(',');
+        QCOMPARE(first.size(), 9);
+        for (int c = 0; c < 6; ++c)
+            QVERIFY(std::abs(first[3 + c].toDouble() - modes.shapes(c, 0)) < 1e-11);
+        QVERIFY(lines[7].endsWith(",,,,,,")); // a closed-loop pole: no shape
+    }
+
+    void svgIsLaidOutAtTheChosenSize() {
+        // The SVG is the PNG's layout as vectors: one user unit per logical pixel at 96 dpi (800 × 500 was
+        // written as a cramped 400 × 250); a larger one is drawn larger, its text with it.
+        QVERIFY(runFor(3.0));
+        QTemporaryDir dir;
+        for (const QSize size : {QSize(800, 500), QSize(1600, 1000)}) {
+            const QString path = dir.filePath(QStringLiteral("pose-%1.svg").arg(size.width()));
+            QCOMPARE(m_panel->exportPlot(0, path, false, size), QString());
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            QXmlStreamReader xml(&file);
+            QString width, viewBox;
+            double scale = 0.0;
+            while (!xml.atEnd())
+                if (xml.readNext() == QXmlStreamReader::StartElement) {
+                    if (xml.name() == QLatin1String("svg")) {
+                        width = xml.attributes().value(QLatin1String("width")).toString();
+                        viewBox = xml.attributes().value(QLatin1String("viewBox")).toString();
+                    } else if (xml.name() == QLatin1String("g") && scale == 0.0) {
+                        const auto m =
+                            QRegularExpression(QStringLiteral("matrix\\(([-0-9.e]+),([-0-9.e]+),"))
+                                .match(xml.attributes().value(QLatin1String("transform")).toString());
+                        if (m.hasMatch())
+                            scale = std::hypot(m.captured(1).toDouble(), m.captured(2).toDouble());
+                    }
+                }
+            QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+            QCOMPARE(viewBox.simplified(), QStringLiteral("0 0 %1 %2").arg(size.width()).arg(size.height()));
+            QVERIFY2(std::abs(width.chopped(2).toDouble() - size.width() * 25.4 / 96) < 0.01,
+                     qPrintable(width));
+            QVERIFY2(std::abs(scale - exportDrawScale(size)) < 1e-3, qPrintable(QString::number(scale)));
+        }
+        QCOMPARE(exportDrawScale(QSize(800, 500)), 1.0);
+        QVERIFY(std::abs(exportDrawScale(QSize(1600, 1000)) - 1000.0 / 600.0) < 1e-12);
+    }
+
+    void exportTypedWithoutAnExtensionTakesTheFilters() {
+        // The Export button's dialog, answered as a user would: "pose" typed with SVG chosen writes pose.svg
+        // (it was refused: "the file name must end in .png, .svg or .csv"), the trajectory filter pose.csv.
+        QVERIFY(runFor(3.0));
+        QTemporaryDir dir;
+        auto* button = m_panel->findChild<QPushButton*>(QStringLiteral("dynamicsExport"));
+        QVERIFY(button != nullptr);
+        const auto svg =
+            testing::answerNextFileDialog(dir.filePath(QStringLiteral("pose")), QStringLiteral("SVG"));
+        button->click();
+        QVERIFY(svg->answered);
+        QTRY_VERIFY(QFile::exists(dir.filePath(QStringLiteral("pose.svg"))));
+        QVERIFY2(svg->messages.isEmpty(), qPrintable(svg->messages.join('\n')));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("pose"))));
+        const auto csv =
+            testing::answerNextFileDialog(dir.filePath(QStringLiteral("run")), QStringLiteral("Trajectory"));
+        button->click();
+        QVERIFY(csv->answered);
+        QTRY_VERIFY(QFile::exists(dir.filePath(QStringLiteral("run.csv"))));
+        QVERIFY2(csv->messages.isEmpty(), qPrintable(csv->messages.join('\n')));
     }
 
     void decimationKeepsEveryBucketsExtremes() {
@@ -670,6 +915,16 @@ private slots:
             QVERIFY(window.grab().save(path));
             qInfo("dock picture: %s", qPrintable(path));
         }
+        // During Play: the time cursor on the plot, the 3D view at the magnified pose.
+        units->setSystem(UnitSystem::Engineering);
+        QTRY_VERIFY(!seriesPoints(panel->chartView(0), QStringLiteral("pose")).isEmpty());
+        panel->playButton()->click();
+        QTRY_VERIFY(panel->replaySlider()->value() > panel->replaySlider()->maximum() / 3);
+        panel->playButton()->click(); // pause there
+        QCoreApplication::processEvents();
+        const QString playing = QDir::temp().filePath(QStringLiteral("stewart-dynamics-dock-replay.png"));
+        QVERIFY(window.grab().save(playing));
+        qInfo("dock picture: %s", qPrintable(playing));
     }
 
     // The dock's limits are the core's (control/request_limits.h).

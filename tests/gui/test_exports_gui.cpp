@@ -1,12 +1,15 @@
 //! File > Export (widgets/actions/export_files.cpp): the menu's actions write through the prompter's path,
 //! the PDF sheet is one page of the SVG's size (1:1), an existing file is replaced only when asked, and a
-//! wrong suffix is a message, not a file.
+//! wrong suffix is a message, not a file. Every save dialog (document/save_file_name.h) completes a name
+//! typed without an extension with the chosen filter's, Save as and Export report as before.
 
 #include "stewart/io/design_file.h"
 #include "stewart/io/plate_sheet.h"
 #include "stewart/pdf/svg_pdf.h"
+#include "stewart/test/file_dialog.h"
 #include "stewart/test/gui_support.h"
 #include "stewart/widgets/actions/export_files.h"
+#include "stewart/widgets/document/save_file_name.h"
 #include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
@@ -28,6 +31,64 @@ private slots:
     void initTestCase() {
         QVERIFY(m_dir.isValid() && m_settings.isValid());
         useTemporarySettings(m_settings);
+        useQtDialogs();
+    }
+
+    void aNameWithoutExtensionTakesTheChosenFilters() {
+        const QString dynamics = QStringLiteral("PNG image (*.png);;SVG (*.svg);;CSV (*.csv);;"
+                                                "Trajectory of the run: time, poses, leg lengths (*.csv)");
+        QCOMPARE(withFilterExtension(QStringLiteral("/d/pose"), dynamics, QStringLiteral("SVG (*.svg)")),
+                 QStringLiteral("/d/pose.svg"));
+        QCOMPARE(
+            withFilterExtension(QStringLiteral("/d/run"), dynamics,
+                                QStringLiteral("Trajectory of the run: time, poses, leg lengths (*.csv)")),
+            QStringLiteral("/d/run.csv"));
+        // A name that matches one of the filters keeps it, whichever is chosen; case does not matter.
+        QCOMPARE(withFilterExtension(QStringLiteral("/d/pose.PNG"), dynamics, QStringLiteral("SVG (*.svg)")),
+                 QStringLiteral("/d/pose.PNG"));
+        // A dot is not an extension: "run.2" gets one.
+        QCOMPARE(
+            withFilterExtension(QStringLiteral("/d/run.2"), dynamics, QStringLiteral("PNG image (*.png)")),
+            QStringLiteral("/d/run.2.png"));
+        // Save as: the design filters ("All files (*)" chosen: the first filter's), as Save always did.
+        const QString designs = designFileFilter();
+        QCOMPARE(withFilterExtension(QStringLiteral("/d/design"), designs, QStringLiteral("All files (*)")),
+                 QStringLiteral("/d/design.stewart.json"));
+        QCOMPARE(withFilterExtension(QStringLiteral("/d/design.json"), designs, QString()),
+                 QStringLiteral("/d/design.json"));
+        QCOMPARE(withFilterExtension(QStringLiteral("/d/design.txt"), designs, QString()),
+                 QStringLiteral("/d/design.txt.stewart.json"));
+        QCOMPARE(withFilterExtension(QString(), designs, QString()), QString());
+    }
+
+    void theDialogsCompleteTheName() {
+        // The application's prompter, its dialogs answered as a user would.
+        const auto prompter = makeDialogPrompter();
+        const auto save =
+            answerNextFileDialog(m_dir.filePath(QStringLiteral("design")), QStringLiteral("Stewart"));
+        QCOMPARE(prompter->fileToSave(nullptr, m_dir.filePath(QStringLiteral("x.stewart.json"))),
+                 m_dir.filePath(QStringLiteral("design.stewart.json")));
+        QVERIFY(save->answered);
+        const auto report =
+            answerNextFileDialog(m_dir.filePath(QStringLiteral("report")), QStringLiteral("PDF"));
+        QCOMPARE(prompter->reportFileToSave(nullptr, m_dir.filePath(QStringLiteral("r.html"))),
+                 m_dir.filePath(QStringLiteral("report.pdf")));
+        QVERIFY(report->answered);
+        // File > Export's default (a sheet as DXF).
+        const auto sheet =
+            answerNextFileDialog(m_dir.filePath(QStringLiteral("sheet")), QStringLiteral("DXF"));
+        QCOMPARE(prompter->fileToExport(nullptr, QStringLiteral("Base plate sheet"),
+                                        m_dir.filePath(QStringLiteral("base-plate.pdf")),
+                                        QStringLiteral("PDF (*.pdf);;SVG (*.svg);;DXF R12 (*.dxf)")),
+                 m_dir.filePath(QStringLiteral("sheet.dxf")));
+        QVERIFY(sheet->answered);
+        // A completed name that exists is not replaced without a question (answered No here).
+        QVERIFY(writeText(m_dir.filePath(QStringLiteral("kept.csv")), "keep"));
+        const auto kept = answerNextFileDialog(m_dir.filePath(QStringLiteral("kept")), QStringLiteral("CSV"));
+        QCOMPARE(askSaveFileName(nullptr, QStringLiteral("Export"), QString(), QStringLiteral("CSV (*.csv)")),
+                 QString());
+        QCOMPARE(kept->messages.size(), 1);
+        QVERIFY(kept->messages.front().contains(QStringLiteral("kept.csv")));
     }
 
     void pdfSheetIsOnePageAtOneToOne() {

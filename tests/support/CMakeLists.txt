@@ -38,7 +38,8 @@ target_include_directories(stewart_allocation_counter PUBLIC ${CMAKE_CURRENT_SOU
 stewart_set_warnings(stewart_allocation_counter)
 
 if(STEWART_BUILD_GUI)
-  add_library(stewart_gui_test_support STATIC gui_support.cpp include/stewart/test/gui_support.h)
+  add_library(stewart_gui_test_support STATIC gui_support.cpp include/stewart/test/gui_support.h
+    include/stewart/test/file_dialog.h)
   target_link_libraries(stewart_gui_test_support PUBLIC stewart_test_support Stewart::widgets Qt6::Test)
   stewart_set_warnings(stewart_gui_test_support)
 endif()

@@ -71,21 +71,13 @@ QString askSaveFileName(QWidget* parent, const QString& title, const QString& su
     dialog.selectNameFilter(filterFor(suggestion, all));
     if (!suggestion.isEmpty())
         dialog.selectFile(suggestion);
-    // Qt's dialog adds the default suffix to a name without one before it asks about replacing a file.
-    const auto suffixOf = [](const QString& filter) {
-        const QStringList p = patternsOf(filter);
-        return p.isEmpty() ? QString() : extensionOf(p.front()).mid(1);
-    };
-    dialog.setDefaultSuffix(suffixOf(dialog.selectedNameFilter()));
-    QObject::connect(
-        &dialog, &QFileDialog::filterSelected, &dialog,
-        [&dialog, suffixOf](const QString& filter) { dialog.setDefaultSuffix(suffixOf(filter)); });
     if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty())
         return {};
     const QString typed = dialog.selectedFiles().front();
     const QString path = withFilterExtension(typed, filters, dialog.selectedNameFilter());
-    // A name the extension completed here (a native dialog without default suffixes, "run.2") was not the one
-    // the dialog asked about.
+    // The extension is completed here, not by the dialog's default suffix: that one is set once, while the
+    // filter can change (and a native dialog may not apply it). So the dialog asked about the name as typed,
+    // not about the one completed.
     if (path != typed && QFileInfo::exists(path) &&
         QMessageBox::question(
             parent, title, QObject::tr("%1 already exists. Replace it?").arg(QDir::toNativeSeparators(path)),

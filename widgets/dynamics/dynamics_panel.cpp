@@ -112,6 +112,8 @@ QLayout* DynamicsPanel::buildExportAndReplay() {
     row->addWidget(m_replay, 1);
     connect(m_replay, &DynamicsReplay::poseChanged, this, &DynamicsPanel::replayPoseChanged);
     connect(m_replay, &DynamicsReplay::ended, this, &DynamicsPanel::replayEnded);
+    connect(m_replay, &DynamicsReplay::timeShown, m_plots, &DynamicsPlots::showTimeCursor);
+    connect(m_replay, &DynamicsReplay::ended, m_plots, &DynamicsPlots::hideTimeCursor);
     return row;
 }
 

@@ -5,6 +5,8 @@
 #include "stewart/widgets/panels/format.h"
 #include "stewart/widgets/panels/png_export.h"
 
+#include "stewart/support/ticks.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QCoreApplication>
@@ -36,12 +38,54 @@ namespace {
 const QColor kLegColours[6] = {QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e), QColor(0x2c, 0xa0, 0x2c),
                                QColor(0xd6, 0x27, 0x28), QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b)};
 
+//! Logical pixels per tick along a horizontal and a vertical axis: room for a label and a gap.
+constexpr double kTickSpacingX = 80.0, kTickSpacingY = 45.0;
+
+//! Ticks of `axis` at the 1-2-5 values of its range (support/ticks.h, as the report's and the heat map's), as
+//! many as `pixels` [logical px] of axis hold at `spacing` px each (3..10, and at least two ticks), labelled
+//! with the step's decimals.
+void setNiceTicks(QValueAxis* axis, double pixels, double spacing) {
+    int count = std::clamp(static_cast<int>(pixels / spacing), 3, 10);
+    NiceTicks ticks = niceTicks(axis->min(), axis->max(), count);
+    while (ticks.values.size() < 2 && count < 10)
+        ticks = niceTicks(axis->min(), axis->max(), ++count);
+    if (ticks.values.empty())
+        return;
+    // Set only what changed: the chart lays itself out again on every change, and calls back here when
+    // that moves its plot area.
+    if (axis->tickType() != QValueAxis::TicksDynamic)
+        axis->setTickType(QValueAxis::TicksDynamic);
+    if (axis->tickAnchor() != ticks.values.front())
+        axis->setTickAnchor(ticks.values.front());
+    if (axis->tickInterval() != ticks.step)
+        axis->setTickInterval(ticks.step);
+    const QString format = QStringLiteral("%.%1f").arg(ticks.decimals());
+    if (axis->labelFormat() != format)
+        axis->setLabelFormat(format);
+    if (axis->minorTickCount() != 0)
+        axis->setMinorTickCount(0);
+}
+
+//! Nice ticks on every value axis of `chart` for its plot area as laid out now.
+void tickValueAxes(QChart* chart) {
+    const QRectF area = chart->plotArea();
+    for (QAbstractAxis* axis : chart->axes())
+        if (auto* value = qobject_cast<QValueAxis*>(axis)) {
+            const bool horizontal = axis->orientation() == Qt::Horizontal;
+            setNiceTicks(value, horizontal ? area.width() : area.height(),
+                         horizontal ? kTickSpacingX : kTickSpacingY);
+        }
+}
+
 QChartView* makeChartView(QWidget* parent, const QString& name) {
     auto* view = new QChartView(new QChart, parent);
     view->setObjectName(name);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumSize(240, 160);
     view->chart()->legend()->setAlignment(Qt::AlignRight);
+    // The ticks follow the plot's size: the dock's, or an export's while it is drawn.
+    QChart* chart = view->chart();
+    QObject::connect(chart, &QChart::plotAreaChanged, chart, [chart] { tickValueAxes(chart); });
     return view;
 }
 
@@ -71,14 +115,19 @@ std::pair<QValueAxis*, QValueAxis*> addValueAxes(QChart* chart, const QString& x
 void renderChart(QPainter& painter, QChartView* view, const QSizeF& size) {
     QChart* chart = view->chart();
     const QRectF before = chart->geometry();
-    chart->setGeometry(QRectF(QPointF(0, 0), size));
-    if (QGraphicsLayout* layout = chart->layout())
-        layout->activate();
-    QCoreApplication::sendPostedEvents(chart);
+    // Laid out twice: the ticks follow the new plot area, and their labels move it a little.
+    const auto layOut = [chart](const QRectF& geometry) {
+        chart->setGeometry(geometry);
+        for (int pass = 0; pass < 2; ++pass) {
+            if (QGraphicsLayout* layout = chart->layout())
+                layout->activate();
+            QCoreApplication::sendPostedEvents(chart);
+            tickValueAxes(chart);
+        }
+    };
+    layOut(QRectF(QPointF(0, 0), size));
     chart->scene()->render(&painter, QRectF(QPointF(0, 0), size), QRectF(QPointF(0, 0), size));
-    chart->setGeometry(before);
-    if (QGraphicsLayout* layout = chart->layout())
-        layout->activate();
+    layOut(before);
 }
 
 QString timeTitle() {
@@ -94,12 +143,24 @@ DynamicsPlots::DynamicsPlots(QWidget* parent) : QTabWidget(parent) {
     addTab(makeChartView(this, QStringLiteral("dynamicsErrorChart")), tr("Leg errors"));
     addTab(makeChartView(this, QStringLiteral("dynamicsForceChart")), tr("Forces"));
     addTab(makeChartView(this, QStringLiteral("dynamicsBodeChart")), tr("Bode"));
-    m_modes = new QTableWidget(0, 3, this);
+    m_modes = new QTableWidget(0, kModeShapeColumn + 6, this);
     m_modes->setObjectName(QStringLiteral("dynamicsModes"));
-    m_modes->setHorizontalHeaderLabels({tr("Mode"), tr("Frequency [Hz]"), tr("Damping ratio")});
+    QStringList headers{tr("Mode"), tr("Frequency [Hz]"), tr("Damping ratio")};
+    for (int k = 0; k < 6; ++k)
+        headers << QStringLiteral("%1 [%2]").arg(
+            toQString(kPoseCoordinates[static_cast<std::size_t>(k)].name),
+            k < 3 ? QStringLiteral("m") : QStringLiteral("rad"));
+    m_modes->setHorizontalHeaderLabels(headers);
+    for (int k = 0; k < 6; ++k)
+        m_modes->horizontalHeaderItem(kModeShapeColumn + k)
+            ->setToolTip(
+                tr("Mode shape: the open-loop mode as a twist of the platform (x y z of P's origin in "
+                   "m, rx ry rz in rad), scaled so that its largest component is 1; the shade is its "
+                   "size, blue positive, orange negative. Closed-loop poles have no shape here."));
     m_modes->verticalHeader()->setVisible(false);
     m_modes->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_modes->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_modes->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_modes->horizontalHeader()->setStretchLastSection(true);
     addTab(m_modes, tr("Modes"));
     m_plotTimer = new QTimer(this);
     m_plotTimer->setInterval(0);
@@ -152,6 +213,7 @@ void DynamicsPlots::plot(int index, QLineSeries* series, QList<QPointF> points) 
 
 void DynamicsPlots::show(const DynamicsRun* run, bool stale, UnitSystem system) {
     const QString suffix = stale ? tr(" (stale)") : QString();
+    m_cursors = {}; // deleted with their charts' series below
     dropPendingSeries();
     m_plotTimer->start(); // the series below, then `drawn`
     resetChart(chartView(PoseTab)->chart(), tr("Pose against reference") + suffix);
@@ -195,13 +257,29 @@ void DynamicsPlots::showModes(const DynamicsRun* run) {
         set(k, 0, tr("open loop %1").arg(k + 1));
         set(k, 1, QString::number(modes.frequencies[k], 'f', 1));
         set(k, 2, formatNumber(modes.damping_ratios[k], 3));
+        for (int c = 0; c < 6; ++c)
+            setShapeCell(k, c, modes.shapes(c, k));
     }
     for (int k = 0; k < closed; ++k) {
         const control::Pole& pole = run->poles[static_cast<std::size_t>(k)];
         set(open + k, 0, tr("closed loop %1").arg(k + 1));
         set(open + k, 1, QString::number(pole.frequency, 'f', 1));
         set(open + k, 2, formatNumber(pole.damping_ratio, 3));
+        for (int c = 0; c < 6; ++c)
+            set(open + k, kModeShapeColumn + c, QStringLiteral("—"));
     }
+}
+
+void DynamicsPlots::setShapeCell(int row, int component, double value) {
+    // Two decimals of the component, a shade of its size: a mode reads as "z 1.00, rx −0.42" at a glance.
+    const double v = std::isfinite(value) ? value : 0.0;
+    auto* item = new QTableWidgetItem(QString::number(v, 'f', 2).replace(QLatin1Char('-'), QChar(0x2212)));
+    item->setData(Qt::UserRole, v); // the number, for the CSV
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    QColor shade = v >= 0 ? kLegColours[0] : kLegColours[1];
+    shade.setAlphaF(static_cast<float>(0.6 * std::min(1.0, std::abs(v))));
+    item->setBackground(shade);
+    m_modes->setItem(row, kModeShapeColumn + component, item);
 }
 
 void DynamicsPlots::plotPose(const DynamicsRun& run, UnitSystem system) {
@@ -240,7 +318,9 @@ void DynamicsPlots::plotPose(const DynamicsRun& run, UnitSystem system) {
     time->setRange(0.0, s.samples.back().time * ms);
     const double margin = 0.05 * std::max(high - low, 1e-12);
     value->setRange(low - margin, high + margin);
+    tickValueAxes(chart);
     m_pendingSeries << PendingSeries{chart, wanted, time, value} << PendingSeries{chart, actual, time, value};
+    addTimeCursor(PoseTab, time, value);
 }
 
 template <class Field>
@@ -282,8 +362,10 @@ void DynamicsPlots::plotLegs(int index, const control::SimulationResult& s, cons
     x->setRange(0.0, s.samples.back().time * ms);
     const double m = 0.05 * std::max(hi - lo, 1e-12);
     y->setRange(lo - m, hi + m);
+    tickValueAxes(chart);
     for (QLineSeries* line : lines)
         m_pendingSeries << PendingSeries{chart, line, x, y};
+    addTimeCursor(index, x, y);
 }
 
 void DynamicsPlots::plotBode(const DynamicsRun& run) {
@@ -335,17 +417,54 @@ void DynamicsPlots::plotBode(const DynamicsRun& run) {
     lines << requirement << minus3;
     f->setRange(r.frequency.front(), r.frequency.back());
     db->setRange(lo - 3.0, hi + 3.0);
+    tickValueAxes(chart);
     for (QLineSeries* line : lines)
         m_pendingSeries << PendingSeries{chart, line, f, db};
+}
+
+void DynamicsPlots::addTimeCursor(int index, QValueAxis* time, QValueAxis* value) {
+    auto* cursor = new QLineSeries;
+    cursor->setObjectName(QStringLiteral("dynamicsTimeCursor"));
+    cursor->setPen(QPen(QColor(0x30, 0x30, 0x30), 1.0));
+    cursor->setVisible(false); // until the replay shows a sample; no name, so no legend entry
+    m_cursors[static_cast<std::size_t>(index)] = Cursor{cursor, value};
+    m_pendingSeries << PendingSeries{chartView(index)->chart(), cursor, time, value};
+}
+
+void DynamicsPlots::showTimeCursor(double time) {
+    const double t = time * dynamicsTimeUnit().scale;
+    for (const Cursor& c : m_cursors)
+        if (c.line != nullptr) {
+            c.line->replace(QList<QPointF>{{t, c.value->min()}, {t, c.value->max()}});
+            c.line->setVisible(true);
+        }
+}
+
+void DynamicsPlots::hideTimeCursor() {
+    for (const Cursor& c : m_cursors)
+        if (c.line != nullptr)
+            c.line->setVisible(false);
 }
 
 void DynamicsPlots::writeCsv(int index, QIODevice& file) const {
     QTextStream out(&file);
     if (index == ModesTab) {
-        out << "mode,frequency [Hz],damping ratio\n";
-        for (int r = 0; r < m_modes->rowCount(); ++r)
+        // The table's columns; a shape component as its number (empty for a closed-loop pole).
+        out << "mode,frequency [Hz],damping ratio";
+        for (int c = kModeShapeColumn; c < m_modes->columnCount(); ++c)
+            out << ",shape " << m_modes->horizontalHeaderItem(c)->text();
+        out << '\n';
+        out.setRealNumberPrecision(12);
+        for (int r = 0; r < m_modes->rowCount(); ++r) {
             out << m_modes->item(r, 0)->text() << ',' << m_modes->item(r, 1)->text() << ','
-                << m_modes->item(r, 2)->text() << '\n';
+                << m_modes->item(r, 2)->text();
+            for (int c = kModeShapeColumn; c < m_modes->columnCount(); ++c) {
+                out << ',';
+                if (const QVariant v = m_modes->item(r, c)->data(Qt::UserRole); v.isValid())
+                    out << v.toDouble();
+            }
+            out << '\n';
+        }
         out.flush();
         return;
     }
@@ -392,27 +511,33 @@ QString DynamicsPlots::exportPlot(int index, const QString& path, bool overwrite
         return tr("%1: %2").arg(path, file.errorString());
     attachAll(); // every series drawn before the chart is exported
     QChartView* view = chartView(index);
+    const double draw = exportDrawScale(size);
     if (suffix == QLatin1String("csv")) {
         writeCsv(index, file);
     } else if (suffix == QLatin1String("png")) {
-        // Laid out at `size` logical pixels, drawn at `scale` pixels each; 96 × scale dpi.
+        // `size` logical pixels drawn at `scale` pixels each, 96 × scale dpi; a figure larger than the dock's
+        // is laid out smaller and drawn larger (exportDrawScale), so its text grows with it.
         QImage image = pngExportImage(png, Qt::white);
+        image.setDevicePixelRatio(scale * draw);
         QPainter painter(&image);
         painter.setRenderHint(QPainter::Antialiasing);
-        renderChart(painter, view, QSizeF(size));
+        renderChart(painter, view, QSizeF(size) / draw);
         painter.end();
+        image.setDevicePixelRatio(scale);
         if (!image.save(&file, "PNG"))
             return tr("%1: could not encode the PNG").arg(path);
     } else {
+        // The PNG's layout as vectors: one SVG user unit per logical pixel at 96 dpi (800 × 500 is
+        // 211.7 × 132.3 mm).
         QSvgGenerator svg;
         svg.setOutputDevice(&file);
-        // Vector paths at 96 dpi: `size` / 2 points, e.g. 800 × 500 for the default 1600 × 1000.
-        const QSize points = size / 2;
-        svg.setSize(points);
-        svg.setViewBox(QRect(QPoint(0, 0), points));
+        svg.setSize(size);
+        svg.setViewBox(QRect(QPoint(0, 0), size));
+        svg.setResolution(static_cast<int>(kLogicalDpi));
         svg.setTitle(view->chart()->title());
         QPainter painter(&svg);
-        renderChart(painter, view, QSizeF(points));
+        painter.scale(draw, draw);
+        renderChart(painter, view, QSizeF(size) / draw);
         painter.end();
     }
     if (!file.commit())

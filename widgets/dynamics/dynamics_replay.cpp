@@ -129,7 +129,9 @@ void DynamicsReplay::showSample(int index) {
         return;
     m_replaying = true;
     const int i = std::clamp(index, 0, static_cast<int>(m_run->samples.size()) - 1);
-    m_time->setText(formatQuantity(m_run->samples[static_cast<std::size_t>(i)].time, dynamicsTimeUnit()));
+    const double time = m_run->samples[static_cast<std::size_t>(i)].time;
+    m_time->setText(formatQuantity(time, dynamicsTimeUnit()));
+    emit timeShown(time);
     emit poseChanged(pose(i, m_start));
 }
 

@@ -12,7 +12,6 @@
 #include <QPainter>
 #include <QSvgGenerator>
 
-#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -20,26 +19,15 @@ namespace stewart::widgets {
 
 namespace {
 
-//! The layout size of a view that reads as the dock does [logical px]: an export larger than it is the same
-//! figure drawn larger (text, lines, gaps and all), so its text grows with it.
-constexpr QSizeF kReadableLayout{800.0, 600.0};
-
-//! How much larger than its layout an export of `size` [logical px] is drawn: max(1, min(w / 800, h / 600));
-//! 2 for the default 1600 × 1200, so 10 px text on screen is 20 px in the export.
-double exportTextScale(QSize size) {
-    return std::max(
-        1.0, std::min(size.width() / kReadableLayout.width(), size.height() / kReadableLayout.height()));
-}
-
 //! A view of its own for an export of `size` [logical px] over `shown`'s controller, font and palette, laid
-//! out at `size` / exportTextScale(size): the layout (and so the titles, which elide only when the view is
+//! out at `size` / exportDrawScale(size): the layout (and so the titles, which elide only when the view is
 //! too narrow) follows the export's size, not the dock's width.
 void prepareExportView(HeatmapView& view, const HeatmapView& shown, QSize size) {
     view.setAttribute(Qt::WA_DontShowOnScreen);
     view.setFont(shown.font());
     view.setPalette(shown.palette());
     view.setUnitSystem(shown.unitSystem());
-    view.resize((QSizeF(size) / exportTextScale(size)).toSize());
+    view.resize((QSizeF(size) / exportDrawScale(size)).toSize());
 }
 
 } // namespace
@@ -55,7 +43,7 @@ QImage HeatmapPanel::renderImage(QSize size, double scale) const {
     HeatmapView view(m_controller);
     prepareExportView(view, *m_view, size);
     QImage image = pngExportImage(PngExportChoice{.size = size, .scale = scale}, Qt::transparent);
-    image.setDevicePixelRatio(scale * exportTextScale(size)); // the layout drawn to fill the image
+    image.setDevicePixelRatio(scale * exportDrawScale(size)); // the layout drawn to fill the image
     view.render(&image);
     image.setDevicePixelRatio(scale);
     return image;
@@ -83,7 +71,7 @@ Problems HeatmapPanel::exportSvg(const QString& path, bool overwrite, QSize size
     QPainter painter;
     if (!painter.begin(&svg))
         return {Problem{"", path.toStdString(), "could not draw the map as SVG"}};
-    painter.scale(exportTextScale(size), exportTextScale(size)); // the layout drawn to fill the drawing
+    painter.scale(exportDrawScale(size), exportDrawScale(size)); // the layout drawn to fill the drawing
     view.render(&painter);
     painter.end();
     return writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),

@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QSpinBox>
 
+#include <algorithm>
 #include <cmath>
 
 namespace stewart::widgets {
@@ -59,6 +60,12 @@ std::optional<PngExportChoice> askPngExport(QWidget* parent, const QString& titl
     if (ask.exec() != QDialog::Accepted)
         return std::nullopt;
     return PngExportChoice{.size = QSize(width->value(), height->value()), .scale = scale->scale()};
+}
+
+double exportDrawScale(QSize size) {
+    // The layout of a figure that reads as the dock's do [logical px].
+    constexpr double kReadableWidth = 800.0, kReadableHeight = 600.0;
+    return std::max(1.0, std::min(size.width() / kReadableWidth, size.height() / kReadableHeight));
 }
 
 void setPngScaleResolution(QImage& image, double scale) {

@@ -7,6 +7,7 @@
 // GUI thread's longest stall are measured by tests/benchmarks/bench_heatmap.cpp (docs/heatmap.md).
 
 #include "stewart/io/workspace_json.h"
+#include "stewart/test/file_dialog.h"
 #include "stewart/test/gui_support.h"
 #include "stewart/test/map_oracle.h"
 #include "stewart/widgets/document/design_document.h"
@@ -139,6 +140,8 @@ private slots:
     void designAxisDefaultsAreCentred();
     void pngExportAtAChosenSize();
     void svgExportIsTheMapAsVectorsAndOneImage();
+    void exportTypedWithoutAnExtensionTakesTheFilters();
+    void ticksAreNiceValues();
 };
 
 void TestHeatmap::colourMapIsViridis() {
@@ -780,8 +783,10 @@ void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
     QStringList texts;
     int images = 0;
     double widestImage = 0.0, smallestText = 1e9;
+    QString smallestLabel;
     QString width, viewBox;
-    // The scale of each open group's transform (QSvgGenerator writes "matrix(s,0,0,s,dx,dy)" on groups).
+    // The scale of each open group's transform (QSvgGenerator writes "matrix(a,b,c,d,dx,dy)" on groups: |(a,
+    // b)| for a scaled rotation).
     QList<double> scales{1.0};
     while (!xml.atEnd()) {
         const QXmlStreamReader::TokenType token = xml.readNext();
@@ -791,8 +796,11 @@ void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
             continue;
         if (xml.name() == QLatin1String("g")) {
             const QString transform = xml.attributes().value(QLatin1String("transform")).toString();
-            const auto m = QRegularExpression(QStringLiteral("matrix\\(([-0-9.e]+),")).match(transform);
-            scales.append(scales.last() * (m.hasMatch() ? m.captured(1).toDouble() : 1.0));
+            const auto m =
+                QRegularExpression(QStringLiteral("matrix\\(([-0-9.e]+),([-0-9.e]+),")).match(transform);
+            scales.append(
+                scales.last() *
+                (m.hasMatch() ? std::hypot(m.captured(1).toDouble(), m.captured(2).toDouble()) : 1.0));
         } else if (xml.name() == QLatin1String("svg")) {
             width = xml.attributes().value(QLatin1String("width")).toString();
             viewBox = xml.attributes().value(QLatin1String("viewBox")).toString();
@@ -804,9 +812,13 @@ void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
                         .value(QLatin1String("xlink:href"))
                         .startsWith(QLatin1String("data:image/png")));
         } else if (xml.name() == QLatin1String("text")) {
-            smallestText = std::min(
-                smallestText, scales.last() * xml.attributes().value(QLatin1String("font-size")).toDouble());
+            const double textSize =
+                scales.last() * xml.attributes().value(QLatin1String("font-size")).toDouble();
             texts << xml.readElementText(QXmlStreamReader::IncludeChildElements).simplified();
+            if (textSize < smallestText) {
+                smallestText = textSize;
+                smallestLabel = texts.last();
+            }
         }
     }
     QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
@@ -815,7 +827,8 @@ void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
     QVERIFY2(widestImage > 0.5 * size.width(), qPrintable(QString::number(widestImage)));
     // Text grows with the export: at 1600 × 1200 no text is smaller than 1/60 of the height (20 px; the
     // dock's 12 px text drawn at 1:1 was hard to read).
-    QVERIFY2(smallestText >= size.height() / 60.0, qPrintable(QString::number(smallestText)));
+    QVERIFY2(smallestText >= size.height() / 60.0,
+             qPrintable(QStringLiteral("%1 px: %2").arg(smallestText).arg(smallestLabel)));
     // One logical pixel per user unit, at 96 dpi: 1600 px wide is 423.33 mm.
     QCOMPARE(viewBox.simplified(), QStringLiteral("0 0 %1 %2").arg(size.width()).arg(size.height()));
     QVERIFY2(width.endsWith(QLatin1String("mm")) &&
@@ -855,6 +868,52 @@ void TestHeatmap::svgExportIsTheMapAsVectorsAndOneImage() {
     // The PNG says its resolution: 96 dpi at 1×, 192 dpi at 2×.
     QCOMPARE(png.dotsPerMeterX(), 3780);
     QCOMPARE(panel.renderImage(size, 2.0).dotsPerMeterX(), 7559);
+}
+
+// The export menu's dialogs answered as a user would: "map" typed writes map.svg and map.csv (it wrote a file
+// named "map" without an extension).
+void TestHeatmap::exportTypedWithoutAnExtensionTakesTheFilters() {
+    testing::useQtDialogs();
+    DesignDocument doc;
+    loadTabletop(doc);
+    DisplayUnits units;
+    HeatmapPanel panel(&doc, units);
+    QVERIFY(showExposed(panel, QSize(420, 640)));
+    QVERIFY(waitIdle(*panel.controller()));
+    QTemporaryDir dir;
+    const QString typed = dir.filePath(QStringLiteral("map"));
+    const auto svg = testing::answerNextFileDialog(typed, QStringLiteral("SVG"));
+    panel.exportSvgInteractively();
+    QVERIFY(svg->answered);
+    QVERIFY(QFile::exists(typed + QStringLiteral(".svg")));
+    const auto csv = testing::answerNextFileDialog(typed, QStringLiteral("CSV"));
+    panel.exportCsvInteractively();
+    QVERIFY(csv->answered);
+    QVERIFY(QFile::exists(typed + QStringLiteral(".csv")));
+    QVERIFY(!QFile::exists(typed));
+    QVERIFY2(svg->messages.isEmpty() && csv->messages.isEmpty(), qPrintable(svg->messages.join('\n')));
+}
+
+// The axes' and the colour bar's ticks are 1-2-5 values (support/ticks.h), labelled with the step's
+// decimals: the labels read back to multiples of one step m·10^e, m ∈ {1, 2, 5}.
+void TestHeatmap::ticksAreNiceValues() {
+    for (const auto& [lo, hi] :
+         {std::pair{-100.0, 100.0}, std::pair{0.6213, 0.6778}, std::pair{150.0, 450.0}}) {
+        const auto ticks = HeatmapView::labelledTicks(lo, hi, 8);
+        QVERIFY(ticks.size() >= 3 && ticks.size() <= 8);
+        const double step = ticks[1].value - ticks[0].value;
+        const double e = std::floor(std::log10(step) + 1e-9);
+        const double m = step / std::pow(10.0, e);
+        QVERIFY2(std::abs(m - 1) < 1e-6 || std::abs(m - 2) < 1e-6 || std::abs(m - 5) < 1e-6,
+                 qPrintable(QString::number(step)));
+        for (const auto& t : ticks) {
+            QVERIFY(t.value >= lo && t.value <= hi);
+            QString label = t.label;
+            QCOMPARE(label.replace(QChar(0x2212), QLatin1Char('-')).toDouble(), t.value);
+            QCOMPARE(label.section(QLatin1Char('.'), 1).size(), std::max(0, static_cast<int>(-e)));
+        }
+    }
+    QCOMPARE(HeatmapView::labelledTicks(-100.0, 100.0, 5).front().label, QStringLiteral("−100"));
 }
 
 QTEST_MAIN(TestHeatmap)

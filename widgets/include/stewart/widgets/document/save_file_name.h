@@ -17,8 +17,9 @@ QString withFilterExtension(const QString& path, const QString& filters, const Q
 
 //! Ask where to save (a QFileDialog in save mode titled `title`, starting at `suggestion`, offering
 //! `filters`; the filter of `suggestion`'s extension chosen first), the name completed by
-//! withFilterExtension. The dialog asks before replacing an existing file, also one whose name the extension
-//! completed. `chosen` (optional) receives the chosen filter. Empty when cancelled.
+//! withFilterExtension. The dialog asks before replacing an existing file, and a question of its own
+//! before replacing one whose name the extension completed. `chosen` (optional) receives the chosen filter.
+//! Empty when cancelled.
 QString askSaveFileName(QWidget* parent, const QString& title, const QString& suggestion,
                         const QString& filters, QString* chosen = nullptr);
 

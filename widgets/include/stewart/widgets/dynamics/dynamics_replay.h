@@ -45,6 +45,8 @@ public slots:
 
 signals:
     void poseChanged(const stewart::Pose& pose);
+    //! The sample on show is at run time `time` [s] (the plots' time cursor follows it).
+    void timeShown(double time);
     void ended();
 
 private:

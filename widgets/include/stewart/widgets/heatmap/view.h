@@ -53,6 +53,15 @@ public:
     void setUnitSystem(UnitSystem system);
     [[nodiscard]] UnitSystem unitSystem() const { return m_system; }
 
+    //! A tick of an axis or of the colour bar.
+    struct Tick {
+        double value; //!< [display unit]
+        QString label;
+    };
+    //! At most `count` ticks of [lo, hi] [display unit] (1-2-5 steps, support/ticks.h), labelled with the
+    //! step's decimals.
+    static std::vector<Tick> labelledTicks(double lo, double hi, int count);
+
 signals:
     void cellClicked(int column, int row);
     //! The cell under the mouse, (-1, -1) when it leaves the plot.
@@ -82,13 +91,6 @@ private:
         int reason; //!< a workspace::Reason, 0 = reachable, -1 = the current-point marker
         QString text;
     };
-    struct Tick {
-        double value; //!< [display unit]
-        QString label;
-    };
-    //! At most `count` ticks of [lo, hi] [display unit] (1-2-5 steps, support/ticks.h), labelled with the
-    //! step's decimals.
-    static std::vector<Tick> labelledTicks(double lo, double hi, int count);
 
     void refreshMap();
     void updateLegend();

@@ -45,6 +45,11 @@ std::optional<PngExportChoice> askPngExport(QWidget* parent, const QString& titl
 //! pixels), resolution 96 × scale dpi, filled with `fill`.
 QImage pngExportImage(const PngExportChoice& choice, const QColor& fill);
 
+//! How much larger than its layout an exported figure of `size` [logical px] is drawn, so that its text,
+//! lines and gaps read as they do on screen: the figure is laid out at `size` / f and drawn f times larger,
+//! f = max(1, min(w / 800, h / 600)) [unitless] (a 1600 × 1200 export: 2, so 12 px text is 24 px).
+double exportDrawScale(QSize size);
+
 //! Give `image` the resolution of `scale`: 96 × scale dpi in both directions (written as the PNG's pHYs).
 void setPngScaleResolution(QImage& image, double scale);
 
