@@ -35,6 +35,8 @@
 #include <QFile>
 #include <QImage>
 #include <QLabel>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPointer>
 #include <QProcess>
@@ -460,6 +462,11 @@ private slots:
         const int middle = static_cast<int>(samples.size()) / 2;
         m_panel->replaySlider()->setValue(middle);
         expectCursorAt(middle);
+        for (int index = 0; index < 3; ++index) { // not a legend entry
+            QChart* chart = m_panel->chartView(index)->chart();
+            for (QLegendMarker* marker : chart->legend()->markers(timeCursor(m_panel->chartView(index))))
+                QVERIFY(!marker->isVisible());
+        }
         int frames = 0;
         const auto frame = connect(m_panel, &DynamicsPanel::replayPoseChanged, this, [&] {
             ++frames;
@@ -470,6 +477,25 @@ private slots:
                                  60000);
         QVERIFY(frames > 1);
         disconnect(frame);
+        // A picture of the plots with the cursor at a third of the run, and of the modes table.
+        m_panel->resize(900, 1100);
+        m_panel->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_panel));
+        m_panel->replaySlider()->setValue(static_cast<int>(samples.size()) / 3);
+        QCoreApplication::processEvents();
+        for (int index = 0; index < 3; ++index) { // the plot with its cursor, as exported at 800 × 500
+            const QString picture =
+                QDir::temp().filePath(QStringLiteral("stewart-dynamics-plot%1-replay.png").arg(index));
+            QFile::remove(picture);
+            QCOMPARE(m_panel->exportPlot(index, picture, true, QSize(800, 500)), QString());
+            qInfo("plot picture: %s", qPrintable(picture));
+        }
+        m_panel->plots()->setCurrentIndex(DynamicsPlots::ModesTab);
+        QCoreApplication::processEvents();
+        const QString modes = QDir::temp().filePath(QStringLiteral("stewart-dynamics-modes.png"));
+        QVERIFY(m_panel->plots()->grab().save(modes));
+        qInfo("modes picture: %s", qPrintable(modes));
+        m_panel->plots()->setCurrentIndex(0);
         m_panel->stopReplay();
         for (int index = 0; index < 3; ++index)
             QVERIFY(!timeCursor(m_panel->chartView(index))->isVisible());
@@ -507,8 +533,9 @@ private slots:
                                         .arg(c)
                                         .arg(shown)
                                         .arg(modes.shapes(c, k))));
-                QCOMPARE(item->text().replace(QChar(0x2212), QLatin1Char('-')).toDouble(),
-                         std::round(shown * 100) / 100);
+                QCOMPARE(item->text().replace(QChar(0x2212), QLatin1Char('-')).toDouble() + 0.0,
+                         std::round(shown * 100) / 100 + 0.0);
+                QVERIFY(item->text() != QStringLiteral("−0.00"));
                 largest = std::max(largest, std::abs(shown));
             }
             QVERIFY(std::abs(largest - 1.0) < 1e-12);
@@ -562,6 +589,10 @@ private slots:
                      qPrintable(width));
             QVERIFY2(std::abs(scale - exportDrawScale(size)) < 1e-3, qPrintable(QString::number(scale)));
         }
+        const QString picture = QDir::temp().filePath(QStringLiteral("stewart-dynamics-pose.svg"));
+        QFile::remove(picture);
+        QCOMPARE(m_panel->exportPlot(0, picture, false, DynamicsPanel::kPlotExportSize), QString());
+        qInfo("SVG: %s", qPrintable(picture));
         QCOMPARE(exportDrawScale(QSize(800, 500)), 1.0);
         QVERIFY(std::abs(exportDrawScale(QSize(1600, 1000)) - 1000.0 / 600.0) < 1e-12);
     }
@@ -921,6 +952,8 @@ private slots:
         panel->playButton()->click();
         QTRY_VERIFY(panel->replaySlider()->value() > panel->replaySlider()->maximum() / 3);
         panel->playButton()->click(); // pause there
+        if (auto* scroll = qobject_cast<QScrollArea*>(dock->widget()))
+            scroll->ensureWidgetVisible(panel->plots()); // the plots with their cursor in the picture
         QCoreApplication::processEvents();
         const QString playing = QDir::temp().filePath(QStringLiteral("stewart-dynamics-dock-replay.png"));
         QVERIFY(window.grab().save(playing));

@@ -160,7 +160,8 @@ DynamicsPlots::DynamicsPlots(QWidget* parent) : QTabWidget(parent) {
     m_modes->verticalHeader()->setVisible(false);
     m_modes->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_modes->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_modes->horizontalHeader()->setStretchLastSection(true);
+    for (int k = 0; k < 6; ++k) // the shape's six columns share the width left
+        m_modes->horizontalHeader()->setSectionResizeMode(kModeShapeColumn + k, QHeaderView::Stretch);
     addTab(m_modes, tr("Modes"));
     m_plotTimer = new QTimer(this);
     m_plotTimer->setInterval(0);
@@ -273,7 +274,9 @@ void DynamicsPlots::showModes(const DynamicsRun* run) {
 void DynamicsPlots::setShapeCell(int row, int component, double value) {
     // Two decimals of the component, a shade of its size: a mode reads as "z 1.00, rx −0.42" at a glance.
     const double v = std::isfinite(value) ? value : 0.0;
-    auto* item = new QTableWidgetItem(QString::number(v, 'f', 2).replace(QLatin1Char('-'), QChar(0x2212)));
+    const double shown = std::abs(v) < 0.005 ? 0.0 : v; // "0.00", not "−0.00"
+    auto* item =
+        new QTableWidgetItem(QString::number(shown, 'f', 2).replace(QLatin1Char('-'), QChar(0x2212)));
     item->setData(Qt::UserRole, v); // the number, for the CSV
     item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     QColor shade = v >= 0 ? kLegColours[0] : kLegColours[1];
@@ -437,6 +440,9 @@ void DynamicsPlots::showTimeCursor(double time) {
         if (c.line != nullptr) {
             c.line->replace(QList<QPointF>{{t, c.value->min()}, {t, c.value->max()}});
             c.line->setVisible(true);
+            if (QChart* chart = c.line->chart()) // a shown series shows its legend marker again
+                for (QLegendMarker* marker : chart->legend()->markers(c.line))
+                    marker->setVisible(false);
         }
 }
 
