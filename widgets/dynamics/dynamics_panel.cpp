@@ -2,6 +2,7 @@
 
 #include "stewart/control/trajectory_csv.h"
 #include "stewart/io/design_file.h"
+#include "stewart/widgets/document/save_file_name.h"
 #include "stewart/widgets/dynamics/dynamics_plots.h"
 #include "stewart/widgets/dynamics/dynamics_reference_form.h"
 #include "stewart/widgets/dynamics/dynamics_replay.h"
@@ -13,7 +14,6 @@
 #include "stewart/widgets/panels/vertical_scroll_area.h"
 
 #include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -139,6 +139,8 @@ QLayout* DynamicsPanel::buildExportAndReplay() {
     row->addWidget(m_replay, 1);
     connect(m_replay, &DynamicsReplay::poseChanged, this, &DynamicsPanel::replayPoseChanged);
     connect(m_replay, &DynamicsReplay::ended, this, &DynamicsPanel::replayEnded);
+    connect(m_replay, &DynamicsReplay::timeShown, m_plots, &DynamicsPlots::showTimeCursor);
+    connect(m_replay, &DynamicsReplay::ended, m_plots, &DynamicsPlots::hideTimeCursor);
     return row;
 }
 
@@ -169,8 +171,7 @@ void DynamicsPanel::exportInteractively() {
                                           : tr("PNG image (*.png);;SVG (*.svg);;CSV (*.csv)")) +
         QStringLiteral(";;") + trajectory;
     QString chosenFilter;
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export %1").arg(tab), QString(), filters, &chosenFilter);
+    const QString path = askSaveFileName(this, tr("Export %1").arg(tab), QString(), filters, &chosenFilter);
     if (path.isEmpty())
         return;
     QString failure;
