@@ -937,7 +937,7 @@ private slots:
             units->setSystem(system);
             QTRY_VERIFY(!seriesPoints(panel->chartView(0), QStringLiteral("pose")).isEmpty());
             QCoreApplication::processEvents();
-            // Said, not checked: at 1280 × 720 the dock's panel is wider than its tab (see the report).
+            // That no field of the dock is cut off at 1280 × 720 is checked by everyPanelFitsAtCommonSizes.
             if (auto* scroll = qobject_cast<QScrollArea*>(dock->widget()))
                 qInfo("horizontal scroll bar shown: %d", scroll->horizontalScrollBar()->isVisible());
             QVERIFY(!panel->isStale());
