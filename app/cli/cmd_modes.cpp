@@ -5,6 +5,7 @@
 #include "output.h"
 
 #include "stewart/control/response.h"
+#include "stewart/io/dynamics_json.h"
 
 #include <iomanip>
 #include <ostream>
@@ -26,20 +27,7 @@ int run(const Invocation& in) {
     const dynamics::Modes modes = dynamics::naturalModes(model);
     const auto poles = control::closedLoopPoles(design, model);
     if (in.args.flag("json")) {
-        nlohmann::ordered_json j;
-        j["pose"] = toJson(*pose);
-        j["frequencies"] = toJson(modes.frequencies);
-        j["damping_ratios"] = toJson(modes.damping_ratios);
-        j["mode_shapes"] = toJson(Matrix6(modes.shapes.transpose()));
-        j["mass_matrix"] = toJson(model.mass_matrix);
-        j["stiffness_matrix"] = toJson(model.stiffness_matrix);
-        j["geometric_stiffness"] = toJson(model.geometric_stiffness);
-        j["damping_matrix"] = toJson(model.damping_matrix);
-        auto p = nlohmann::ordered_json::array();
-        for (const auto& pole : poles)
-            p.push_back({{"frequency", pole.frequency}, {"damping_ratio", pole.damping_ratio}});
-        j["closed_loop_poles"] = p;
-        in.out << j.dump(2) << "\n";
+        in.out << modesToJson(*pose, model, modes, poles).dump(2) << "\n";
         return kExitSuccess;
     }
     in.out << "design: " << design.name << "\n";

@@ -4,6 +4,7 @@
 #include "options.h"
 #include "output.h"
 #include "stewart/control/request_limits.h"
+#include "stewart/io/dynamics_json.h"
 
 #include <iomanip>
 #include <numbers>
@@ -72,28 +73,7 @@ int run(const Invocation& in) {
             return kExitInvalid;
     }
     if (in.args.flag("json")) {
-        nlohmann::ordered_json j;
-        j["kind"] = std::string(enumName(kind));
-        j["frequency"] = r.frequency;
-        auto mag = nlohmann::ordered_json::array(), ph = nlohmann::ordered_json::array(),
-             full = nlohmann::ordered_json::array();
-        for (size_t p = 0; p < r.frequency.size(); ++p) {
-            mag.push_back(toJson(r.magnitude[p]));
-            ph.push_back(toJson(r.phase[p]));
-            full.push_back(toJson(r.full_magnitude[p]));
-        }
-        j["magnitude"] = mag;
-        j["phase"] = ph;
-        j["full_magnitude"] = full;
-        auto bw = nlohmann::ordered_json::array();
-        for (const auto& b : r.bandwidth)
-            bw.push_back(toJson(b));
-        j["bandwidth"] = bw;
-        j["bandwidth_requirement"] = design.requirements.bandwidth;
-        j["meets_bandwidth_requirement"] = kind == control::ResponseKind::Reference
-                                               ? nlohmann::ordered_json(r.meets_bandwidth_requirement)
-                                               : nlohmann::ordered_json();
-        in.out << j.dump(2) << "\n";
+        in.out << responseToJson(design, r).dump(2) << "\n";
         return kExitSuccess;
     }
     in.out << "design: " << design.name << "\n"

@@ -5,6 +5,7 @@
 #include "output.h"
 #include "stewart/control/request_limits.h"
 #include "stewart/control/trajectory_csv.h"
+#include "stewart/io/dynamics_json.h"
 
 #include <ostream>
 
@@ -56,30 +57,7 @@ int run(const Invocation& in) {
             return kExitInvalid;
     }
     if (in.args.flag("json")) {
-        nlohmann::ordered_json j;
-        auto rows = [&](auto get) {
-            auto a = nlohmann::ordered_json::array();
-            for (const auto& s : r.samples)
-                a.push_back(get(s));
-            return a;
-        };
-        j["time"] = rows([](const control::SimulationSample& s) { return nlohmann::ordered_json(s.time); });
-        j["pose"] = rows([](const control::SimulationSample& s) { return toJson(s.pose); });
-        j["pose_reference"] =
-            rows([](const control::SimulationSample& s) { return toJson(s.pose_reference); });
-        j["leg_lengths"] = rows([](const control::SimulationSample& s) { return toJson(s.leg_lengths); });
-        j["leg_length_errors"] =
-            rows([](const control::SimulationSample& s) { return toJson(s.leg_length_errors); });
-        j["actuator_forces"] =
-            rows([](const control::SimulationSample& s) { return toJson(s.actuator_forces); });
-        j["saturated"] =
-            rows([](const control::SimulationSample& s) { return nlohmann::ordered_json(s.saturated); });
-        j["summary"] = toJson(r.summary);
-        j["status"] = std::string(enumName(r.status));
-        j["message"] = r.message;
-        j["stop_time"] = r.stop_time;
-        j["integration_step"] = r.integration_step;
-        in.out << j.dump(2) << "\n";
+        in.out << simulationToJson(r).dump(2) << "\n";
     } else {
         in.out << "design: " << design.name << "\n";
         in.out << "reference: " << *in.args.value("reference") << ", "

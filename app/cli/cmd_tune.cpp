@@ -3,6 +3,7 @@
 #include "dynamics_output.h"
 #include "options.h"
 #include "output.h"
+#include "stewart/io/dynamics_json.h"
 
 #include <ostream>
 
@@ -36,22 +37,7 @@ int run(const Invocation& in) {
             return kExitInvalid;
     }
     if (in.args.flag("json")) {
-        nlohmann::ordered_json j;
-        j["target_bandwidth"] = t.target_bandwidth;
-        j["kp"] = t.controller.kp;
-        j["ki"] = t.controller.ki;
-        j["kd"] = t.controller.kd;
-        auto bw = nlohmann::ordered_json::array();
-        for (const auto& b : t.linear_bandwidth)
-            bw.push_back(toJson(b));
-        j["linear_bandwidth"] = bw;
-        j["minimum_damping_ratio"] = t.minimum_damping_ratio;
-        j["damping_margin"] = t.damping_margin;
-        j["limited_by_damping"] = t.limited_by_damping;
-        j["simulated_amplitude_ratio"] = toJson(t.simulated_amplitude_ratio);
-        j["simulation_meets_target"] = t.simulation_meets_target;
-        j["note"] = t.note;
-        in.out << j.dump(2) << "\n";
+        in.out << tuningToJson(t).dump(2) << "\n";
     } else {
         in.out << "design: " << design.name
                << "\ntarget bandwidth: " << human(bandwidth, Dimension::Frequency, units) << "\n";

@@ -8,8 +8,6 @@
 
 namespace stewart::cli {
 
-using Json = nlohmann::ordered_json;
-
 std::optional<dynamics::LinearModel> linearModelAt(const Invocation& in, const Pose& pose) {
     try {
         return dynamics::linearise(in.file.design, pose);
@@ -17,44 +15,6 @@ std::optional<dynamics::LinearModel> linearModelAt(const Invocation& in, const P
         in.err << in.design_path << ": --pose: " << e.what() << "\n";
         return std::nullopt;
     }
-}
-
-Json toJson(const Vector6& v) {
-    Json a = Json::array();
-    for (int k = 0; k < 6; ++k)
-        a.push_back(std::isfinite(v[k]) ? Json(v[k]) : Json());
-    return a;
-}
-
-Json toJson(const Matrix6& m) {
-    Json a = Json::array();
-    for (int r = 0; r < 6; ++r)
-        a.push_back(toJson(Vector6(m.row(r).transpose())));
-    return a;
-}
-
-Json toJson(const std::optional<double>& v) {
-    return v && std::isfinite(*v) ? Json(*v) : Json();
-}
-
-Json toJson(const Pose& p) {
-    return toJson(p.vector());
-}
-
-Json toJson(const control::SimulationSummary& s) {
-    Json j;
-    j["axis"] = std::string(kPoseCoordinateNames[static_cast<size_t>(s.axis)]);
-    j["rise_time"] = toJson(s.rise_time);
-    j["settling_time"] = toJson(s.settling_time);
-    j["overshoot"] = toJson(s.overshoot);
-    j["steady_state_error"] = toJson(s.steady_state_error);
-    j["rms_tracking_error"] = toJson(s.rms_tracking_error);
-    j["rms_leg_length_error"] = s.rms_leg_length_error;
-    j["peak_actuator_force"] = s.peak_actuator_force;
-    j["force_max"] = s.force_max;
-    j["saturated_samples"] = s.saturated_samples;
-    j["peak_stroke"] = s.peak_stroke;
-    return j;
 }
 
 namespace {

@@ -51,22 +51,26 @@ void walk(const nlohmann::ordered_json& node, const std::string& prefix, const s
         if (key.starts_with("x_"))
             continue;
         std::string message = "unknown key, kept as it is";
-        const std::string* nearest = nullptr;
-        std::size_t best = 0;
-        for (const std::string& known : knownDesignKeys()) {
-            const std::size_t d = editDistance(path, known);
-            if (nearest == nullptr || d < best) {
-                nearest = &known;
-                best = d;
-            }
-        }
-        if (nearest != nullptr && 3 * best <= nearest->size())
-            message += "; did you mean \"" + *nearest + "\"?";
+        if (const std::string nearest = nearestName(path, knownDesignKeys()); !nearest.empty())
+            message += "; did you mean \"" + nearest + "\"?";
         out.push_back(Problem{source, path, message, 0, 0});
     }
 }
 
 } // namespace
+
+std::string nearestName(const std::string& name, const std::vector<std::string>& candidates) {
+    const std::string* nearest = nullptr;
+    std::size_t best = 0;
+    for (const std::string& known : candidates) {
+        const std::size_t d = editDistance(name, known);
+        if (nearest == nullptr || d < best) {
+            nearest = &known;
+            best = d;
+        }
+    }
+    return nearest != nullptr && 3 * best <= nearest->size() ? *nearest : std::string();
+}
 
 const std::vector<std::string>& knownDesignKeys() {
     static const std::vector<std::string> keys = [] {

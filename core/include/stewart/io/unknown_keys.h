@@ -14,6 +14,11 @@ namespace stewart {
 //! arrays by their own key, `payload.inertia`).
 const std::vector<std::string>& knownDesignKeys();
 
+//! The candidate nearest `name` (fewest edits: insertions, deletions, substitutions) when it is close, at
+//! most a third of its length edited; "" when none is (the "did you mean" of the warnings below and of the
+//! Python module's parameter names).
+std::string nearestName(const std::string& name, const std::vector<std::string>& candidates);
+
 //! One warning per unknown key of `file.document` (not descending into an unknown object), with `source` as
 //! the problem's file: path = the key's JSON path, message = "unknown key, kept as it is; did you mean
 //! `payload.mass`?" (the suggestion only when a known key is close: at most a third of its length edited).
