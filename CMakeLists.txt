@@ -15,6 +15,22 @@ option(STEWART_BUILD_BENCHMARKS "Build the Google Benchmark targets (not run by 
 # The fuzz targets of tests/fuzz as libFuzzer binaries (clang; the `fuzz` preset). Without it they are built
 # as replayers of their stored inputs, part of the test suite.
 option(STEWART_BUILD_FUZZERS "Build tests/fuzz with libFuzzer (needs clang)" OFF)
+# The Python module stewart_designer (python/, docs/python.md): on by default where pybind11 and the Python 3
+# headers are found (Debian: pybind11-dev, python3-dev); Debian's /usr/bin/python3 unless Python3_EXECUTABLE
+# names another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  option(STEWART_PYTHON "Build the Python module stewart_designer (pybind11)" ON)
+else()
+  option(STEWART_PYTHON "Build the Python module stewart_designer (pybind11)" OFF)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(StewartWarnings)
@@ -30,6 +46,9 @@ if(STEWART_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+if(STEWART_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(STEWART_BUILD_TESTS)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
