@@ -9,6 +9,8 @@
 #include "stewart/kinematics/limits.h"
 #include "stewart/support/limits.h"
 
+#include <pybind11/stl.h>
+
 #include <cmath>
 
 namespace stewart::python {

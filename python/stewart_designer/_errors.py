@@ -13,11 +13,15 @@ class Problem(NamedTuple):
     column: int = 0
 
     def __str__(self) -> str:
-        # The core's formatProblem: "file:line:column: message" or "file: path: message".
-        if self.file and self.line:
-            return f"{self.file}:{self.line}:{self.column}: {self.message}"
-        parts = [p for p in (self.file, self.path) if p]
-        return ": ".join(parts + [self.message])
+        # The core's formatProblem, as stewart-cli prints it: "file:line 2, column 16: path: message".
+        out = self.file
+        if self.line > 0:
+            out += (":" if out else "") + f"line {self.line}"
+            if self.column > 0:
+                out += f", column {self.column}"
+        if self.path:
+            out += (": " if out else "") + self.path
+        return (out + ": " if out else "") + self.message
 
 
 class DesignError(ValueError):
