@@ -82,6 +82,11 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE ${STEWART_HOMEPAGE})
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The Python module (python/, docs/python.md) imports NumPy; its sweeps use pandas, Dask and h5py.
+if(STEWART_PYTHON)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-pandas, python3-dask, python3-distributed, python3-h5py, python3-tqdm")
+endif()
 # The synopsis is CPACK_PACKAGE_DESCRIPTION_SUMMARY; CPack indents these lines and writes an empty one as " .".
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "Stewart Designer lays out the six legs of a Stewart platform (hexapod) and
@@ -91,6 +96,7 @@ dynamics and the leg controllers. It exports the assembled platform (STL,
 OBJ) and manufacturing sheets of the plates (SVG, DXF, PDF).
 
 The package holds the desktop application stewart-designer, the command
-line stewart-cli, example designs, component catalogues and the manual.")
+line stewart-cli, the Python module stewart_designer with its sweep tool
+stewart-sweep, example designs, component catalogues and the manual.")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 include(CPack)

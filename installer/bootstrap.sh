@@ -37,6 +37,10 @@ packages=(
   clang-14 libclang-rt-14-dev # libFuzzer and clang's sanitizer runtimes: the fuzz targets of tests/fuzz
   # The Debian package: dpkg-shlibdeps (dpkg-dev), the PNG icons (librsvg2-bin), and its validators.
   dpkg-dev librsvg2-bin desktop-file-utils appstream lintian
+  # The Python module stewart_designer (python/, docs/python.md), its tests (pytest) and sweeps (Dask, pandas,
+  # h5py checkpoints, tqdm progress); matplotlib for the tour's plots.
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-dask python3-distributed
+  python3-h5py python3-tqdm python3-matplotlib
 )
 
 install_missing() {

@@ -35,12 +35,12 @@ foreach(file IN LISTS STEWART_PYTHON_FILES)
 endforeach()
 add_custom_target(stewart_python ALL DEPENDS stewart_python_core ${copied})
 
-# Into the dist-packages of Debian's python3 (the package's /usr/lib/python3/dist-packages), with the
-# `stewart-sweep` script.
+# Into the dist-packages of Debian's python3 (/usr/lib/python3/dist-packages in the Debian package, component
+# app like the programs: installer/package-contents.txt lists the files), with the `stewart-sweep` script.
 set(STEWART_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Where the stewart_designer package is installed, relative to the prefix")
 install(TARGETS stewart_python_core LIBRARY DESTINATION ${STEWART_PYTHON_INSTALL_DIR}/stewart_designer
-        COMPONENT python)
+        COMPONENT app)
 list(TRANSFORM STEWART_PYTHON_FILES PREPEND stewart_designer/ OUTPUT_VARIABLE sources)
-install(FILES ${sources} DESTINATION ${STEWART_PYTHON_INSTALL_DIR}/stewart_designer COMPONENT python)
-install(PROGRAMS stewart-sweep DESTINATION bin COMPONENT python)
+install(FILES ${sources} DESTINATION ${STEWART_PYTHON_INSTALL_DIR}/stewart_designer COMPONENT app)
+install(PROGRAMS stewart-sweep DESTINATION bin COMPONENT app)
