@@ -90,7 +90,10 @@ def evaluate_point(design, values, analyses, options=None):
 
 
 def run_batch(design_json, points, analyses, options, first):
-    """A task: rows of points[...] (their indices start at `first`), as a list of dicts (picklable)."""
+    """A task: the rows of points[...] (their indices start at `first`) as a pandas DataFrame (columns pickle
+    as whole arrays: far cheaper to send back than one dict per row)."""
+    import pandas as pd
+
     design = Design.from_json(design_json) if isinstance(design_json, str) else design_json
     rows = []
     for k, item in enumerate(points):
@@ -99,7 +102,7 @@ def run_batch(design_json, points, analyses, options, first):
         else:
             row = evaluate_point(design, item, analyses, options)
         rows.append({"point": first + k, **({} if isinstance(item, str) else item), **row})
-    return rows
+    return pd.DataFrame.from_records(rows)
 
 
 def grid_points(grid):
@@ -130,7 +133,9 @@ def _fingerprint(design_json, points, analyses, options):
 
 
 class _Checkpoint:
-    """Finished batches in an HDF5 file: one dataset per batch (its rows as JSON text, floats exact)."""
+    """Finished batches in an HDF5 file, one group per batch and a dataset per column: numbers and booleans
+    as they are, any other column as JSON text per cell (exact: NaN and None kept apart), so a batch reads
+    back equal to what was computed."""
 
     def __init__(self, path, fingerprint):
         import h5py
@@ -148,12 +153,39 @@ class _Checkpoint:
                 f.create_group("batches")
 
     def done(self):
-        with self.h5py.File(self.path, "r") as f:
-            return {int(k): json.loads(f["batches"][k][()].decode()) for k in f["batches"]}
+        import pandas as pd
 
-    def write(self, first, rows):
+        batches = {}
+        with self.h5py.File(self.path, "r") as f:
+            for name, group in f["batches"].items():
+                if name.endswith(".partial"):  # a batch whose writing was interrupted: computed again
+                    continue
+                columns = json.loads(group.attrs["columns"])
+                data = {}
+                for k, column in enumerate(columns):
+                    dataset = group[str(k)]
+                    if dataset.attrs.get("json", False):
+                        data[column] = pd.Series([json.loads(v) for v in dataset.asstr()[()]], dtype=object)
+                    else:
+                        data[column] = dataset[()]
+                batches[int(name)] = pd.DataFrame(data, columns=columns)
+        return batches
+
+    def write(self, first, frame):
         with self.h5py.File(self.path, "a") as f:
-            f["batches"].create_dataset(str(first), data=np.bytes_(json.dumps(rows).encode()))
+            if f"{first}.partial" in f["batches"]:
+                del f["batches"][f"{first}.partial"]
+            group = f["batches"].create_group(f"{first}.partial")
+            group.attrs["columns"] = json.dumps(list(frame.columns))
+            for k, column in enumerate(frame.columns):
+                values = frame[column]
+                if values.dtype == object:
+                    text = [json.dumps(v) for v in values]
+                    dataset = group.create_dataset(str(k), data=np.array(text, dtype=self.h5py.string_dtype()))
+                    dataset.attrs["json"] = True
+                else:
+                    group.create_dataset(str(k), data=values.to_numpy())
+            f["batches"].move(f"{first}.partial", str(first))  # whole batches only
             f.flush()
 
 
@@ -230,14 +262,14 @@ def sweep(design, grid=None, samples=None, bounds=None, designs=None, analyses=(
         if bar is not None:
             bar.update(done_points)
 
-        def finish(first, rows):
+        def finish(first, frame):
             nonlocal done_points
-            finished[first] = rows
+            finished[first] = frame
             if store is not None:
-                store.write(first, rows)
-            done_points += len(rows)
+                store.write(first, frame)
+            done_points += len(frame)
             if bar is not None:
-                bar.update(len(rows))
+                bar.update(len(frame))
             if callable(progress):
                 progress(done_points, len(points))
 
@@ -268,11 +300,9 @@ def sweep(design, grid=None, samples=None, bounds=None, designs=None, analyses=(
         if own_cluster is not None:
             client.close()
             own_cluster.close()
-    rows = [row for s in sorted(finished) for row in finished[s]]
-    df = pd.DataFrame.from_records(rows)
-    if len(df):
-        df = df.sort_values("point", kind="stable").reset_index(drop=True)
-    return df
+    if not finished:
+        return pd.DataFrame(columns=["point", "status", "problems"])
+    return pd.concat([finished[s] for s in sorted(finished)], ignore_index=True, sort=False)
 
 
 def _parse_grid(text):

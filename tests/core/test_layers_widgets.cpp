@@ -82,11 +82,9 @@ struct Library {
 };
 
 const std::vector<Library>& libraries() {
-    static const std::vector<Library> all = {{"core", kSource / "core"},
-                                             {"pdf", kSource / "pdf"},
-                                             {"widgets", kWidgets},
-                                             {"cli", kSource / "app/cli"},
-                                             {"gui", kSource / "app/gui"}};
+    static const std::vector<Library> all = {{"core", kSource / "core"},   {"pdf", kSource / "pdf"},
+                                             {"widgets", kWidgets},        {"cli", kSource / "app/cli"},
+                                             {"gui", kSource / "app/gui"}, {"python", kSource / "python"}};
     return all;
 }
 

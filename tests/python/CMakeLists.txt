@@ -5,7 +5,7 @@ set(python_test_environment
   STEWART_CLI=$<TARGET_FILE:stewart-cli>
   STEWART_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   PYTHONDONTWRITEBYTECODE=1)
-foreach(suite module design threads sweep)
+foreach(suite module design threads sweep docs)
   add_test(NAME test_python_${suite}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py

@@ -134,7 +134,7 @@ def test_resume_from_the_checkpoint_equals_an_uninterrupted_sweep(client, design
     import h5py
 
     with h5py.File(path) as f:
-        kept = len(f["batches"])
+        kept = len([k for k in f["batches"] if not k.endswith(".partial")])
     assert 0 < kept < 15
     calls = []
     resumed = sweep(design, grid=grid, analyses=["size"], client=client, batch_size=40, checkpoint=path,
