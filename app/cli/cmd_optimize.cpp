@@ -3,6 +3,7 @@
 #include "options.h"
 #include "output.h"
 
+#include "stewart/io/optimisation_json.h"
 #include "stewart/optimisation/optimiser.h"
 
 #include <iomanip>
@@ -119,20 +120,6 @@ std::string pad(std::string s, size_t width) {
     return s + " ";
 }
 
-nlohmann::ordered_json constraintJson(const ConstraintResult& c) {
-    nlohmann::ordered_json j;
-    j["name"] = c.final.name;
-    j["unit"] = c.final.unit;
-    j["bound"] = c.final.bound;
-    j["initial_value"] = c.initial.value;
-    j["value"] = c.final.value;
-    j["initial_margin"] = c.initial.margin;
-    j["margin"] = c.final.margin;
-    j["met"] = c.met;
-    j["active"] = c.active;
-    return j;
-}
-
 void printHuman(std::ostream& out, const Design& start, const OptimisationResult& r,
                 const OptimisationOptions& o, bool constrained, UnitSystem units) {
     out << "design: " << start.name << "\n\n";
@@ -220,42 +207,7 @@ int run(const Invocation& in) {
             return kExitInvalid;
     }
     if (in.args.flag("json")) {
-        nlohmann::ordered_json j;
-        auto vars = nlohmann::ordered_json::array();
-        for (const VariableResult& v : r.variables)
-            vars.push_back({{"name", v.variable.name},
-                            {"unit", std::string(v.variable.unit())},
-                            {"minimum", v.variable.minimum},
-                            {"maximum", v.variable.maximum},
-                            {"initial", v.initial},
-                            {"final", v.final}});
-        j["variables"] = vars;
-        auto obs = nlohmann::ordered_json::array();
-        for (const ObjectiveResult& ob : r.objectives)
-            obs.push_back({{"name", std::string(enumName(ob.term.kind))},
-                           {"sense", maximised(ob.term.kind) ? "maximise" : "minimise"},
-                           {"unit", std::string(objectiveUnit(ob.term.kind))},
-                           {"weight", ob.term.weight},
-                           {"initial", ob.initial},
-                           {"final", ob.final}});
-        j["objectives"] = obs;
-        j["initial_score"] = r.initial_score;
-        j["score"] = r.score;
-        auto cs = nlohmann::ordered_json::array();
-        for (const ConstraintResult& c : r.constraints)
-            cs.push_back(constraintJson(c));
-        j["constraints"] = cs;
-        j["feasible"] = r.feasible;
-        if (!r.feasible) {
-            j["infeasible_constraint"] = r.infeasible_constraint;
-            j["infeasible_message"] = r.infeasible_message;
-        }
-        j["global_algorithm"] = "GN_ISRES";
-        j["local_algorithm"] = problem.constraints.empty() ? "LN_BOBYQA" : "LN_COBYLA";
-        j["seed"] = options.seed;
-        j["evaluations"] = r.evaluations;
-        j["global_evaluations"] = r.global_evaluations;
-        j["refused_evaluations"] = r.refused_evaluations;
+        nlohmann::ordered_json j = optimisationToJson(problem, options, r);
         j["written"] = write && r.feasible ? nlohmann::ordered_json(*write) : nlohmann::ordered_json(nullptr);
         in.out << j.dump(2) << "\n";
     } else {

@@ -27,5 +27,6 @@ Pose poseArgument(const Design& design, const py::object& value, const std::stri
 void bindDesign(py::module_& m);
 void bindAnalyses(py::module_& m);
 void bindMap(py::module_& m);
+void bindOptimise(py::module_& m);
 
 } // namespace stewart::python

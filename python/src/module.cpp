@@ -11,5 +11,6 @@ PYBIND11_MODULE(_core, m) {
     sp::bindDesign(m);
     sp::bindAnalyses(m);
     sp::bindMap(m);
+    sp::bindOptimise(m);
     m.attr("__version__") = std::string(stewart::kVersion);
 }

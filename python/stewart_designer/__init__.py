@@ -10,11 +10,11 @@
 Every function computes with the C++ core (the same code as stewart-cli and the GUI) with the GIL released;
 results carry the CLI's JSON keys (Result: `r["key"]` as JSON, `r.key` as NumPy arrays). Units are SI: m, rad,
 N, s, Hz. Bad input raises DesignError whose `problems` are the (path, message) pairs stewart-cli prints.
-Ctrl-C (KeyboardInterrupt) stops map, workspace, dexterity and simulate within about 0.1 s.
+Ctrl-C (KeyboardInterrupt) stops map, workspace, dexterity, simulate and optimize within about 0.1 s.
 """
 
 from . import _core
-from ._core import MAP_METRICS, REASON_NAMES, Design, parameter_table
+from ._core import CONSTRAINTS, MAP_METRICS, OBJECTIVES, REASON_NAMES, Design, parameter_table
 from ._errors import DesignError, Problem
 from ._results import MapResult, Result
 
@@ -23,7 +23,7 @@ __version__ = _core.__version__
 __all__ = [
     "Design", "DesignError", "Problem", "Result", "MapResult", "MAP_METRICS", "REASON_NAMES",
     "parameter_table", "analyze", "size", "map", "workspace", "dexterity", "fk", "modes", "response",
-    "simulate", "tune",
+    "simulate", "tune", "optimize", "OBJECTIVES", "CONSTRAINTS",
 ]
 
 
@@ -124,3 +124,22 @@ def tune(design: Design, bandwidth=None) -> Result:
     [Hz], minimum_damping_ratio, damping_margin, limited_by_damping, simulated_amplitude_ratio,
     simulation_meets_target, note."""
     return Result(_core._tune(design, None if bandwidth is None else float(bandwidth)))
+
+
+def optimize(design: Design, vary, objectives, constraints=(), budget: float = 20.0, evaluations: int = 20000,
+             seed: int = 1, symmetric: bool = False, progress=None) -> Result:
+    """Optimise the geometry (NLopt GN_ISRES then COBYLA/BOBYQA), as `stewart-cli optimize --json`.
+
+    vary: parameter names or (name, min, max) [SI] (joint coordinates of a general design too);
+    objectives: names of OBJECTIVES or (name, weight); constraints: names of CONSTRAINTS or (name, value)
+    (travel margin, joint spacing [m], lowest-mode multiple); budget: wall-clock seconds (0 = none);
+    evaluations: evaluation budget (0 = none); symmetric: keep the three-fold symmetry of varied joints.
+    Returns variables, objectives, initial_score, score, constraints, feasible, ..., evaluations, and
+    `design`: the best Design found (save it with .save). progress: fraction of the budget used; Ctrl-C
+    stops with the best so far raised as KeyboardInterrupt."""
+    json = _core._optimize(design, list(vary), list(objectives), list(constraints), float(budget),
+                           int(evaluations), int(seed), bool(symmetric), progress)
+    best = json.pop("design")
+    result = Result(json)
+    object.__setattr__(result, "design", best)
+    return result

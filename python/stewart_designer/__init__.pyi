@@ -77,6 +77,8 @@ MetricName = Literal[
 ]
 
 MAP_METRICS: list[str]
+OBJECTIVES: list[str]
+CONSTRAINTS: list[str]
 REASON_NAMES: dict[int, str]  # reason code -> name; 0 = reachable
 
 class Problem(NamedTuple):
@@ -171,3 +173,14 @@ def simulate(
     progress: Progress = None,
 ) -> Result: ...
 def tune(design: Design, bandwidth: Optional[float] = None) -> Result: ...
+def optimize(
+    design: Design,
+    vary: Sequence[str | tuple[str, float, float]],
+    objectives: Sequence[str | tuple[str, float]],
+    constraints: Sequence[str | tuple[str, float]] = (),
+    budget: float = 20.0,
+    evaluations: int = 20000,
+    seed: int = 1,
+    symmetric: bool = False,
+    progress: Progress = None,
+) -> Result: ...  # .design: the best Design

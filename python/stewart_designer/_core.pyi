@@ -6,6 +6,8 @@ from . import ParameterName
 
 __version__: str
 MAP_METRICS: list[str]
+OBJECTIVES: list[str]
+CONSTRAINTS: list[str]
 REASON_NAMES: dict[int, str]
 
 class Design:

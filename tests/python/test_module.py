@@ -148,3 +148,40 @@ def test_dynamics_refused_like_the_cli():
             fn(d) if fn is sd.response else fn(d, "step:z:10e-6:0.001")
         p = e.value.problems[0]
         assert err.strip() == f"{GENERAL}: --{p.path}: {p.message}"
+
+
+@pytest.mark.parametrize(
+    "vary,objectives,constraints",
+    [
+        (["base_radius", "platform_half_angle"], ["det_weighted_jacobian"], []),
+        ([("base_radius", 0.2, 0.4), "home_height"], ["det_weighted_jacobian", ("actuator_force_box", 2.0)],
+         ["travel", "lowest_mode"]),  # infeasible: the JSON says which constraint
+    ],
+)
+def test_optimize_equals_the_cli(vary, objectives, constraints):
+    def spell(items, sep):
+        return ",".join(i if isinstance(i, str) else sep.join([i[0]] + [repr(v) for v in i[1:]]) for i in items)
+
+    args = ["optimize", SOS, "--vary", spell(vary, ":"), "--objective", spell(objectives, "*"), "--budget", 0,
+            "--evaluations", 300]
+    if constraints:
+        args += ["--constraint", spell(constraints, ":")]
+    status, out, _ = run_cli(*args, "--json", check=False)
+    cli = json.loads(out)
+    assert cli.pop("written") is None
+    d = sd.Design.load(SOS)
+    r = sd.optimize(d, vary, objectives, constraints, budget=0, evaluations=300)
+    assert r.json == cli
+    assert (status == 0) == r.feasible
+    for v in r.variables:
+        assert r.design[v["name"]] == v["final"]
+    assert d["base_radius"] == 0.3  # the start is unchanged
+
+
+def test_optimize_refuses_like_the_cli():
+    with pytest.raises(sd.DesignError) as e:
+        sd.optimize(sd.Design.load(SOS), ["base_radus"], ["det_weighted_jacobian"])
+    assert e.value.problems[0].path == "vary"
+    with pytest.raises(sd.DesignError) as e:
+        sd.optimize(sd.Design.load(SOS), ["base_radius"], ["kappa"])
+    assert e.value.problems[0].path == "objective"
