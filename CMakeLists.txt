@@ -26,7 +26,9 @@ if(Python3_FOUND)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 2.6 CONFIG)
 endif()
-if(Python3_FOUND AND pybind11_FOUND)
+# Not under a sanitizer (the asan, tsan and fuzz presets): an instrumented extension module cannot be loaded
+# by Debian's uninstrumented python3.
+if(Python3_FOUND AND pybind11_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   option(STEWART_PYTHON "Build the Python module stewart_designer (pybind11)" ON)
 else()
   option(STEWART_PYTHON "Build the Python module stewart_designer (pybind11)" OFF)
