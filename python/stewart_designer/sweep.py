@@ -29,6 +29,7 @@ import math
 import os
 import sys
 import time
+import uuid
 
 import numpy as np
 
@@ -278,18 +279,39 @@ def sweep(design, grid=None, samples=None, bounds=None, designs=None, analyses=(
                 for s in todo:
                     finish(s, run_batch(design_json, points[s:s + batch_size], analyses, options, s))
             else:
-                from distributed import as_completed
+                from concurrent.futures import CancelledError
 
-                shared = client.scatter(design_json, broadcast=True) if design_json else None
-                futures = {
-                    client.submit(run_batch, shared, points[s:s + batch_size], analyses, options, s,
-                                  key=f"stewart-sweep-{s}-{_fingerprint(design_json, points[s:s + batch_size], analyses, options)[:16]}",
-                                  retries=3): s
-                    for s in todo
-                }
+                from distributed import as_completed
+                from distributed.scheduler import KilledWorker
+
+                # Keys of this call only: a key shared with an earlier sweep on the same client could be
+                # released by that sweep's clean-up after this one submitted it (the task then cancelled).
+                run = uuid.uuid4().hex[:12]
+                shared = client.scatter(design_json, broadcast=True, hash=False) if design_json else None
+                attempts = {}
+
+                def submit(s):
+                    attempts[s] = attempts.get(s, 0) + 1
+                    return client.submit(run_batch, shared, points[s:s + batch_size], analyses, options, s,
+                                         key=f"stewart-sweep-{run}-{s}-{attempts[s]}", retries=3, pure=False)
+
+                futures = {submit(s): s for s in todo}
+                pending = as_completed(list(futures))
                 try:
-                    for future in as_completed(futures):
-                        finish(futures[future], future.result())
+                    for future in pending:
+                        s = futures.pop(future)
+                        try:
+                            frame = future.result()
+                        except (CancelledError, KilledWorker):
+                            # The result was on a worker that died before it was fetched (Dask reports the
+                            # rescheduled task as cancelled), or the task killed its workers: run it again.
+                            if attempts[s] >= 5:
+                                raise
+                            again = submit(s)
+                            futures[again] = s
+                            pending.add(again)
+                            continue
+                        finish(s, frame)
                 finally:
                     for future in futures:
                         future.cancel()
