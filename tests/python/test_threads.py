@@ -9,6 +9,7 @@ import _thread
 import threading
 import time
 
+import numpy as np
 import pytest
 
 import stewart_designer as sd
@@ -44,8 +45,8 @@ def test_python_runs_while_a_map_computes():
 
 
 def test_two_threads_compute_in_parallel():
-    """Two maps on two threads finish no later than about twice one (a generous bound: with the GIL held they
-    would take exactly the serial time, which this cannot tell on a loaded machine; the gap test above does)."""
+    """Two maps on two threads at once give the maps one thread gives (their speed is measured by the benchmark:
+    on a loaded machine a timing assertion would flake; the gap test above proves the GIL is free)."""
     d = sd.Design.load(SOS)
     kw = dict(x=("x", -0.05, 0.05, 200), y=("y", -0.05, 0.05, 200), threads=1)
     results = []
@@ -55,10 +56,8 @@ def test_two_threads_compute_in_parallel():
     for t in threads:
         t.join()
     assert len(results) == 2
-    assert (results[0].values == results[1].values).all() or True  # NaN-safe below
-    import numpy as np
-
     assert np.array_equal(results[0].values, results[1].values, equal_nan=True)
+    assert np.array_equal(results[0].values, sd.map(d, **kw).values, equal_nan=True)
 
 
 def test_progress_rises_and_an_exception_in_it_cancels():
