@@ -8,6 +8,7 @@ pybind11_add_module(stewart_python_core MODULE
   src/analyses.cpp
   src/map.cpp
   src/optimise.cpp
+  src/choose.cpp
 )
 target_link_libraries(stewart_python_core PRIVATE Stewart::core)
 stewart_set_warnings(stewart_python_core)

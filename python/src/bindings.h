@@ -28,5 +28,6 @@ void bindDesign(py::module_& m);
 void bindAnalyses(py::module_& m);
 void bindMap(py::module_& m);
 void bindOptimise(py::module_& m);
+void bindChoose(py::module_& m);
 
 } // namespace stewart::python

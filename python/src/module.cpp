@@ -12,5 +12,6 @@ PYBIND11_MODULE(_core, m) {
     sp::bindAnalyses(m);
     sp::bindMap(m);
     sp::bindOptimise(m);
+    sp::bindChoose(m);
     m.attr("__version__") = std::string(stewart::kVersion);
 }

@@ -23,7 +23,7 @@ __version__ = _core.__version__
 __all__ = [
     "Design", "DesignError", "Problem", "Result", "MapResult", "MAP_METRICS", "REASON_NAMES",
     "parameter_table", "analyze", "size", "map", "workspace", "dexterity", "fk", "modes", "response",
-    "simulate", "tune", "optimize", "OBJECTIVES", "CONSTRAINTS",
+    "simulate", "tune", "optimize", "choose", "OBJECTIVES", "CONSTRAINTS",
 ]
 
 
@@ -142,4 +142,21 @@ def optimize(design: Design, vary, objectives, constraints=(), budget: float = 2
     best = json.pop("design")
     result = Result(json)
     object.__setattr__(result, "design", best)
+    return result
+
+
+def choose(design: Design, catalogue=(), kind=None, choose=None, joint_angle_workspace=None) -> Result:
+    """The verdict of every catalogue entry on the design, as `stewart-cli choose --json`: design, figures
+    {force_box, force_ball [N], stroke [m], speed [m/s], bandwidth [Hz], joint_angle [rad], ..., lowest_mode
+    [Hz]}, chosen, changes, entries [{kind, id, name, ..., verdict, reasons [...], info}], catalogue_errors.
+
+    catalogue: extra catalogue folders after the shipped one and the user's (as --catalogue); kind:
+    actuators, sensors, joints or materials; choose: an entry id written into the design (the result's
+    `design` then holds it; save it with .save); joint_angle_workspace: position, orientation or full (θ_req
+    over that reachable workspace instead of the travel box)."""
+    folders = catalogue if isinstance(catalogue, str) else ":".join(str(c) for c in catalogue)
+    json = _core._choose(design, folders, kind, choose, joint_angle_workspace)
+    best = json.pop("chosen_design")
+    result = Result(json)
+    object.__setattr__(result, "chosen_design", best)
     return result

@@ -184,3 +184,10 @@ def optimize(
     symmetric: bool = False,
     progress: Progress = None,
 ) -> Result: ...  # .design: the best Design
+def choose(
+    design: Design,
+    catalogue: str | Sequence[str] = (),
+    kind: Optional[Literal["actuators", "sensors", "joints", "materials"]] = None,
+    choose: Optional[str] = None,
+    joint_angle_workspace: Optional[Literal["position", "orientation", "full"]] = None,
+) -> Result: ...  # .chosen_design: the Design with the chosen entry

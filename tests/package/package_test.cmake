@@ -117,10 +117,11 @@ if(NOT rc EQUAL 0 OR at LESS 0 OR NOT out MATCHES "entries judged")
                       "${out}\n${err}")
 endif()
 
-# The unpacked Python module analyses the unpacked design as the unpacked stewart-cli does.
+# The unpacked Python module analyses the unpacked design as the unpacked stewart-cli does (no ';' in the
+# code: run() would split the argument there).
 if(EXISTS ${root}/usr/lib/python3/dist-packages/stewart_designer)
   run(${CMAKE_COMMAND} -E env PYTHONPATH=${root}/usr/lib/python3/dist-packages PYTHONDONTWRITEBYTECODE=1
-      /usr/bin/python3 -c "import stewart_designer as sd; print(sd.analyze(sd.Design.load('${design}')).leg_lengths)")
+      /usr/bin/python3 -c "print(__import__('stewart_designer').analyze(__import__('stewart_designer').Design.load('${design}')).leg_lengths)")
   if(NOT run_output MATCHES "0\\.")
     message(FATAL_ERROR "the packaged stewart_designer printed no leg lengths:\n${run_output}")
   endif()

@@ -185,3 +185,18 @@ def test_optimize_refuses_like_the_cli():
     with pytest.raises(sd.DesignError) as e:
         sd.optimize(sd.Design.load(SOS), ["base_radius"], ["kappa"])
     assert e.value.problems[0].path == "objective"
+
+
+def test_choose_equals_the_cli(design_path):
+    d = sd.Design.load(design_path)
+    cli = cli_json("choose", design_path, "--kind", "actuators")
+    r = sd.choose(d, kind="actuators")
+    assert r.json == cli
+    assert r.entries and all(e["kind"] == "actuators" for e in r["entries"])
+    entry = r["entries"][0]["id"]
+    chosen = sd.choose(d, kind="actuators", choose=entry)
+    assert chosen.json == cli_json("choose", design_path, "--kind", "actuators", "--choose", entry)
+    assert chosen.chosen == entry and chosen.changes
+    with pytest.raises(sd.DesignError) as e:
+        sd.choose(d, choose="no-such-entry")
+    assert e.value.problems[0].path == "choose"
