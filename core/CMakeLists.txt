@@ -13,7 +13,7 @@ target_link_libraries(stewart_core
   PRIVATE NLopt::nlopt Threads::Threads)
 stewart_set_warnings(stewart_core)
 
-set(STEWART_CORE_LAYERS support model kinematics statics workspace dynamics control catalogue optimisation io report CACHE INTERNAL
+set(STEWART_CORE_LAYERS support model kinematics statics workspace io dynamics control catalogue optimisation report CACHE INTERNAL
     "The core's layers, lowest first (docs/architecture.md)")
 foreach(layer IN LISTS STEWART_CORE_LAYERS)
   add_subdirectory(src/${layer})

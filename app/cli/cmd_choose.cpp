@@ -7,7 +7,7 @@
 #include "stewart/catalogue/choose.h"
 #include "stewart/catalogue/verdicts.h"
 
-#include "stewart/io/catalogue_json.h"
+#include "stewart/catalogue/catalogue_json.h"
 
 #include <nlohmann/json.hpp>
 

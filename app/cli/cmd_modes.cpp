@@ -4,8 +4,8 @@
 #include "options.h"
 #include "output.h"
 
+#include "stewart/control/control_json.h"
 #include "stewart/control/response.h"
-#include "stewart/io/dynamics_json.h"
 
 #include <iomanip>
 #include <ostream>
@@ -27,7 +27,7 @@ int run(const Invocation& in) {
     const dynamics::Modes modes = dynamics::naturalModes(model);
     const auto poles = control::closedLoopPoles(design, model);
     if (in.args.flag("json")) {
-        in.out << modesToJson(*pose, model, modes, poles).dump(2) << "\n";
+        in.out << control::modesToJson(*pose, model, modes, poles).dump(2) << "\n";
         return kExitSuccess;
     }
     in.out << "design: " << design.name << "\n";

@@ -3,7 +3,7 @@
 #include "options.h"
 #include "output.h"
 
-#include "stewart/io/optimisation_json.h"
+#include "stewart/optimisation/optimisation_json.h"
 #include "stewart/optimisation/optimiser.h"
 
 #include <iomanip>

@@ -3,8 +3,8 @@
 #include "dynamics_output.h"
 #include "options.h"
 #include "output.h"
+#include "stewart/control/control_json.h"
 #include "stewart/control/request_limits.h"
-#include "stewart/io/dynamics_json.h"
 
 #include <iomanip>
 #include <numbers>
@@ -73,7 +73,7 @@ int run(const Invocation& in) {
             return kExitInvalid;
     }
     if (in.args.flag("json")) {
-        in.out << responseToJson(design, r).dump(2) << "\n";
+        in.out << control::responseToJson(design, r).dump(2) << "\n";
         return kExitSuccess;
     }
     in.out << "design: " << design.name << "\n"

@@ -3,9 +3,9 @@
 #include "dynamics_output.h"
 #include "options.h"
 #include "output.h"
+#include "stewart/control/control_json.h"
 #include "stewart/control/request_limits.h"
 #include "stewart/control/trajectory_csv.h"
-#include "stewart/io/dynamics_json.h"
 
 #include <ostream>
 
@@ -57,7 +57,7 @@ int run(const Invocation& in) {
             return kExitInvalid;
     }
     if (in.args.flag("json")) {
-        in.out << simulationToJson(r).dump(2) << "\n";
+        in.out << control::simulationToJson(r).dump(2) << "\n";
     } else {
         in.out << "design: " << design.name << "\n";
         in.out << "reference: " << *in.args.value("reference") << ", "

@@ -3,7 +3,7 @@
 #include "dynamics_output.h"
 #include "options.h"
 #include "output.h"
-#include "stewart/io/dynamics_json.h"
+#include "stewart/control/control_json.h"
 
 #include <ostream>
 
@@ -37,7 +37,7 @@ int run(const Invocation& in) {
             return kExitInvalid;
     }
     if (in.args.flag("json")) {
-        in.out << tuningToJson(t).dump(2) << "\n";
+        in.out << control::tuningToJson(t).dump(2) << "\n";
     } else {
         in.out << "design: " << design.name
                << "\ntarget bandwidth: " << human(bandwidth, Dimension::Frequency, units) << "\n";

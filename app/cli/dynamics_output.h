@@ -1,6 +1,6 @@
 #pragma once
 //! What the dynamics commands (simulate, modes, response, tune) share: the linear model at --pose and the
-//! readable summary of a simulated run (their JSON is the core's: stewart/io/dynamics_json.h).
+//! readable summary of a simulated run (their JSON is the core's: stewart/control/control_json.h).
 
 #include "stewart/control/response.h"
 #include "stewart/control/tuning.h"

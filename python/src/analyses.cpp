@@ -2,9 +2,9 @@
 // and returns the core's JSON view of its result (the keys `stewart-cli COMMAND --json` prints) as a dict.
 #include "bindings.h"
 
+#include "stewart/control/control_json.h"
 #include "stewart/control/request_limits.h"
 #include "stewart/io/analysis_json.h"
-#include "stewart/io/dynamics_json.h"
 #include "stewart/io/workspace_json.h"
 #include "stewart/kinematics/limits.h"
 #include "stewart/support/limits.h"
@@ -180,8 +180,8 @@ py::object modes(PyDesign& self, const py::object& pose_argument) {
     Json json;
     {
         const py::gil_scoped_release release;
-        json =
-            modesToJson(pose, model, dynamics::naturalModes(model), control::closedLoopPoles(design, model));
+        json = control::modesToJson(pose, model, dynamics::naturalModes(model),
+                                    control::closedLoopPoles(design, model));
     }
     return toPython(json);
 }
@@ -197,7 +197,8 @@ py::object response(PyDesign& self, const std::string& kind_name, double from, d
     Json json;
     {
         const py::gil_scoped_release release;
-        json = responseToJson(design, control::frequencyResponse(design, model, kind, from, to, points));
+        json = control::responseToJson(design,
+                                       control::frequencyResponse(design, model, kind, from, to, points));
     }
     return toPython(json);
 }
@@ -223,7 +224,7 @@ py::object simulate(PyDesign& self, const std::string& reference_spec, double du
             return control::simulate(design, reference, options);
         },
         [&done] { return done.load(std::memory_order_relaxed); }, progress);
-    return toPython(simulationToJson(valueOrThrow(result)));
+    return toPython(control::simulationToJson(valueOrThrow(result)));
 }
 
 py::object tune(PyDesign& self, const py::object& bandwidth_argument) {
@@ -235,7 +236,7 @@ py::object tune(PyDesign& self, const py::object& bandwidth_argument) {
         const py::gil_scoped_release release;
         result = control::tune(design, bandwidth);
     }
-    return toPython(tuningToJson(valueOrThrow(std::move(*result))));
+    return toPython(control::tuningToJson(valueOrThrow(std::move(*result))));
 }
 
 } // namespace

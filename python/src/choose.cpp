@@ -1,9 +1,9 @@
 // stewart_designer.choose: the catalogue verdicts on a design (docs/catalogue.md), as `stewart-cli choose`.
 #include "bindings.h"
 
+#include "stewart/catalogue/catalogue_json.h"
 #include "stewart/catalogue/choose.h"
 #include "stewart/catalogue/verdicts.h"
-#include "stewart/io/catalogue_json.h"
 
 namespace stewart::python {
 namespace {

@@ -1,7 +1,7 @@
 // stewart_designer.optimize: the core's geometry optimiser (docs/optimisation.md), as `stewart-cli optimize`.
 #include "bindings.h"
 
-#include "stewart/io/optimisation_json.h"
+#include "stewart/optimisation/optimisation_json.h"
 #include "stewart/optimisation/optimiser.h"
 
 #include <pybind11/stl.h>

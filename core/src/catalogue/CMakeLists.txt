@@ -4,12 +4,14 @@
 target_sources(stewart_core
   PRIVATE
   catalogue.cpp
+  catalogue_json.cpp
   choose.cpp
   plate.cpp
   quantity_units.cpp
   verdicts.cpp
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
     ${PROJECT_SOURCE_DIR}/core/include/stewart/catalogue/catalogue.h
+    ${PROJECT_SOURCE_DIR}/core/include/stewart/catalogue/catalogue_json.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/catalogue/choose.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/catalogue/plate.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/catalogue/quantity_units.h

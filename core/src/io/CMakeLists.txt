@@ -3,9 +3,6 @@
 target_sources(stewart_core
   PRIVATE
   analysis_json.cpp
-  catalogue_json.cpp
-  dynamics_json.cpp
-  optimisation_json.cpp
   design_file.cpp
   unknown_keys.cpp
   workspace_json.cpp
@@ -13,10 +10,7 @@ target_sources(stewart_core
   plate_sheet.cpp
   PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core/include FILES
     ${PROJECT_SOURCE_DIR}/core/include/stewart/io/analysis_json.h
-    ${PROJECT_SOURCE_DIR}/core/include/stewart/io/catalogue_json.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/io/design_file.h
-    ${PROJECT_SOURCE_DIR}/core/include/stewart/io/dynamics_json.h
-    ${PROJECT_SOURCE_DIR}/core/include/stewart/io/optimisation_json.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/io/unknown_keys.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/io/workspace_json.h
     ${PROJECT_SOURCE_DIR}/core/include/stewart/io/platform_mesh.h

@@ -1,9 +1,8 @@
-#include "stewart/io/optimisation_json.h"
+#include "stewart/optimisation/optimisation_json.h"
 
-namespace stewart {
+namespace stewart::optimisation {
 
 using Json = nlohmann::ordered_json;
-using namespace stewart::optimisation;
 
 namespace {
 
@@ -64,4 +63,4 @@ Json optimisationToJson(const OptimisationProblem& problem, const OptimisationOp
     return j;
 }
 
-} // namespace stewart
+} // namespace stewart::optimisation

@@ -1,8 +1,8 @@
-#include "stewart/io/dynamics_json.h"
+#include "stewart/control/control_json.h"
 
 #include "stewart/io/analysis_json.h"
 
-namespace stewart {
+namespace stewart::control {
 
 using Json = nlohmann::ordered_json;
 
@@ -19,7 +19,7 @@ Json optionalArray(const std::array<std::optional<double>, 6>& values) {
 } // namespace
 
 Json modesToJson(const Pose& pose, const dynamics::LinearModel& model, const dynamics::Modes& modes,
-                 const std::vector<control::Pole>& poles) {
+                 const std::vector<Pole>& poles) {
     Json j;
     j["pose"] = jsonVector(pose.vector());
     j["frequencies"] = jsonVector(modes.frequencies);
@@ -36,7 +36,7 @@ Json modesToJson(const Pose& pose, const dynamics::LinearModel& model, const dyn
     return j;
 }
 
-Json simulationSummaryToJson(const control::SimulationSummary& s) {
+Json simulationSummaryToJson(const SimulationSummary& s) {
     Json j;
     j["axis"] = std::string(kPoseCoordinateNames[static_cast<size_t>(s.axis)]);
     j["rise_time"] = jsonNumber(s.rise_time);
@@ -52,7 +52,7 @@ Json simulationSummaryToJson(const control::SimulationSummary& s) {
     return j;
 }
 
-Json simulationToJson(const control::SimulationResult& r) {
+Json simulationToJson(const SimulationResult& r) {
     Json j;
     const auto rows = [&](auto get) {
         Json a = Json::array();
@@ -60,7 +60,7 @@ Json simulationToJson(const control::SimulationResult& r) {
             a.push_back(get(s));
         return a;
     };
-    using Sample = control::SimulationSample;
+    using Sample = SimulationSample;
     j["time"] = rows([](const Sample& s) { return Json(s.time); });
     j["pose"] = rows([](const Sample& s) { return jsonVector(s.pose.vector()); });
     j["pose_reference"] = rows([](const Sample& s) { return jsonVector(s.pose_reference.vector()); });
@@ -76,7 +76,7 @@ Json simulationToJson(const control::SimulationResult& r) {
     return j;
 }
 
-Json responseToJson(const Design& design, const control::FrequencyResponse& r) {
+Json responseToJson(const Design& design, const FrequencyResponse& r) {
     Json j;
     j["kind"] = std::string(enumName(r.kind));
     j["frequency"] = r.frequency;
@@ -92,11 +92,11 @@ Json responseToJson(const Design& design, const control::FrequencyResponse& r) {
     j["bandwidth"] = optionalArray(r.bandwidth);
     j["bandwidth_requirement"] = design.requirements.bandwidth;
     j["meets_bandwidth_requirement"] =
-        r.kind == control::ResponseKind::Reference ? Json(r.meets_bandwidth_requirement) : Json();
+        r.kind == ResponseKind::Reference ? Json(r.meets_bandwidth_requirement) : Json();
     return j;
 }
 
-Json tuningToJson(const control::TuningResult& t) {
+Json tuningToJson(const TuningResult& t) {
     Json j;
     j["target_bandwidth"] = t.target_bandwidth;
     j["kp"] = t.controller.kp;
@@ -112,4 +112,4 @@ Json tuningToJson(const control::TuningResult& t) {
     return j;
 }
 
-} // namespace stewart
+} // namespace stewart::control

@@ -6,15 +6,15 @@
 
 #include <nlohmann/json.hpp>
 
-namespace stewart {
+namespace stewart::optimisation {
 
 //! variables [{name, unit, minimum, maximum, initial, final}] (SI), objectives [{name, sense, unit, weight,
 //! initial, final}], initial_score, score, constraints [{name, unit, bound, initial_value, value,
 //! initial_margin, margin, met, active}], feasible (and, when not, infeasible_constraint and
 //! infeasible_message), global_algorithm, local_algorithm, seed, evaluations, global_evaluations,
 //! refused_evaluations. (The CLI appends `written`.)
-nlohmann::ordered_json optimisationToJson(const optimisation::OptimisationProblem& problem,
-                                          const optimisation::OptimisationOptions& options,
-                                          const optimisation::OptimisationResult& result);
+nlohmann::ordered_json optimisationToJson(const OptimisationProblem& problem,
+                                          const OptimisationOptions& options,
+                                          const OptimisationResult& result);
 
-} // namespace stewart
+} // namespace stewart::optimisation

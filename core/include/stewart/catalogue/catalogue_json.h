@@ -10,17 +10,16 @@
 #include <string>
 #include <vector>
 
-namespace stewart {
+namespace stewart::catalogue {
 
 //! design (its name), figures {force_box, force_ball [N], stroke [m], speed [m/s], bandwidth [Hz],
 //! joint_angle [rad], joint_angle_set, ..., lowest_mode [Hz]}, chosen (the entry id written into the design,
 //! or null), changes (what that changed, for people), entries [{kind, id, name, technology, level,
 //! catalogue, verdict, reasons [{check, figure, worst, best, relation, requirement_name, requirement, unit,
 //! verdict, note, source, text}], info}], catalogue_errors (formatted problems).
-nlohmann::ordered_json chooseToJson(const Design& design, const catalogue::DesignFigures& figures,
+nlohmann::ordered_json chooseToJson(const Design& design, const DesignFigures& figures,
                                     const std::optional<std::string>& chosen,
                                     const std::vector<std::string>& changes,
-                                    const std::vector<catalogue::Verdict>& verdicts,
-                                    const Problems& catalogue_errors);
+                                    const std::vector<Verdict>& verdicts, const Problems& catalogue_errors);
 
-} // namespace stewart
+} // namespace stewart::catalogue

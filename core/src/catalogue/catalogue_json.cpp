@@ -1,8 +1,7 @@
-#include "stewart/io/catalogue_json.h"
+#include "stewart/catalogue/catalogue_json.h"
 
-namespace stewart {
+namespace stewart::catalogue {
 
-using namespace stewart::catalogue;
 using Json = nlohmann::ordered_json;
 
 namespace {
@@ -84,4 +83,4 @@ Json chooseToJson(const Design& design, const DesignFigures& figures,
     return j;
 }
 
-} // namespace stewart
+} // namespace stewart::catalogue
