@@ -15,6 +15,7 @@
 #include "stewart/widgets/window/main_window.h"
 
 #include <QAction>
+#include <QChartView>
 #include <QDir>
 #include <QLabel>
 #include <QPushButton>
@@ -22,6 +23,7 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QValueAxis>
 #include <QtTest>
 
 #include <cmath>
@@ -150,6 +152,21 @@ private slots:
         QCOMPARE(shown.design.symmetric.base_radius, direct.design.symmetric.base_radius);
         QVERIFY(shown.feasible);
         QVERIFY(m_dialog->plottedPoints() > 1);
+        // The live plot ticks at 1-2-5 values like every plot (not Qt Charts' evenly split range).
+        auto* chart = m_dialog->findChild<QChartView*>(QStringLiteral("optimiseChart"));
+        QVERIFY(chart != nullptr);
+        for (QAbstractAxis* axis : chart->chart()->axes()) {
+            auto* value = qobject_cast<QValueAxis*>(axis);
+            QVERIFY(value != nullptr);
+            QCOMPARE(value->tickType(), QValueAxis::TicksDynamic);
+            const double step = value->tickInterval();
+            const double mantissa = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+            QVERIFY2(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+                         std::abs(mantissa - 5) < 1e-9,
+                     qPrintable(QStringLiteral("%1: interval %2").arg(value->titleText()).arg(step)));
+            const double k = value->tickAnchor() / step;
+            QVERIFY2(std::abs(k - std::round(k)) < 1e-6, qPrintable(value->titleText()));
+        }
         QVERIFY(m_dialog->comparisonTable()->rowCount() >= int(std::size(kObjectiveKindNames)));
         // The before/after table is in the display units, and follows a switch.
         QTableWidget* comparison = m_dialog->comparisonTable();

@@ -2,10 +2,9 @@
 
 #include "stewart/widgets/dynamics/dynamics_reference_form.h"
 #include "stewart/widgets/dynamics/plot_decimation.h"
+#include "stewart/widgets/panels/chart_ticks.h"
 #include "stewart/widgets/panels/format.h"
 #include "stewart/widgets/panels/png_export.h"
-
-#include "stewart/support/ticks.h"
 
 #include <QChart>
 #include <QChartView>
@@ -38,45 +37,6 @@ namespace {
 const QColor kLegColours[6] = {QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e), QColor(0x2c, 0xa0, 0x2c),
                                QColor(0xd6, 0x27, 0x28), QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b)};
 
-//! Logical pixels per tick along a horizontal and a vertical axis: room for a label and a gap.
-constexpr double kTickSpacingX = 80.0, kTickSpacingY = 45.0;
-
-//! Ticks of `axis` at the 1-2-5 values of its range (support/ticks.h, as the report's and the heat map's), as
-//! many as `pixels` [logical px] of axis hold at `spacing` px each (3..10, and at least two ticks), labelled
-//! with the step's decimals.
-void setNiceTicks(QValueAxis* axis, double pixels, double spacing) {
-    int count = std::clamp(static_cast<int>(pixels / spacing), 3, 10);
-    NiceTicks ticks = niceTicks(axis->min(), axis->max(), count);
-    while (ticks.values.size() < 2 && count < 10)
-        ticks = niceTicks(axis->min(), axis->max(), ++count);
-    if (ticks.values.empty())
-        return;
-    // Set only what changed: the chart lays itself out again on every change, and calls back here when
-    // that moves its plot area.
-    if (axis->tickType() != QValueAxis::TicksDynamic)
-        axis->setTickType(QValueAxis::TicksDynamic);
-    if (axis->tickAnchor() != ticks.values.front())
-        axis->setTickAnchor(ticks.values.front());
-    if (axis->tickInterval() != ticks.step)
-        axis->setTickInterval(ticks.step);
-    const QString format = QStringLiteral("%.%1f").arg(ticks.decimals());
-    if (axis->labelFormat() != format)
-        axis->setLabelFormat(format);
-    if (axis->minorTickCount() != 0)
-        axis->setMinorTickCount(0);
-}
-
-//! Nice ticks on every value axis of `chart` for its plot area as laid out now.
-void tickValueAxes(QChart* chart) {
-    const QRectF area = chart->plotArea();
-    for (QAbstractAxis* axis : chart->axes())
-        if (auto* value = qobject_cast<QValueAxis*>(axis)) {
-            const bool horizontal = axis->orientation() == Qt::Horizontal;
-            setNiceTicks(value, horizontal ? area.width() : area.height(),
-                         horizontal ? kTickSpacingX : kTickSpacingY);
-        }
-}
-
 QChartView* makeChartView(QWidget* parent, const QString& name) {
     auto* view = new QChartView(new QChart, parent);
     view->setObjectName(name);
@@ -85,7 +45,7 @@ QChartView* makeChartView(QWidget* parent, const QString& name) {
     view->chart()->legend()->setAlignment(Qt::AlignRight);
     // The ticks follow the plot's size: the dock's, or an export's while it is drawn.
     QChart* chart = view->chart();
-    QObject::connect(chart, &QChart::plotAreaChanged, chart, [chart] { tickValueAxes(chart); });
+    keepNiceTicks(chart);
     return view;
 }
 

@@ -1,6 +1,7 @@
 #include "stewart/widgets/optimise/optimise_dialog.h"
 
 #include "stewart/widgets/document/design_document.h"
+#include "stewart/widgets/panels/chart_ticks.h"
 #include "stewart/widgets/panels/display_units.h"
 #include "stewart/widgets/panels/format.h"
 #include "stewart/widgets/panels/screen_fit.h"
@@ -229,6 +230,7 @@ QChartView* OptimiseDialog::buildChart() {
     m_series->attachAxis(ax);
     m_series->attachAxis(ay);
     chart->legend()->hide();
+    keepNiceTicks(chart);
     m_chart = new QChartView(chart, this);
     m_chart->setObjectName(QStringLiteral("optimiseChart"));
     m_chart->setMinimumHeight(160);
@@ -455,6 +457,7 @@ void OptimiseDialog::run() {
                     if (pt.y() > -1e5) // refused candidates' penalty stays off the plot
                         lo = std::min(lo, pt.y()), hi = std::max(hi, pt.y());
                 ay->setRange(lo - 0.05 * (hi - lo + 1e-9), hi + 0.05 * (hi - lo + 1e-9));
+                tickValueAxes(m_chart->chart());
             }
             m_status->setText(tr("Running (%1): %2 evaluations, best score %3%4")
                                   .arg(progress.stage == 1 ? tr("global GN_ISRES") : tr("local"))

@@ -20,6 +20,9 @@ target_sources(stewart_widgets PRIVATE
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/pose_panel.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/readouts_panel.h
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/sizing_panel.h)
+# 1-2-5 ticks on the Qt Charts axes (the Dynamics dock's plots, the Optimise dialog's).
+target_sources(stewart_widgets PRIVATE chart_ticks.cpp
+  ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/chart_ticks.h)
 # The size and resolution of a PNG export, shared by the heat map and the Dynamics dock.
 target_sources(stewart_widgets PRIVATE png_export.cpp
   ${PROJECT_SOURCE_DIR}/widgets/include/stewart/widgets/panels/png_export.h)
