@@ -451,13 +451,13 @@ void OptimiseDialog::run() {
             auto* ax = qobject_cast<QValueAxis*>(m_chart->chart()->axes(Qt::Horizontal).value(0));
             auto* ay = qobject_cast<QValueAxis*>(m_chart->chart()->axes(Qt::Vertical).value(0));
             if (ax && ay) {
-                ax->setRange(0, std::max(10, progress.evaluations));
+                setRangeWithNiceTicks(m_chart->chart(), ax, 0, std::max(10, progress.evaluations));
                 double lo = progress.best_score, hi = progress.best_score;
                 for (const QPointF& pt : m_series->points())
                     if (pt.y() > -1e5) // refused candidates' penalty stays off the plot
                         lo = std::min(lo, pt.y()), hi = std::max(hi, pt.y());
-                ay->setRange(lo - 0.05 * (hi - lo + 1e-9), hi + 0.05 * (hi - lo + 1e-9));
-                tickValueAxes(m_chart->chart());
+                setRangeWithNiceTicks(m_chart->chart(), ay, lo - 0.05 * (hi - lo + 1e-9),
+                                      hi + 0.05 * (hi - lo + 1e-9));
             }
             m_status->setText(tr("Running (%1): %2 evaluations, best score %3%4")
                                   .arg(progress.stage == 1 ? tr("global GN_ISRES") : tr("local"))

@@ -24,13 +24,14 @@ void setNiceTicks(QValueAxis* axis, double pixels, double spacing) {
     if (ticks.values.empty())
         return;
     // Set only what changed: the chart lays itself out again on every change, and calls back here when
-    // that moves its plot area.
-    if (axis->tickType() != QValueAxis::TicksDynamic)
-        axis->setTickType(QValueAxis::TicksDynamic);
+    // that moves its plot area. The interval before the tick type: dynamic ticks at a stale interval over a
+    // new range would make the chart lay out thousands of ticks.
     if (axis->tickAnchor() != ticks.values.front())
         axis->setTickAnchor(ticks.values.front());
     if (axis->tickInterval() != ticks.step)
         axis->setTickInterval(ticks.step);
+    if (axis->tickType() != QValueAxis::TicksDynamic)
+        axis->setTickType(QValueAxis::TicksDynamic);
     const QString format = QStringLiteral("%.%1f").arg(ticks.decimals());
     if (axis->labelFormat() != format)
         axis->setLabelFormat(format);
@@ -46,6 +47,14 @@ void tickValueAxes(QChart* chart) {
             setNiceTicks(value, horizontal ? area.width() : area.height(),
                          horizontal ? kTickSpacingX : kTickSpacingY);
         }
+}
+
+void setRangeWithNiceTicks(QChart* chart, QValueAxis* axis, double lo, double hi) {
+    // Fixed ticks while the range moves (a handful, whatever the range), then nice ones for the new range.
+    if (axis->tickType() == QValueAxis::TicksDynamic)
+        axis->setTickType(QValueAxis::TicksFixed);
+    axis->setRange(lo, hi);
+    tickValueAxes(chart);
 }
 
 void keepNiceTicks(QChart* chart) {

@@ -15,6 +15,12 @@ void setNiceTicks(QValueAxis* axis, double pixels, double spacing);
 //! horizontal axis, 45 px along a vertical one: room for a label and a gap).
 void tickValueAxes(QChart* chart);
 
+//! Set the range of `axis`, one of `chart`'s, to [lo, hi] (in its values) and give the chart nice ticks for
+//! it. Use this rather than QValueAxis::setRange on an axis that already has nice ticks: a range far larger
+//! than the one the ticks were made for would otherwise be laid out with thousands of ticks at the old
+//! interval first.
+void setRangeWithNiceTicks(QChart* chart, QValueAxis* axis, double lo, double hi);
+
 //! tickValueAxes now and whenever the chart's plot area changes: a resize, or an export drawn at its own
 //! size.
 void keepNiceTicks(QChart* chart);
