@@ -37,7 +37,11 @@ endif()
 # Man pages and the Debian changelog (changelog.gz: a version without a Debian revision is a native
 # package), compressed as Debian wants them (gzip -9n: no name, no time stamp).
 set(_generated)
-foreach(page stewart-cli stewart-designer)
+set(_pages stewart-cli stewart-designer)
+if(STEWART_PYTHON)
+  list(APPEND _pages stewart-sweep) # the Python module's shell twin (python/stewart-sweep)
+endif()
+foreach(page ${_pages})
   set(_gz ${CMAKE_CURRENT_BINARY_DIR}/man/${page}.1.gz)
   add_custom_command(OUTPUT ${_gz} COMMAND ${CMAKE_COMMAND} -E make_directory man
                      COMMAND sh -c "gzip -9nc '${CMAKE_CURRENT_SOURCE_DIR}/man/${page}.1' > '${_gz}'"

@@ -96,7 +96,7 @@ package_build() {
   cmake -S . -B "$package_build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTEWART_WARNINGS_AS_ERRORS=ON \
     -DSTEWART_BUILD_TESTS=OFF -DSTEWART_BUILD_BENCHMARKS=OFF \
     "-DCMAKE_C_FLAGS=$cflags" "-DCMAKE_CXX_FLAGS=$cxxflags" \
-    "-DCMAKE_EXE_LINKER_FLAGS=$ldflags" "-DCMAKE_SHARED_LINKER_FLAGS=$ldflags" \
+    "-DCMAKE_EXE_LINKER_FLAGS=$ldflags" "-DCMAKE_SHARED_LINKER_FLAGS=$ldflags" "-DCMAKE_MODULE_LINKER_FLAGS=$ldflags" \
     "-DCMAKE_STRIP=$here/installer/strip-like-dh.sh" "${launcher[@]}"
   cmake --build "$package_build_dir" -j "$jobs"
 }
