@@ -18,16 +18,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-//! An enum from its snake_case name, or DesignError naming `option` and the names it accepts.
-template <class E> E choiceArgument(const std::string& option, const std::string& name) {
-    if (const auto value = enumFromName<E>(name))
-        return *value;
-    std::string expected;
-    for (const auto& row : enumTable<E>())
-        expected += (expected.empty() ? "" : ", ") + std::string(row.name);
-    refuse(option, "unknown value \"" + name + "\"; expected one of " + expected);
-}
-
 void checkThreads(int threads) {
     if (threads < 0 || threads > kMaxWorkerThreads)
         refuse("threads", "must be 0 (all cores) to " + std::to_string(kMaxWorkerThreads) + ", got " +

@@ -10,24 +10,15 @@ namespace {
 
 using namespace stewart::catalogue;
 
-template <class E> E choiceOf(const std::string& option, const std::string& name) {
-    if (const auto value = enumFromName<E>(name))
-        return *value;
-    std::string expected;
-    for (const auto& row : enumTable<E>())
-        expected += (expected.empty() ? "" : ", ") + std::string(row.name);
-    refuse(option, "unknown value \"" + name + "\"; expected one of " + expected);
-}
-
 py::object choose(PyDesign& self, const std::string& catalogue_list, const py::object& kind_argument,
                   const py::object& choose_argument, const py::object& joint_angle_workspace) {
     const Design& start = validDesign(self);
     std::optional<Kind> kind;
     if (!kind_argument.is_none())
-        kind = choiceOf<Kind>("kind", kind_argument.cast<std::string>());
+        kind = choiceArgument<Kind>("kind", kind_argument.cast<std::string>());
     VerdictSettings settings;
     if (!joint_angle_workspace.is_none())
-        settings.joint_angle_workspace = choiceOf<workspace::WorkspaceKind>(
+        settings.joint_angle_workspace = choiceArgument<workspace::WorkspaceKind>(
             "joint_angle_workspace", joint_angle_workspace.cast<std::string>());
     std::optional<std::string> chosen;
     if (!choose_argument.is_none())

@@ -3,6 +3,7 @@
 //! problems as `stewart_designer.DesignError`, and running a long computation with the GIL released while
 //! the calling thread watches for Ctrl-C and reports progress.
 
+#include "stewart/support/enum_names.h"
 #include "stewart/support/problems.h"
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <stop_token>
+#include <string>
 #include <thread>
 
 namespace stewart::python {
@@ -34,6 +36,16 @@ struct ProblemsError {
 
 //! Throw ProblemsError with one problem.
 [[noreturn]] void refuse(std::string path, std::string message);
+
+//! An enum from its snake_case name, or a refusal naming `option` and the names it accepts.
+template <class E> E choiceArgument(const std::string& option, const std::string& name) {
+    if (const auto value = enumFromName<E>(name))
+        return *value;
+    std::string expected;
+    for (const auto& row : enumTable<E>())
+        expected += (expected.empty() ? "" : ", ") + std::string(row.name);
+    refuse(option, "unknown value \"" + name + "\"; expected one of " + expected);
+}
 
 //! Register the translation of ProblemsError (done once, at import).
 void registerProblemsError();

@@ -35,7 +35,7 @@ namespace {
 struct TitleRecordingPrompter : ScriptedPrompter {
     explicit TitleRecordingPrompter(const QWidget* shown) : window(shown) {}
     const QWidget* window; //!< the widget whose title is recorded
-    QStringList titles; //!< the window's title at each question, in order
+    QStringList titles;    //!< the window's title at each question, in order
     SaveChoice askToSaveChanges(QWidget* parent, const QString& name) override {
         titles << window->windowTitle();
         return ScriptedPrompter::askToSaveChanges(parent, name);
